@@ -1,0 +1,208 @@
+"""Forward kinematics and positional Jacobians of the fingertip (BioTAC) frames.
+
+Frames (see ``docs/frames.md``):
+
+* ``B`` (base): the forearm body frame of the Shadow hand model. The paper's base frame.
+* ``E_j`` (fingertip, "tip"): the BioTAC frame of finger ``j`` — ``x`` along the finger towards
+  the tip, ``y`` lateral, ``z`` normal to the pad, the pad facing ``-z`` (the frame of the
+  electrode table in ``docs/biotac.md``). Its origin is the centre of the sensor core's
+  hemispherical end. In the distal phalanx body frame (finger along ``+z``, flexing towards
+  ``-y``) it sits at :data:`DISTAL_P_TIP_M` with rotation :data:`DISTAL_R_TIP`.
+
+The chain is the public MuJoCo model of the Shadow Hand E3M5 (``docs/shadow_hand.md``): every
+hinge sits at its body's origin. The wrist joints are part of the chain (they move the
+fingertips) but not of the per-finger Jacobians used by the effort controller (Eq. 1-2), which
+act on the finger's own joints only.
+
+Anything that can give poses and Jacobians — this numpy model, a simulator, a real robot's
+URDF — implements :class:`HandKinematics`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+from numpy.typing import NDArray
+
+from letgo.frames import FINGERS, JOINT_NAMES, N_JOINTS
+
+DISTAL_P_TIP_M = np.array([0.0, 0.0, 0.020])
+"""Origin of the BioTAC frame in the distal phalanx body frame (m)."""
+
+DISTAL_R_TIP = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]])
+"""Rotation distal<-tip: columns are the tip axes in distal coordinates
+(x_tip = z_distal, y_tip = x_distal, z_tip = y_distal, so the pad -z_tip faces -y_distal)."""
+
+
+@dataclass(frozen=True, slots=True)
+class FingertipKinematics:
+    """Poses and Jacobians of the three fingertip frames at one joint configuration.
+
+    Attributes:
+        base_R_tip: ``(3, 3, 3)`` rotation of each fingertip frame in the base frame.
+        base_p_tip_m: ``(3, 3)`` fingertip frame origins in the base frame (m).
+        jacobians: per finger, the ``(3, n_j)`` positional Jacobian d p_tip / d q_j in the base
+            frame (m/rad), columns in the order of :attr:`HandKinematics.finger_joints`.
+    """
+
+    base_R_tip: NDArray[np.float64]
+    base_p_tip_m: NDArray[np.float64]
+    jacobians: tuple[NDArray[np.float64], ...]
+
+
+@runtime_checkable
+class HandKinematics(Protocol):
+    """What the core needs to know about a hand's geometry."""
+
+    finger_joints: tuple[tuple[int, ...], ...]
+    """Per finger (TH, FF, MF), the indices into the joint vector of its controlled joints."""
+
+    def fingertips(self, joint_positions_rad: NDArray[np.float64]) -> FingertipKinematics:
+        """Fingertip poses and Jacobians for a ``(15,)`` joint vector (order of
+        :data:`letgo.frames.JOINT_NAMES`)."""
+        ...
+
+
+def _quat_to_matrix(w: float, x: float, y: float, z: float) -> NDArray[np.float64]:
+    n = math.sqrt(w * w + x * x + y * y + z * z)
+    w, x, y, z = w / n, x / n, y / n, z / n
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
+
+
+def _axis_rotation(axis: NDArray[np.float64], angle: float) -> NDArray[np.float64]:
+    """Rodrigues' rotation about a unit axis."""
+    c, s = math.cos(angle), math.sin(angle)
+    x, y, z = axis
+    C = 1.0 - c
+    return np.array(
+        [
+            [c + x * x * C, x * y * C - z * s, x * z * C + y * s],
+            [y * x * C + z * s, c + y * y * C, y * z * C - x * s],
+            [z * x * C - y * s, z * y * C + x * s, c + z * z * C],
+        ]
+    )
+
+
+@dataclass(frozen=True, slots=True)
+class Link:
+    """A body of the chain: fixed placement in its parent, then a hinge at its origin."""
+
+    body: str
+    parent: str
+    pos_m: tuple[float, float, float]
+    quat_wxyz: tuple[float, float, float, float]
+    joint: str
+    axis: tuple[float, float, float]
+    range_rad: tuple[float, float]
+
+
+SHADOW_LINKS: tuple[Link, ...] = (
+    Link("wrist", "forearm", (0.01, 0, 0.21301), (1, 0, 0, 1), "WRJ2", (0, 1, 0), (-0.5236, 0.1745)),
+    Link("palm", "wrist", (0, 0, 0.034), (1, 0, 0, 0), "WRJ1", (1, 0, 0), (-0.6981, 0.4887)),
+    Link("ffknuckle", "palm", (0.033, 0, 0.095), (1, 0, 0, 0), "FFJ4", (0, -1, 0), (-0.3491, 0.3491)),
+    Link("ffproximal", "ffknuckle", (0, 0, 0), (1, 0, 0, 0), "FFJ3", (1, 0, 0), (-0.2618, 1.5708)),
+    Link("ffmiddle", "ffproximal", (0, 0, 0.045), (1, 0, 0, 0), "FFJ2", (1, 0, 0), (0, 1.5708)),
+    Link("ffdistal", "ffmiddle", (0, 0, 0.025), (1, 0, 0, 0), "FFJ1", (1, 0, 0), (0, 1.5708)),
+    Link("mfknuckle", "palm", (0.011, 0, 0.099), (1, 0, 0, 0), "MFJ4", (0, -1, 0), (-0.3491, 0.3491)),
+    Link("mfproximal", "mfknuckle", (0, 0, 0), (1, 0, 0, 0), "MFJ3", (1, 0, 0), (-0.2618, 1.5708)),
+    Link("mfmiddle", "mfproximal", (0, 0, 0.045), (1, 0, 0, 0), "MFJ2", (1, 0, 0), (0, 1.5708)),
+    Link("mfdistal", "mfmiddle", (0, 0, 0.025), (1, 0, 0, 0), "MFJ1", (1, 0, 0), (0, 1.5708)),
+    Link("thbase", "palm", (0.034, -0.00858, 0.029), (0.92388, 0, 0.382683, 0), "THJ5", (0, 0, -1),
+         (-1.0472, 1.0472)),
+    Link("thproximal", "thbase", (0, 0, 0), (1, 0, 0, 0), "THJ4", (1, 0, 0), (0, 1.2217)),
+    Link("thhub", "thproximal", (0, 0, 0.038), (1, 0, 0, 0), "THJ3", (1, 0, 0), (-0.2094, 0.2094)),
+    Link("thmiddle", "thhub", (0, 0, 0), (1, 0, 0, 0), "THJ2", (0, -1, 0), (-0.6981, 0.6981)),
+    Link("thdistal", "thmiddle", (0, 0, 0.032), (1, 0, 0, -1), "THJ1", (1, 0, 0), (-0.2618, 1.5708)),
+)  # fmt: skip
+"""The Shadow Hand E3M5 chain of ``docs/shadow_hand.md`` (forearm is the base)."""
+
+FINGER_DISTAL_BODY: dict[str, str] = {"TH": "thdistal", "FF": "ffdistal", "MF": "mfdistal"}
+
+PINCH_POSE_RAD: dict[str, float] = {
+    "WRJ2": -0.0198, "WRJ1": -0.5255,
+    "FFJ4": -0.3464, "FFJ3": 1.253, "FFJ2": 0.7836, "FFJ1": -0.0011,
+    "MFJ4": 0.0110, "MFJ3": 1.475, "MFJ2": 0.6181, "MFJ1": 0.0155,
+    "THJ5": 0.0771, "THJ4": 1.21, "THJ3": 0.2023, "THJ2": 0.6614, "THJ1": 0.0102,
+}  # fmt: skip
+"""A three-finger pinch of the model (a starting point, not a tuned grasp)."""
+
+
+def joint_vector(angles_rad: dict[str, float]) -> NDArray[np.float64]:
+    """A ``(15,)`` joint vector from a name -> angle mapping (missing joints are 0)."""
+    unknown = set(angles_rad) - set(JOINT_NAMES)
+    if unknown:
+        raise KeyError(f"unknown joints: {sorted(unknown)}")
+    return np.array([angles_rad.get(n, 0.0) for n in JOINT_NAMES], dtype=np.float64)
+
+
+class ShadowHandKinematics:
+    """Numpy forward kinematics of the Shadow hand's TH, FF and MF fingertip frames.
+
+    For a chain of hinges with unit axes ``a_i`` (base frame) through points ``o_i``, the
+    positional Jacobian column of joint ``i`` is ``a_i x (p_tip - o_i)``.
+    """
+
+    def __init__(self, links: tuple[Link, ...] = SHADOW_LINKS) -> None:
+        by_body = {link.body: link for link in links}
+        index = {name: i for i, name in enumerate(JOINT_NAMES)}
+        self._chains: list[list[tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], int]]] = []
+        for finger in FINGERS:
+            body = FINGER_DISTAL_BODY[finger]
+            chain = []
+            while body in by_body:
+                link = by_body[body]
+                chain.append(
+                    (
+                        np.array(link.pos_m, dtype=np.float64),
+                        _quat_to_matrix(*link.quat_wxyz),
+                        np.array(link.axis, dtype=np.float64),
+                        index[link.joint],
+                    )
+                )
+                body = link.parent
+            self._chains.append(chain[::-1])
+        # The wrist (first two links) is shared by all fingers; each finger's own joints follow.
+        self.finger_joints: tuple[tuple[int, ...], ...] = tuple(
+            tuple(j for *_, j in chain[2:]) for chain in self._chains
+        )
+        self.joint_ranges_rad = np.array(
+            [next(link.range_rad for link in links if link.joint == n) for n in JOINT_NAMES]
+        )
+
+    def fingertips(self, joint_positions_rad: NDArray[np.float64]) -> FingertipKinematics:
+        q = joint_positions_rad
+        if q.shape != (N_JOINTS,):
+            raise ValueError(f"joint vector must have shape ({N_JOINTS},), got {q.shape}")
+        R_tips = np.empty((3, 3, 3))
+        p_tips = np.empty((3, 3))
+        jacs = []
+        # Wrist prefix computed once for all fingers.
+        R = np.eye(3)
+        p = np.zeros(3)
+        for pos, R_fix, axis, j in self._chains[0][:2]:
+            p = p + R @ pos
+            R = R @ R_fix @ _axis_rotation(axis, float(q[j]))
+        for f, chain in enumerate(self._chains):
+            Rf, pf = R, p
+            origins = []
+            axes = []
+            for pos, R_fix, axis, j in chain[2:]:
+                pf = pf + Rf @ pos
+                Rf = Rf @ R_fix
+                origins.append(pf)
+                axes.append(Rf @ axis)
+                Rf = Rf @ _axis_rotation(axis, float(q[j]))
+            p_tip = pf + Rf @ DISTAL_P_TIP_M
+            R_tips[f] = Rf @ DISTAL_R_TIP
+            p_tips[f] = p_tip
+            jacs.append(np.cross(np.array(axes), p_tip - np.array(origins)).T)
+        return FingertipKinematics(R_tips, p_tips, tuple(jacs))
