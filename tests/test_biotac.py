@@ -21,7 +21,7 @@ def test_geometry() -> None:
     assert ELECTRODE_POSITIONS_M.shape == (19, 3)
     np.testing.assert_allclose(np.linalg.norm(ELECTRODE_NORMALS, axis=1), 1.0)
     # E8 and E9 are 3.9 mm apart; E8's nearest neighbour is E10 or E9: radius <= 1.95 mm.
-    assert 1e-3 < ELECTRODE_RADII_M.min() and ELECTRODE_RADII_M.max() < 4e-3
+    assert ELECTRODE_RADII_M.min() > 1e-3 and ELECTRODE_RADII_M.max() < 4e-3
     d = np.linalg.norm(ELECTRODE_POSITIONS_M[16] - ELECTRODE_POSITIONS_M[9])  # E17-E10
     assert ELECTRODE_RADII_M[16] <= d / 2 + 1e-15
 
@@ -69,7 +69,9 @@ def test_vectorised_over_leading_axes() -> None:
     assert f.shape == (4, 3, 3)
     for a in range(4):
         for b in range(3):
-            np.testing.assert_allclose(f[a, b], estimate_force(e[a, b], pdc[a, b], REST_E, REST_PDC))
+            np.testing.assert_allclose(
+                f[a, b], estimate_force(e[a, b], pdc[a, b], REST_E, REST_PDC)
+            )
 
 
 def test_pad_press_points_out_of_the_pad() -> None:

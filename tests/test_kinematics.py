@@ -28,7 +28,9 @@ def test_zero_pose_first_finger_is_straight_along_palm_axis() -> None:
     """At q = 0 the FF chain is a straight line: forearm -> wrist -> palm -> knuckle -> tip."""
     fk = KIN.fingertips(np.zeros(len(JOINT_NAMES)))
     # wrist quat (1,0,0,1): 90 deg about z, so palm x maps to forearm y.
-    expected = np.array([0.01, 0.0, 0.21301]) + np.array([0.0, 0.033, 0.034 + 0.095 + 0.045 + 0.025 + 0.020])
+    expected = np.array([0.01, 0.0, 0.21301]) + np.array(
+        [0.0, 0.033, 0.034 + 0.095 + 0.045 + 0.025 + 0.020]
+    )
     np.testing.assert_allclose(fk.base_p_tip_m[1], expected, atol=1e-12)
     # The tip frame is a proper rotation.
     for R in fk.base_R_tip:
@@ -56,7 +58,9 @@ def test_jacobian_matches_finite_differences(seed: int) -> None:
         for c, j in enumerate(joints):
             dq = np.zeros_like(q)
             dq[j] = eps
-            J_fd[:, c] = (KIN.fingertips(q + dq).base_p_tip_m[f] - KIN.fingertips(q - dq).base_p_tip_m[f]) / (2 * eps)
+            J_fd[:, c] = (
+                KIN.fingertips(q + dq).base_p_tip_m[f] - KIN.fingertips(q - dq).base_p_tip_m[f]
+            ) / (2 * eps)
         np.testing.assert_allclose(fk.jacobians[f], J_fd, atol=1e-7)
 
 
@@ -76,3 +80,21 @@ def test_rejects_wrong_shape() -> None:
         KIN.fingertips(np.zeros(14))
     with pytest.raises(KeyError):
         joint_vector({"XXJ1": 0.0})
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_mujoco_compiled_kinematics_equals_numpy_reference(seed: int) -> None:
+    from letgo.kinematics_mj import MujocoHandKinematics
+
+    mj = MujocoHandKinematics()
+    assert mj.finger_joints == KIN.finger_joints
+    q = np.random.default_rng(100 + seed).uniform(*KIN.joint_ranges_rad.T)
+    a, b = KIN.fingertips(q), mj.fingertips(q)
+    np.testing.assert_allclose(b.base_p_tip_m, a.base_p_tip_m, atol=1e-12)
+    np.testing.assert_allclose(b.base_R_tip, a.base_R_tip, atol=1e-12)
+    for ja, jb in zip(a.jacobians, b.jacobians, strict=True):
+        np.testing.assert_allclose(jb, ja, atol=1e-12)
+    # Results do not alias the engine's buffers.
+    before = b.jacobians[0].copy()
+    mj.fingertips(np.zeros_like(q))
+    np.testing.assert_array_equal(b.jacobians[0], before)

@@ -125,10 +125,30 @@ def estimate_force(
     Returns:
         ``(..., 3)`` force in newtons; exactly zero where there is no contact.
     """
-    lam = contact_weights(electrodes, rest_electrodes, saturation_drop_counts)
-    magnitude = pressure_pa(pdc, rest_pdc) * contact_area_m2(lam)  # |f| = P a
+    if saturation_drop_counts <= 0:
+        raise ValueError("saturation_drop_counts must be positive")
+    return _estimate_force(
+        np.asarray(electrodes, dtype=np.float64),
+        np.asarray(pdc, dtype=np.float64),
+        np.asarray(rest_electrodes, dtype=np.float64),
+        np.asarray(rest_pdc, dtype=np.float64),
+        1.0 / saturation_drop_counts,
+    )
+
+
+def _estimate_force(
+    electrodes: NDArray[np.float64],
+    pdc: NDArray[np.float64],
+    rest_electrodes: NDArray[np.float64],
+    rest_pdc: NDArray[np.float64],
+    inv_drop: float,
+) -> NDArray[np.float64]:
+    """:func:`estimate_force` without argument handling, for the 1 kHz loop."""
+    lam = np.clip((rest_electrodes - electrodes) * inv_drop, 0.0, 1.0)  # Eq. 4
+    rise = np.maximum(pdc - rest_pdc, 0.0)
+    magnitude = rise * PASCAL_PER_PDC_COUNT * (lam @ ELECTRODE_AREAS_M2)  # |f| = P a (Eq. 3)
     direction = lam @ ELECTRODE_NORMALS  # sum_i lambda_i n_i, (..., 3)
-    norm = np.linalg.norm(direction, axis=-1)
+    norm = np.sqrt((direction * direction).sum(axis=-1))
     # Where nothing touches (norm 0) the scale is 0, not 0/0.
-    scale = np.divide(magnitude, norm, out=np.zeros_like(norm), where=norm > 1e-12)
+    scale = np.where(norm > 1e-12, magnitude / np.maximum(norm, 1e-12), 0.0)
     return direction * scale[..., None]

@@ -106,13 +106,13 @@ class Link:
 
 
 SHADOW_LINKS: tuple[Link, ...] = (
-    Link("wrist", "forearm", (0.01, 0, 0.21301), (1, 0, 0, 1), "WRJ2", (0, 1, 0), (-0.5236, 0.1745)),
+    Link("wrist", "forearm", (0.01, 0, 0.21301), (1, 0, 0, 1), "WRJ2", (0, 1, 0), (-0.5236, 0.1745)),  # noqa: E501
     Link("palm", "wrist", (0, 0, 0.034), (1, 0, 0, 0), "WRJ1", (1, 0, 0), (-0.6981, 0.4887)),
-    Link("ffknuckle", "palm", (0.033, 0, 0.095), (1, 0, 0, 0), "FFJ4", (0, -1, 0), (-0.3491, 0.3491)),
+    Link("ffknuckle", "palm", (0.033, 0, 0.095), (1, 0, 0, 0), "FFJ4", (0, -1, 0), (-0.3491, 0.3491)),  # noqa: E501
     Link("ffproximal", "ffknuckle", (0, 0, 0), (1, 0, 0, 0), "FFJ3", (1, 0, 0), (-0.2618, 1.5708)),
     Link("ffmiddle", "ffproximal", (0, 0, 0.045), (1, 0, 0, 0), "FFJ2", (1, 0, 0), (0, 1.5708)),
     Link("ffdistal", "ffmiddle", (0, 0, 0.025), (1, 0, 0, 0), "FFJ1", (1, 0, 0), (0, 1.5708)),
-    Link("mfknuckle", "palm", (0.011, 0, 0.099), (1, 0, 0, 0), "MFJ4", (0, -1, 0), (-0.3491, 0.3491)),
+    Link("mfknuckle", "palm", (0.011, 0, 0.099), (1, 0, 0, 0), "MFJ4", (0, -1, 0), (-0.3491, 0.3491)),  # noqa: E501
     Link("mfproximal", "mfknuckle", (0, 0, 0), (1, 0, 0, 0), "MFJ3", (1, 0, 0), (-0.2618, 1.5708)),
     Link("mfmiddle", "mfproximal", (0, 0, 0.045), (1, 0, 0, 0), "MFJ2", (1, 0, 0), (0, 1.5708)),
     Link("mfdistal", "mfmiddle", (0, 0, 0.025), (1, 0, 0, 0), "MFJ1", (1, 0, 0), (0, 1.5708)),
@@ -121,7 +121,7 @@ SHADOW_LINKS: tuple[Link, ...] = (
     Link("thproximal", "thbase", (0, 0, 0), (1, 0, 0, 0), "THJ4", (1, 0, 0), (0, 1.2217)),
     Link("thhub", "thproximal", (0, 0, 0.038), (1, 0, 0, 0), "THJ3", (1, 0, 0), (-0.2094, 0.2094)),
     Link("thmiddle", "thhub", (0, 0, 0), (1, 0, 0, 0), "THJ2", (0, -1, 0), (-0.6981, 0.6981)),
-    Link("thdistal", "thmiddle", (0, 0, 0.032), (1, 0, 0, -1), "THJ1", (1, 0, 0), (-0.2618, 1.5708)),
+    Link("thdistal", "thmiddle", (0, 0, 0.032), (1, 0, 0, -1), "THJ1", (1, 0, 0), (-0.2618, 1.5708)),  # noqa: E501
 )  # fmt: skip
 """The Shadow Hand E3M5 chain of ``docs/shadow_hand.md`` (forearm is the base)."""
 
@@ -144,65 +144,139 @@ def joint_vector(angles_rad: dict[str, float]) -> NDArray[np.float64]:
     return np.array([angles_rad.get(n, 0.0) for n in JOINT_NAMES], dtype=np.float64)
 
 
+def _skew(v: NDArray[np.float64]) -> NDArray[np.float64]:
+    x, y, z = v
+    return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+
+
+_Vec = tuple[float, float, float]
+_Cols = tuple[_Vec, _Vec, _Vec]  # a rotation matrix by its columns
+
+
+def _combine(cols: _Cols, v: _Vec) -> _Vec:
+    """``R v`` for ``R`` given by its columns."""
+    (a, b, c), (d, e, f), (g, h, i) = cols
+    x, y, z = v
+    return (a * x + d * y + g * z, b * x + e * y + h * z, c * x + f * y + i * z)
+
+
+def _rotate_columns(cols: _Cols, axis: int, angle: float) -> _Cols:
+    """``R Rot(e_axis, angle)``: a hinge about a coordinate axis mixes two columns only."""
+    c, s = math.cos(angle), math.sin(angle)
+    i, j = _OTHER_AXES[axis]
+    (u0, u1, u2), (w0, w1, w2) = cols[i], cols[j]
+    new_i = (c * u0 + s * w0, c * u1 + s * w1, c * u2 + s * w2)
+    new_j = (c * w0 - s * u0, c * w1 - s * u1, c * w2 - s * u2)
+    if axis == 0:
+        return (cols[0], new_i, new_j)
+    if axis == 1:  # Rot_y mixes z into x with the opposite sign: (z, x) is the cyclic pair
+        return (new_j, cols[1], new_i)
+    return (new_i, new_j, cols[2])
+
+
+_OTHER_AXES = {0: (1, 2), 1: (2, 0), 2: (0, 1)}
+
+
+@dataclass(frozen=True, slots=True)
+class _CompiledLink:
+    pos: _Vec | None  # None when the body sits at its parent's origin
+    R_fix_cols: _Cols | None  # None when the fixed rotation is the identity
+    axis: int  # the hinge is about +-e_axis
+    sign: float
+    joint: int
+
+
+def _compile(link: Link, joint: int) -> _CompiledLink:
+    axis = np.asarray(link.axis, dtype=np.float64)
+    k = int(np.argmax(np.abs(axis)))
+    if not np.allclose(np.abs(axis) / np.linalg.norm(axis), np.eye(3)[k]):
+        raise ValueError(f"{link.joint}: only hinges about a coordinate axis are supported")
+    R = _quat_to_matrix(*link.quat_wxyz)
+    return _CompiledLink(
+        pos=None if not any(link.pos_m) else tuple(float(x) for x in link.pos_m),  # type: ignore[arg-type]
+        R_fix_cols=None if np.allclose(R, np.eye(3)) else tuple(tuple(col) for col in R.T.tolist()),  # type: ignore[arg-type]
+        axis=k,
+        sign=float(np.sign(axis[k])),
+        joint=joint,
+    )
+
+
 class ShadowHandKinematics:
-    """Numpy forward kinematics of the Shadow hand's TH, FF and MF fingertip frames.
+    """Forward kinematics of the Shadow hand's TH, FF and MF fingertip frames.
 
     For a chain of hinges with unit axes ``a_i`` (base frame) through points ``o_i``, the
     positional Jacobian column of joint ``i`` is ``a_i x (p_tip - o_i)``.
+
+    The chain is walked in plain Python floats, rotations kept as columns, and only the results
+    become numpy arrays: at 3x3 size numpy's per-call overhead costs more than the arithmetic,
+    and a hinge about a coordinate axis changes two columns only. A 1 kHz loop needs that
+    (see ``letgo bench``).
     """
 
     def __init__(self, links: tuple[Link, ...] = SHADOW_LINKS) -> None:
         by_body = {link.body: link for link in links}
         index = {name: i for i, name in enumerate(JOINT_NAMES)}
-        self._chains: list[list[tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], int]]] = []
+        chains: list[list[Link]] = []
         for finger in FINGERS:
-            body = FINGER_DISTAL_BODY[finger]
-            chain = []
+            body, chain = FINGER_DISTAL_BODY[finger], []
             while body in by_body:
-                link = by_body[body]
-                chain.append(
-                    (
-                        np.array(link.pos_m, dtype=np.float64),
-                        _quat_to_matrix(*link.quat_wxyz),
-                        np.array(link.axis, dtype=np.float64),
-                        index[link.joint],
-                    )
-                )
-                body = link.parent
-            self._chains.append(chain[::-1])
-        # The wrist (first two links) is shared by all fingers; each finger's own joints follow.
+                chain.append(by_body[body])
+                body = by_body[body].parent
+            chains.append(chain[::-1])
+        if any(c[:2] != chains[0][:2] for c in chains):
+            raise ValueError("all fingers must share the two wrist links")
+        self._wrist = [_compile(link, index[link.joint]) for link in chains[0][:2]]
+        self._fingers = [[_compile(link, index[link.joint]) for link in c[2:]] for c in chains]
         self.finger_joints: tuple[tuple[int, ...], ...] = tuple(
-            tuple(j for *_, j in chain[2:]) for chain in self._chains
+            tuple(link.joint for link in chain) for chain in self._fingers
         )
+        self._tip_p: _Vec = tuple(DISTAL_P_TIP_M.tolist())  # type: ignore[assignment]
+        self._tip_R_cols: _Cols = tuple(tuple(c) for c in DISTAL_R_TIP.T.tolist())  # type: ignore[assignment]
         self.joint_ranges_rad = np.array(
             [next(link.range_rad for link in links if link.joint == n) for n in JOINT_NAMES]
         )
 
+    @staticmethod
+    def _walk(
+        cols: _Cols, p: _Vec, link: _CompiledLink, q: list[float]
+    ) -> tuple[_Cols, _Vec, _Vec]:
+        """Through one link: returns the rotation after its hinge, its origin and its axis."""
+        if link.pos is not None:
+            d = _combine(cols, link.pos)
+            p = (p[0] + d[0], p[1] + d[1], p[2] + d[2])
+        if link.R_fix_cols is not None:
+            f0, f1, f2 = link.R_fix_cols
+            cols = (_combine(cols, f0), _combine(cols, f1), _combine(cols, f2))
+        a = cols[link.axis]
+        axis_world = (link.sign * a[0], link.sign * a[1], link.sign * a[2])
+        return _rotate_columns(cols, link.axis, link.sign * q[link.joint]), p, axis_world
+
     def fingertips(self, joint_positions_rad: NDArray[np.float64]) -> FingertipKinematics:
-        q = joint_positions_rad
-        if q.shape != (N_JOINTS,):
-            raise ValueError(f"joint vector must have shape ({N_JOINTS},), got {q.shape}")
-        R_tips = np.empty((3, 3, 3))
-        p_tips = np.empty((3, 3))
-        jacs = []
-        # Wrist prefix computed once for all fingers.
-        R = np.eye(3)
-        p = np.zeros(3)
-        for pos, R_fix, axis, j in self._chains[0][:2]:
-            p = p + R @ pos
-            R = R @ R_fix @ _axis_rotation(axis, float(q[j]))
-        for f, chain in enumerate(self._chains):
-            Rf, pf = R, p
-            origins = []
-            axes = []
-            for pos, R_fix, axis, j in chain[2:]:
-                pf = pf + Rf @ pos
-                Rf = Rf @ R_fix
-                origins.append(pf)
-                axes.append(Rf @ axis)
-                Rf = Rf @ _axis_rotation(axis, float(q[j]))
-            p_tip = pf + Rf @ DISTAL_P_TIP_M
-            R_tips[f] = Rf @ DISTAL_R_TIP
-            p_tips[f] = p_tip
-            jacs.append(np.cross(np.array(axes), p_tip - np.array(origins)).T)
-        return FingertipKinematics(R_tips, p_tips, tuple(jacs))
+        if joint_positions_rad.shape != (N_JOINTS,):
+            raise ValueError(
+                f"joint vector must have shape ({N_JOINTS},), got {joint_positions_rad.shape}"
+            )
+        q = joint_positions_rad.tolist()
+        cols: _Cols = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
+        p: _Vec = (0.0, 0.0, 0.0)
+        for link in self._wrist:  # shared by all fingers
+            cols, p, _ = self._walk(cols, p, link, q)
+        R_tips, p_tips, jacs = [], [], []
+        for chain in self._fingers:
+            cf, pf = cols, p
+            joints = []
+            for link in chain:
+                cf, pf, axis = self._walk(cf, pf, link, q)
+                joints.append((axis, pf))
+            d = _combine(cf, self._tip_p)
+            tx, ty, tz = pf[0] + d[0], pf[1] + d[1], pf[2] + d[2]
+            jac_cols = []
+            for (ax, ay, az), (ox, oy, oz) in joints:
+                rx, ry, rz = tx - ox, ty - oy, tz - oz
+                jac_cols.append((ay * rz - az * ry, az * rx - ax * rz, ax * ry - ay * rx))
+            R_tips.append([_combine(cf, c) for c in self._tip_R_cols])  # columns of base_R_tip
+            p_tips.append((tx, ty, tz))
+            jacs.append(np.array(jac_cols).T)
+        return FingertipKinematics(
+            np.array(R_tips).transpose(0, 2, 1), np.array(p_tips), tuple(jacs)
+        )

@@ -1,0 +1,113 @@
+"""What the controller learns from resting data before a handover.
+
+Two kinds of rest, because Eq. 4 and the rest of the algorithm need different ones:
+
+* :class:`SensorRest` — the BioTACs' **no-contact** levels (electrodes and PDC). Eq. 4 is zero
+  at these levels and ``|f| = P a`` measures the pressure *rise* over them. They must come from
+  frames in which the fingertips touch nothing (the hand open, before the grasp); taken during
+  a grasp, the contact itself would be tared away. The paper "calibrated the electrodes before
+  the experiments" (Sect. 3).
+* :class:`Calibration` — the **steady grasp** (Sect. 2.3-2.4: "before detecting any event we
+  collect readings during 5 s"): reference forces for the effort law, resting force directions
+  for the features, the load-force change covariance of Eq. 6 and the feature noise ``R`` of the
+  Kalman filter.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from letgo.frames import N_ELECTRODES, N_FINGERS
+
+
+class CalibrationError(ValueError):
+    """Calibration data that cannot give a trustworthy calibration."""
+
+
+@dataclass(frozen=True)
+class SensorRest:
+    """No-contact resting levels, raw counts: ``electrodes (3, 19)``, ``pdc (3,)``."""
+
+    electrodes_counts: NDArray[np.float64]
+    pdc_counts: NDArray[np.float64]
+
+    def __post_init__(self) -> None:
+        if np.shape(self.electrodes_counts) != (N_FINGERS, N_ELECTRODES):
+            raise CalibrationError("rest electrodes must have shape (3, 19)")
+        if np.shape(self.pdc_counts) != (N_FINGERS,):
+            raise CalibrationError("rest PDC must have shape (3,)")
+        if not (
+            np.all(np.isfinite(self.electrodes_counts)) and np.all(np.isfinite(self.pdc_counts))
+        ):
+            raise CalibrationError("rest levels must be finite")
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "electrodes_counts": np.asarray(self.electrodes_counts).tolist(),
+            "pdc_counts": np.asarray(self.pdc_counts).tolist(),
+        }
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> SensorRest:
+        return cls(np.asarray(d["electrodes_counts"], float), np.asarray(d["pdc_counts"], float))
+
+
+@dataclass(frozen=True)
+class Calibration:
+    """The steady-grasp calibration.
+
+    Attributes:
+        sensor_rest: the no-contact levels the forces were computed with.
+        reference_force_B_N: ``(3, 3)`` mean fingertip force per finger, base frame: the
+            stable-grasp reference ``^B \\bar f_j`` of Eq. 2.
+        rest_force_E_N: ``(3, 3)`` mean fingertip force per finger, fingertip frame: the
+            resting forces ``^E \\bar f_j`` of Sect. 2.4.
+        rest_angles_rad: ``(3, 2)`` azimuth/elevation of ``rest_force_E_N`` (feature frame).
+        load_change_cov_N2: ``(3, 3)`` covariance of ``<W^1> - <W^2>`` at rest (Eq. 6).
+        feature_noise_cov_rad2: ``(6, 6)`` covariance of ``vartheta`` at rest: ``R``.
+        duration_s: length of the calibration data.
+        n_frames: number of frames used.
+    """
+
+    sensor_rest: SensorRest
+    reference_force_B_N: NDArray[np.float64]
+    rest_force_E_N: NDArray[np.float64]
+    rest_angles_rad: NDArray[np.float64]
+    load_change_cov_N2: NDArray[np.float64]
+    feature_noise_cov_rad2: NDArray[np.float64]
+    duration_s: float
+    n_frames: int
+
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"sensor_rest": self.sensor_rest.to_dict()}
+        for k in (
+            "reference_force_B_N",
+            "rest_force_E_N",
+            "rest_angles_rad",
+            "load_change_cov_N2",
+            "feature_noise_cov_rad2",
+        ):
+            out[k] = np.asarray(getattr(self, k)).tolist()
+        out["duration_s"] = self.duration_s
+        out["n_frames"] = self.n_frames
+        return out
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> Calibration:
+        try:
+            return cls(
+                sensor_rest=SensorRest.from_dict(d["sensor_rest"]),
+                reference_force_B_N=np.asarray(d["reference_force_B_N"], float).reshape(3, 3),
+                rest_force_E_N=np.asarray(d["rest_force_E_N"], float).reshape(3, 3),
+                rest_angles_rad=np.asarray(d["rest_angles_rad"], float).reshape(3, 2),
+                load_change_cov_N2=np.asarray(d["load_change_cov_N2"], float).reshape(3, 3),
+                feature_noise_cov_rad2=np.asarray(d["feature_noise_cov_rad2"], float).reshape(6, 6),
+                duration_s=float(d["duration_s"]),
+                n_frames=int(d["n_frames"]),
+            )
+        except (KeyError, ValueError, TypeError) as exc:
+            raise CalibrationError(f"malformed calibration record: {exc}") from exc

@@ -1,0 +1,120 @@
+r"""Grasping effort controller (paper Sect. 2.1, Eq. 1-2; Algorithm 1, line 23).
+
+Per finger ``j`` with positional Jacobian ``J_j`` (base frame, finger joints only), reference
+contact force ``^B \bar f_j`` (the stable grasp, from calibration) and measured force
+``^B f_j``:
+
+.. math::
+    \Gamma_j = \operatorname{clip}\Big( J_j^T \big( {}^B \bar f_j
+               + K_j ( {}^B \bar f_j - {}^B f_j ) \big),\ \pm \Gamma_{\max} \Big).
+
+The paper's Eq. 2 is the feedback term ``K_j J_j^T (\bar f - f)`` alone. Choice (see
+``docs/design.md`` and the simulation notes): on its own it holds nothing — with ``f = \bar f``
+it commands zero effort, so the squeeze that holds the object must come from somewhere. The
+feed-forward ``J^T \bar f`` is that squeeze (a static finger exerts ``f`` on the object when its
+joints apply ``J^T f``); the feedback then restores the reference forces after a perturbation
+as in the paper. Feedback gains above about 1 were found to eject objects in simulation, so the
+default is 0.5. ``K_j`` here is a scalar gain on the force error; a matrix acting in joint space
+as in Eq. 2 can be given instead (``joint_gain``).
+
+Efforts are in newton-metres, one per entry of the 15-joint vector (wrist entries zero: the
+arm and wrist are held by their own position controllers, as in the paper). Every entry is
+clipped to its limit: the limits are never exceeded, whatever the forces.
+
+Gravity compensation of the fingers, joint damping and couplings (FFJ1/FFJ2 share one tendon
+on the real hand) are properties of a particular hand and belong to its adapter.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+from numpy.typing import NDArray
+
+from letgo.frames import JOINT_NAMES, N_JOINTS
+
+SHADOW_EFFORT_LIMITS_NM: dict[str, float] = {
+    **{j: 1.0 for j in ("FFJ4", "FFJ3", "FFJ2", "FFJ1", "MFJ4", "MFJ3", "MFJ2", "MFJ1")},
+    "THJ5": 2.0,
+    "THJ4": 2.0,
+    "THJ3": 1.0,
+    "THJ2": 1.0,
+    "THJ1": 1.0,
+    "WRJ2": 0.0,
+    "WRJ1": 0.0,
+}
+"""Conservative per-joint effort limits (N m): about 1 N m per finger joint and 2 N m on the
+two strongest thumb joints (``docs/shadow_hand.md``); the wrist is not driven by the core."""
+
+
+def effort_limits_vector(limits_Nm: dict[str, float] | None = None) -> NDArray[np.float64]:
+    limits = SHADOW_EFFORT_LIMITS_NM if limits_Nm is None else limits_Nm
+    missing = set(JOINT_NAMES) - set(limits)
+    if missing:
+        raise KeyError(f"effort limits missing for joints {sorted(missing)}")
+    v = np.array([limits[n] for n in JOINT_NAMES], dtype=np.float64)
+    if np.any(v < 0) or not np.all(np.isfinite(v)):
+        raise ValueError("effort limits must be finite and non-negative")
+    return v
+
+
+class EffortController:
+    """Eq. 2 with feed-forward, per finger, with hard per-joint limits.
+
+    Args:
+        finger_joints: per finger, indices of its joints in the joint vector.
+        force_gain: ``K`` on the force error (dimensionless), a scalar or one per finger.
+        limits_Nm: ``(15,)`` absolute effort limits.
+        joint_gain: optional per-finger ``(n_j, n_j)`` matrices replacing ``force_gain`` by
+            Eq. 2's joint-space ``K_j``: ``Gamma = J^T f_ref + K_j J^T (f_ref - f)``.
+    """
+
+    def __init__(
+        self,
+        finger_joints: Sequence[Sequence[int]],
+        force_gain: float | Sequence[float] = 0.5,
+        limits_Nm: NDArray[np.float64] | None = None,
+        joint_gain: Sequence[NDArray[np.float64]] | None = None,
+    ) -> None:
+        # Slices where a finger's joints are contiguous (the Shadow hand's are): cheaper.
+        self.finger_joints = [
+            slice(j[0], j[-1] + 1) if list(j) == list(range(j[0], j[-1] + 1)) else np.asarray(j)
+            for j in finger_joints
+        ]
+        gains = np.broadcast_to(
+            np.asarray(force_gain, dtype=np.float64), (len(self.finger_joints),)
+        )
+        self.force_gain = gains.copy()
+        self.limits_Nm = effort_limits_vector() if limits_Nm is None else np.asarray(limits_Nm)
+        if self.limits_Nm.shape != (N_JOINTS,):
+            raise ValueError(f"limits must have shape ({N_JOINTS},)")
+        if joint_gain is not None:
+            for K, j in zip(joint_gain, finger_joints, strict=True):
+                if np.shape(K) != (len(j), len(j)):
+                    raise ValueError("each joint gain must be (n_j, n_j)")
+        self.joint_gain = joint_gain
+
+    def efforts(
+        self,
+        jacobians: Sequence[NDArray[np.float64]],
+        reference_force_B_N: NDArray[np.float64],
+        force_B_N: NDArray[np.float64] | None,
+    ) -> NDArray[np.float64]:
+        """Joint efforts ``(15,)`` in N m. ``force_B_N=None`` gives the feed-forward hold only
+        (used in a fault, when the measured forces cannot be trusted)."""
+        tau = np.zeros(N_JOINTS)
+        if force_B_N is None:
+            wrench = reference_force_B_N
+        elif self.joint_gain is None:
+            wrench = reference_force_B_N + self.force_gain[:, None] * (
+                reference_force_B_N - force_B_N
+            )
+        else:
+            wrench = reference_force_B_N
+        for f, (J, idx) in enumerate(zip(jacobians, self.finger_joints, strict=True)):
+            tau[idx] = J.T @ wrench[f]
+            if force_B_N is not None and self.joint_gain is not None:
+                tau[idx] += self.joint_gain[f] @ (J.T @ (reference_force_B_N[f] - force_B_N[f]))
+        np.clip(tau, -self.limits_Nm, self.limits_Nm, out=tau)
+        return tau

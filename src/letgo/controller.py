@@ -1,0 +1,400 @@
+"""The handover controller: Algorithm 1 of the paper, one sensor frame at a time.
+
+::
+
+    frame --biotac--> ^E f_j --kinematics--> ^B f_j --+--> events (Eq. 6) --+
+                        |                             |                     |
+                        +--> features + Kalman (X) ---+--> classifier (Eq. 7-8) --> release (t_th)
+                                                      +--> control (Eq. 2) --> efforts
+
+Usage::
+
+    ctl = HandoverController(model=GaussianDirectionClassifier.load("model.json"))
+    ctl.tare(open_hand_frames)        # no-contact sensor levels (>= 0.5 s)
+    ctl.calibrate(grasp_frames)       # steady grasp (>= 5 s)
+    for frame in stream:
+        result = ctl.step(frame)      # efforts to send, released or not, fault or not
+
+Safety: every frame goes through :class:`letgo.faults.FrameValidator` first. A fault latches:
+from then on the controller holds (feed-forward efforts from the last trusted joint
+configuration, no feedback from sensors it cannot trust) and never releases, until
+:meth:`HandoverController.clear_fault`. Once released it stays released until
+:meth:`HandoverController.reset`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from letgo import biotac
+from letgo.calibration import Calibration, CalibrationError, SensorRest
+from letgo.classifier import GaussianDirectionClassifier, RecursiveBayes
+from letgo.control import EffortController, effort_limits_vector
+from letgo.events import (
+    DEFAULT_WINDOW_S,
+    LoadForceChangeDetector,
+    half_window_differences,
+    steady_state_covariance,
+)
+from letgo.faults import Fault, FrameValidator
+from letgo.features import (
+    FEATURE_NAMES,
+    ConstantVelocityKalmanFilter,
+    angle_deviation,
+    spherical_angles,
+)
+from letgo.frames import FINGERS, SensorFrame
+from letgo.kinematics import HandKinematics
+from letgo.kinematics_mj import MujocoHandKinematics
+from letgo.release import ReleaseRule
+from letgo.window import TimeWindow
+
+
+class NotCalibratedError(RuntimeError):
+    """``step`` called before ``tare`` and ``calibrate``."""
+
+
+@dataclass(frozen=True)
+class ControllerConfig:
+    """Every tunable of the controller, with the paper's values where it gives them.
+
+    Attributes:
+        window_s: ``Delta t`` of the event and feature windows (paper: 0.05 s).
+        load_change_threshold: ``f_th`` on Eq. 6 (dimensionless; chi-square(3) scale, see
+            :mod:`letgo.events`).
+        quiet_reset_s: a load-force change after this long without one starts a new episode:
+            uniform priors (Sect. 2.5) and a fresh release clock.
+        release_direction: ``h*``.
+        t_th_s: ``t_th`` (paper: 0.25 s).
+        saturation_drop_counts: ``e_m`` of Eq. 4, counts below rest.
+        kalman_process_psd: ``q`` of the constant-velocity model (rad^2/s^3).
+        feature_noise_floor_rad: floor on the standard deviation of ``R``.
+        load_change_min_std_N: floor on the standard deviation of the Eq. 6 covariance.
+        posterior_forgetting: ``alpha`` of :class:`letgo.classifier.RecursiveBayes`.
+        posterior_floor: ``p_min`` of :class:`letgo.classifier.RecursiveBayes`.
+        force_gain: ``K`` of Eq. 2 (scalar on the force error).
+        effort_limits_Nm: per-joint limits (names of ``letgo.frames.JOINT_NAMES``), or None for
+            :data:`letgo.control.SHADOW_EFFORT_LIMITS_NM`.
+        release_opening_scale: on release, efforts ``-s J^T f_ref`` pull the tips off the object.
+        min_tare_s, min_calibration_s: shortest accepted rest data (paper: 5 s of grasp).
+        min_contact_force_N: a finger whose window-mean force is weaker has no usable direction;
+            its angles are not measured (the filter only predicts).
+        max_gap_s, frozen_after_s: see :class:`letgo.faults.FrameValidator`.
+    """
+
+    window_s: float = DEFAULT_WINDOW_S
+    load_change_threshold: float = 25.0
+    quiet_reset_s: float = 0.3
+    release_direction: str = "back"
+    t_th_s: float = 0.25
+    saturation_drop_counts: float = biotac.DEFAULT_SATURATION_DROP_COUNTS
+    kalman_process_psd: float = 50.0
+    feature_noise_floor_rad: float = 0.005
+    load_change_min_std_N: float = 0.005
+    posterior_forgetting: float = 0.9
+    posterior_floor: float = 1e-3
+    force_gain: float = 0.5
+    effort_limits_Nm: dict[str, float] | None = None
+    release_opening_scale: float = 0.5
+    min_tare_s: float = 0.5
+    min_calibration_s: float = 5.0
+    min_contact_force_N: float = 0.02
+    max_gap_s: float = 0.05
+    frozen_after_s: float = 0.2
+
+
+@dataclass(frozen=True, slots=True)
+class StepResult:
+    """What one step computed and decided.
+
+    Attributes:
+        timestamp_s: the frame's time.
+        tip_force_E_N: ``(3, 3)`` force per finger in its fingertip frame (Eq. 5).
+        tip_force_B_N: ``(3, 3)`` the same in the base frame (Alg. 1, line 2).
+        load_force_B_N: ``(3,)`` ``sum_j ^B f_j``.
+        load_change: ``Delta f_L`` of Eq. 6 (NaN while the window fills).
+        event: ``load_change > f_th`` (line 14).
+        features: ``(12,)`` the Kalman state ``X`` (layout :data:`letgo.features.FEATURE_NAMES`).
+        posterior: ``(n_classes,)`` ``p(h | X)``, or None without a model.
+        direction: the MAP class of the current episode, or None.
+        efforts_Nm: ``(15,)`` joint efforts to command.
+        released: whether the object is (now or already) released.
+        release_time_s: timestamp of the release, or None.
+        fault: the latched fault, or None.
+    """
+
+    timestamp_s: float
+    tip_force_E_N: NDArray[np.float64]
+    tip_force_B_N: NDArray[np.float64]
+    load_force_B_N: NDArray[np.float64]
+    load_change: float
+    event: bool
+    features: NDArray[np.float64]
+    posterior: NDArray[np.float64] | None
+    direction: str | None
+    efforts_Nm: NDArray[np.float64]
+    released: bool
+    release_time_s: float | None
+    fault: Fault | None
+
+
+@dataclass
+class _Pipeline:
+    """Per-handover state, rebuilt by ``reset``."""
+
+    detector: LoadForceChangeDetector
+    feature_window: TimeWindow
+    kalman: ConstantVelocityKalmanFilter
+    bayes: RecursiveBayes | None
+    release: ReleaseRule
+    last_t: float | None = None
+    last_event_t: float = -math.inf
+    posterior: NDArray[np.float64] | None = None
+    direction: str | None = None
+    hold_jacobians: tuple[NDArray[np.float64], ...] = field(default_factory=tuple)
+
+
+class HandoverController:
+    """Algorithm 1 as a streaming controller.
+
+    Args:
+        model: a fitted direction classifier; without one the controller holds, detects
+            events and computes features (as needed to collect training data) but never
+            releases.
+        config: tunables.
+        kinematics: the hand's geometry (default: the numpy Shadow hand).
+    """
+
+    def __init__(
+        self,
+        model: GaussianDirectionClassifier | None = None,
+        config: ControllerConfig | None = None,
+        kinematics: HandKinematics | None = None,
+    ) -> None:
+        self.config = config or ControllerConfig()
+        self.kinematics = kinematics or MujocoHandKinematics()
+        self.model = model
+        if model is not None:
+            if not model.is_fitted:
+                raise ValueError("the direction model is not fitted")
+            if tuple(model.feature_names) != FEATURE_NAMES:
+                raise ValueError("the model's feature layout does not match this controller")
+            if self.config.release_direction not in model.classes:
+                raise ValueError(
+                    f"release direction {self.config.release_direction!r} is not a model class "
+                    f"{model.classes}"
+                )
+        self.effort_controller = EffortController(
+            self.kinematics.finger_joints,
+            self.config.force_gain,
+            effort_limits_vector(self.config.effort_limits_Nm),
+        )
+        self.validator = FrameValidator(self.config.max_gap_s, self.config.frozen_after_s)
+        self.sensor_rest: SensorRest | None = None
+        self.calibration: Calibration | None = None
+        self.fault: Fault | None = None
+        self._p: _Pipeline | None = None
+        self._hold_jacobians: tuple[NDArray[np.float64], ...] = ()
+
+    # -- rest and calibration ----------------------------------------------------------------
+    def _checked(self, frames: Sequence[SensorFrame], min_s: float, what: str) -> None:
+        if len(frames) < 2:
+            raise CalibrationError(f"{what} needs frames, got {len(frames)}")
+        validator = FrameValidator(self.config.max_gap_s, math.inf)
+        for fr in frames:
+            fault = validator.check(fr)
+            if fault is not None:
+                raise CalibrationError(
+                    f"{what} data rejected: {fault.message} at t={fault.timestamp_s}"
+                )
+        # N frames at period T cover N*T seconds of signal.
+        times = np.array([f.timestamp_s for f in frames])
+        span = times[-1] - times[0] + float(np.median(np.diff(times)))
+        if span < min_s - 1e-9:
+            raise CalibrationError(f"{what} needs at least {min_s} s of frames, got {span:.3f} s")
+
+    def tare(self, frames: Sequence[SensorFrame]) -> SensorRest:
+        """Measure the no-contact sensor levels (median per channel) from frames in which no
+        fingertip touches anything."""
+        self._checked(frames, self.config.min_tare_s, "tare")
+        el = np.median([f.electrodes_counts for f in frames], axis=0)
+        pdc = np.median([f.pdc_counts for f in frames], axis=0)
+        self.sensor_rest = SensorRest(el, pdc)
+        return self.sensor_rest
+
+    def _forces(self, frame: SensorFrame) -> tuple[NDArray[np.float64], NDArray[np.float64], tuple]:
+        rest = self.sensor_rest
+        assert rest is not None
+        f_E = biotac._estimate_force(
+            frame.electrodes_counts,
+            frame.pdc_counts,
+            rest.electrodes_counts,
+            rest.pdc_counts,
+            1.0 / self.config.saturation_drop_counts,
+        )
+        kin = self.kinematics.fingertips(frame.joint_positions_rad)
+        f_B = (kin.base_R_tip @ f_E[:, :, None])[:, :, 0]
+        return f_E, f_B, kin.jacobians
+
+    def calibrate(
+        self, frames: Sequence[SensorFrame], sensor_rest: SensorRest | None = None
+    ) -> Calibration:
+        """Calibrate on at least ``min_calibration_s`` of a steady grasp (no perturbation).
+
+        Uses ``sensor_rest`` if given, else the result of :meth:`tare`.
+        """
+        if sensor_rest is not None:
+            self.sensor_rest = sensor_rest
+        if self.sensor_rest is None:
+            raise NotCalibratedError("tare() the sensors (or pass sensor_rest) before calibrate()")
+        cfg = self.config
+        self._checked(frames, cfg.min_calibration_s, "calibration")
+        t = np.array([f.timestamp_s for f in frames])
+        forces = [self._forces(f) for f in frames]
+        f_E = np.array([x[0] for x in forces])
+        f_B = np.array([x[1] for x in forces])
+        rest_E = f_E.mean(axis=0)
+        weak = [FINGERS[j] for j in range(3) if np.linalg.norm(rest_E[j]) < cfg.min_contact_force_N]
+        if weak:
+            raise CalibrationError(f"no steady contact on finger(s) {weak} during calibration")
+        rest_angles = spherical_angles(rest_E)
+        diffs = half_window_differences(t, f_B.sum(axis=1), cfg.window_s)
+        load_cov = steady_state_covariance(diffs, cfg.load_change_min_std_N)
+        win = TimeWindow(cfg.window_s, (3, 3))
+        thetas = []
+        for ti, fi in zip(t, f_E, strict=True):
+            win.push(float(ti), fi)
+            thetas.append(angle_deviation(win.mean(), rest_angles))
+        thetas_arr = np.array(thetas)
+        R = np.cov(thetas_arr, rowvar=False) + np.eye(6) * cfg.feature_noise_floor_rad**2
+        self.calibration = Calibration(
+            sensor_rest=self.sensor_rest,
+            reference_force_B_N=f_B.mean(axis=0),
+            rest_force_E_N=rest_E,
+            rest_angles_rad=rest_angles,
+            load_change_cov_N2=load_cov,
+            feature_noise_cov_rad2=R,
+            duration_s=float(t[-1] - t[0]),
+            n_frames=len(frames),
+        )
+        self._hold_jacobians = forces[-1][2]
+        self.reset()
+        return self.calibration
+
+    def load_calibration(
+        self, calibration: Calibration, hold_joint_positions_rad: NDArray[np.float64]
+    ) -> None:
+        """Use a stored calibration (for example the one a model was trained with)."""
+        self.sensor_rest = calibration.sensor_rest
+        self.calibration = calibration
+        self._hold_jacobians = self.kinematics.fingertips(hold_joint_positions_rad).jacobians
+        self.reset()
+
+    # -- running -----------------------------------------------------------------------------
+    def reset(self) -> None:
+        """Start a new handover with the current calibration: empty windows, filter at rest,
+        uniform priors, not released, no fault."""
+        if self.calibration is None:
+            raise NotCalibratedError("calibrate() before reset()")
+        cfg, cal = self.config, self.calibration
+        self._p = _Pipeline(
+            detector=LoadForceChangeDetector(
+                cal.load_change_cov_N2, cfg.load_change_threshold, cfg.window_s
+            ),
+            feature_window=TimeWindow(cfg.window_s, (3, 3)),
+            kalman=ConstantVelocityKalmanFilter(cal.feature_noise_cov_rad2, cfg.kalman_process_psd),
+            bayes=(
+                RecursiveBayes(
+                    len(self.model.classes), cfg.posterior_forgetting, cfg.posterior_floor
+                )
+                if self.model is not None
+                else None
+            ),
+            release=ReleaseRule(cfg.release_direction, cfg.t_th_s),
+            hold_jacobians=self._hold_jacobians,
+        )
+        self.fault = None
+        self.validator.reset()
+
+    def clear_fault(self) -> None:
+        """Re-arm after a fault: windows and filter restart (their data may be stale); the
+        posterior and the release clock restart too. Calibration is kept."""
+        released = self._p.release.released if self._p else False
+        release_time = self._p.release.release_time_s if self._p else None
+        self.reset()
+        assert self._p is not None
+        if released:  # a release is never undone by clearing a fault
+            self._p.release.released = True
+            self._p.release.release_time_s = release_time
+
+    @property
+    def released(self) -> bool:
+        return self._p is not None and self._p.release.released
+
+    def _hold_result(self, frame: SensorFrame) -> StepResult:
+        p, cal = self._p, self.calibration
+        assert p is not None and cal is not None
+        z3 = np.zeros((3, 3))
+        eff = self.effort_controller.efforts(p.hold_jacobians, cal.reference_force_B_N, None)
+        if p.release.released:  # stays open: a fault after the release does not re-grasp
+            eff = -self.config.release_opening_scale * eff
+        return StepResult(
+            frame.timestamp_s, z3, z3, np.zeros(3), math.nan, False, p.kalman.x.copy(),
+            p.posterior, p.direction, eff, p.release.released, p.release.release_time_s, self.fault,
+        )  # fmt: skip
+
+    def step(self, frame: SensorFrame) -> StepResult:
+        """Run Algorithm 1 on one frame."""
+        if self._p is None or self.calibration is None:
+            raise NotCalibratedError("tare() and calibrate() before step()")
+        p, cfg, cal = self._p, self.config, self.calibration
+        fault = self.validator.check(frame)  # raises FrameError on wrong shapes
+        if fault is not None and self.fault is None:
+            self.fault = fault
+        if p.release.released or self.fault is not None:
+            return self._hold_result(frame)
+
+        t = frame.timestamp_s
+        f_E, f_B, jacobians = self._forces(frame)  # Eq. 3-5, line 2
+        load = f_B.sum(axis=0)
+        change = p.detector.update(t, load)  # lines 4-5
+
+        p.feature_window.push(t, f_E)  # line 3
+        mean_E = p.feature_window.mean()
+        if p.last_t is not None:
+            p.kalman.predict(t - p.last_t)  # line 12
+        if ((mean_E * mean_E).sum(axis=1) >= cfg.min_contact_force_N**2).all():
+            p.kalman.update(angle_deviation(mean_E, cal.rest_angles_rad))  # lines 6-11, 13
+        p.last_t = t
+        X = p.kalman.x
+
+        event = p.detector.is_event(change)  # line 14
+        if event:
+            if t - p.last_event_t >= cfg.quiet_reset_s:  # a new episode: uniform priors
+                if p.bayes is not None:
+                    p.bayes.reset()
+                p.release.new_episode()
+            p.last_event_t = t
+            if p.bayes is not None and self.model is not None:
+                p.posterior = p.bayes.update(self.model.log_likelihood(X))  # line 15, Eq. 7-8
+                p.direction = self.model.classes[int(np.argmax(p.posterior))]  # line 16
+                p.release.update(t, p.direction)  # lines 17-21
+
+        if p.release.released:
+            efforts = -cfg.release_opening_scale * self.effort_controller.efforts(
+                jacobians, cal.reference_force_B_N, None
+            )
+        else:
+            efforts = self.effort_controller.efforts(
+                jacobians, cal.reference_force_B_N, f_B
+            )  # line 23
+        p.hold_jacobians = jacobians
+        return StepResult(
+            t, f_E, f_B, load, change, event, X.copy(), p.posterior, p.direction, efforts,
+            p.release.released, p.release.release_time_s, None,
+        )  # fmt: skip

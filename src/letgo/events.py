@@ -1,0 +1,100 @@
+r"""Load-force change detection (paper Sect. 2.3, Eq. 6; Algorithm 1, lines 4-5 and 14).
+
+The load force is the sum of the fingertip forces in the base frame,
+``^B f_L = sum_j ^B f_j``. A window of ``Delta t`` seconds of it is split into an older half
+``W^1`` and a newer half ``W^2``, and the change is the Mahalanobis form of Eq. 6:
+
+.. math::  \Delta {}^B f_L = \langle W^* \rangle^T \Sigma^{-1} \langle W^* \rangle,
+           \qquad \langle W^* \rangle = \langle W^1 \rangle - \langle W^2 \rangle .
+
+An external force acts on the object when ``Delta f_L > f_th``.
+
+Choice (the paper is loose here, see ``docs/design.md``): ``Sigma`` is the covariance of the
+statistic ``<W*>`` itself over the steady-state calibration data, not of the raw load force.
+The two differ by a factor that depends on the window length, the sampling rate and the noise
+colour; with ``Sigma`` of ``<W*>``, ``Delta f_L`` is about chi-square with 3 degrees of freedom
+at rest whatever those are, so ``f_th`` keeps its meaning when the rate or window changes.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from letgo.window import TimeWindow
+
+DEFAULT_WINDOW_S = 0.05
+"""``Delta t`` of the paper."""
+
+
+def half_window_differences(
+    timestamps_s: NDArray[np.float64], load_force_N: NDArray[np.float64], window_s: float
+) -> NDArray[np.float64]:
+    """``<W^1> - <W^2>`` at every sample of a sequence once the window has filled, ``(m, 3)``."""
+    win = TimeWindow(window_s, (3,))
+    out = []
+    for t, f in zip(timestamps_s, load_force_N, strict=True):
+        win.push(float(t), f)
+        if len(win) >= 2 and win.span_s() >= 0.5 * window_s:
+            w1, w2 = win.half_means()
+            out.append(w1 - w2)
+    return np.array(out).reshape(-1, 3)
+
+
+def steady_state_covariance(
+    differences_N: NDArray[np.float64], min_std_N: float = 0.005
+) -> NDArray[np.float64]:
+    """Covariance of ``<W*>`` at rest (second moment about zero: at rest its mean is zero, and
+    a slow drift then counts as noise, which is the conservative side), with a floor of
+    ``min_std_N`` per axis so a very quiet or quantised sensor does not make the detector
+    fire on a one-count change."""
+    d = np.asarray(differences_N, dtype=np.float64)
+    if d.ndim != 2 or d.shape[1] != 3 or len(d) < 10:
+        raise ValueError(f"need at least 10 difference samples of shape (m, 3), got {d.shape}")
+    cov = d.T @ d / len(d)
+    return cov + np.eye(3) * min_std_N**2
+
+
+class LoadForceChangeDetector:
+    """Streaming Eq. 6 over the base-frame load force.
+
+    Args:
+        covariance_N2: ``(3, 3)`` steady-state covariance of ``<W*>`` (see
+            :func:`steady_state_covariance`).
+        threshold: ``f_th``, dimensionless (a squared Mahalanobis distance).
+        window_s: ``Delta t``.
+    """
+
+    def __init__(
+        self,
+        covariance_N2: NDArray[np.float64],
+        threshold: float,
+        window_s: float = DEFAULT_WINDOW_S,
+    ) -> None:
+        cov = np.asarray(covariance_N2, dtype=np.float64)
+        if cov.shape != (3, 3) or not np.all(np.isfinite(cov)):
+            raise ValueError("covariance must be a finite (3, 3) matrix")
+        try:
+            np.linalg.cholesky(cov)
+        except np.linalg.LinAlgError as exc:
+            raise ValueError("covariance must be positive definite") from exc
+        self.precision = np.linalg.inv(cov)
+        self.threshold = float(threshold)
+        self.window = TimeWindow(window_s, (3,))
+
+    def reset(self) -> None:
+        self.window.clear()
+
+    def update(self, t_s: float, load_force_B_N: NDArray[np.float64]) -> float:
+        """Push one load-force sample; return ``Delta f_L``, or NaN until the window holds
+        two samples spanning at least half of ``Delta t``."""
+        self.window.push(t_s, load_force_B_N)
+        if len(self.window) < 2 or self.window.span_s() < 0.5 * self.window.duration_s:
+            return float("nan")
+        w1, w2 = self.window.half_means()
+        d = w1 - w2
+        return float(d @ self.precision @ d)
+
+    def is_event(self, change: float) -> bool:
+        """Algorithm 1, line 14 (NaN, a window not yet full, is never an event)."""
+        return change > self.threshold

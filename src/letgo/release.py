@@ -1,0 +1,64 @@
+"""The release rule (paper Sect. 2.6; Algorithm 1, lines 16-21).
+
+On every event frame the MAP direction ``dir_k`` is compared with the previous one: a change
+restarts the clock (``t* = t``); otherwise, once ``t - t* >= t_th`` with ``dir_k = h*`` (the
+preset release direction), the object is released.
+
+Choices (see ``docs/design.md``):
+
+* Time is measured with the frames' timestamps, never by counting frames, and the rule fires
+  *at* ``t* + t_th`` (a 1 ns tolerance absorbs floating-point error in the timestamps): the
+  paper's "during more than t_th seconds" is ``>``, which on a 10 ms grid would fire one frame
+  late for no reason.
+* A new episode (a load-force change after a quiet spell, when the priors are reset) forgets
+  ``dir_{k-1}``, so the clock restarts on its first frame. Read literally, Algorithm 1 would
+  keep ``t*`` from the previous episode and could release on the very first frame of a new one.
+* Once released, the rule stays released until :meth:`reset`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+_TIME_TOL_S = 1e-9
+
+
+@dataclass
+class ReleaseRule:
+    """Release on ``target`` once it has been the MAP direction for ``t_th_s`` seconds.
+
+    Attributes:
+        target: ``h*``, the class name that releases (from the receiver's viewpoint).
+        t_th_s: ``t_th`` in seconds.
+    """
+
+    target: str = "back"
+    t_th_s: float = 0.25
+
+    def __post_init__(self) -> None:
+        if self.t_th_s < 0:
+            raise ValueError("t_th must be non-negative")
+        self.reset()
+
+    def reset(self) -> None:
+        self.released = False
+        self.release_time_s: float | None = None
+        self.direction: str | None = None
+        self.t_star_s: float | None = None
+
+    def new_episode(self) -> None:
+        """Forget ``dir_{k-1}``: the next event frame restarts the clock."""
+        self.direction = None
+        self.t_star_s = None
+
+    def update(self, t_s: float, direction: str) -> bool:
+        """Lines 16-21 on an event frame with MAP direction ``direction``; returns released."""
+        if self.released:
+            return True
+        if direction != self.direction or self.t_star_s is None:
+            self.direction = direction
+            self.t_star_s = t_s
+        if direction == self.target and t_s - self.t_star_s >= self.t_th_s - _TIME_TOL_S:
+            self.released = True
+            self.release_time_s = t_s
+        return self.released

@@ -1,0 +1,232 @@
+"""The streaming controller: calibration, the whole of Algorithm 1, and every fault case."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from conftest import GRASP_FORCE_E, grasp_frames, make_frame, rest_frames
+from letgo.calibration import CalibrationError
+from letgo.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
+from letgo.controller import ControllerConfig, HandoverController, NotCalibratedError
+from letgo.faults import FaultKind
+from letgo.frames import FrameError, SensorFrame
+
+DT = 0.01
+# Per-class change of every fingertip force (fingertip frame, N) at the end of a perturbation.
+PUSH_E = {
+    "back": np.array([0.8, 0.0, 0.0]),
+    "front": np.array([-0.8, 0.0, 0.0]),
+    "up": np.array([0.0, 0.8, 0.0]),
+    "down": np.array([0.0, -0.8, 0.0]),
+}
+
+
+def perturbation(
+    t0: float, kind: str, rng: np.random.Generator, rise_s: float = 0.4, hold_s: float = 0.4
+) -> list[SensorFrame]:
+    frames = []
+    n = round((rise_s + hold_s) / DT)
+    for k in range(n):
+        t = t0 + k * DT
+        s = min(1.0, k * DT / rise_s)
+        delta = rng.normal(0, 0.03, 3) if kind == "joint_grasp" else PUSH_E[kind] * s
+        frames.append(make_frame(t, GRASP_FORCE_E + delta, rng=rng))
+    return frames
+
+
+def calibrated(model: GaussianDirectionClassifier | None = None, **config) -> HandoverController:
+    rng = np.random.default_rng(7)
+    ctl = HandoverController(model=model, config=ControllerConfig(**config))
+    ctl.tare(rest_frames(0.0, 1.0, rng))
+    ctl.calibrate(grasp_frames(1.0, 5.0, rng))
+    return ctl
+
+
+@pytest.fixture(scope="module")
+def model() -> GaussianDirectionClassifier:
+    """Trained as the paper did: event frames of each push, fixed-rate joint grasp."""
+    rng = np.random.default_rng(11)
+    X, y = [], []
+    for trial in range(6):
+        for kind in DEFAULT_CLASSES:
+            ctl = calibrated()
+            t0 = 6.0 + DT
+            for r in (ctl.step(f) for f in perturbation(t0, kind, rng, rise_s=0.3 + 0.05 * trial)):
+                if kind == "joint_grasp" or r.event:
+                    X.append(r.features)
+                    y.append(kind)
+    return GaussianDirectionClassifier().fit(np.array(X), y)
+
+
+def run(ctl: HandoverController, frames: list[SensorFrame]):
+    return [ctl.step(f) for f in frames]
+
+
+def test_step_before_calibrate_raises() -> None:
+    ctl = HandoverController()
+    frame = make_frame(0.0, GRASP_FORCE_E)
+    with pytest.raises(NotCalibratedError):
+        ctl.step(frame)
+    with pytest.raises(NotCalibratedError):
+        ctl.calibrate(grasp_frames(0.0, 5.0, np.random.default_rng(0)))
+
+
+def test_calibration_needs_five_seconds_of_contact() -> None:
+    rng = np.random.default_rng(0)
+    ctl = HandoverController()
+    ctl.tare(rest_frames(0.0, 1.0, rng))
+    with pytest.raises(CalibrationError, match=r"at least 5\.0 s"):
+        ctl.calibrate(grasp_frames(1.0, 4.0, rng))
+    with pytest.raises(CalibrationError, match="no steady contact"):
+        ctl.calibrate(rest_frames(1.0, 5.0, rng))
+    bad = grasp_frames(1.0, 5.0, rng)
+    bad[100] = dataclasses.replace(bad[100], pdc_counts=np.array([np.nan, 1.0, 1.0]))
+    with pytest.raises(CalibrationError, match="non-finite"):
+        ctl.calibrate(bad)
+
+
+def test_calibration_measures_rest_forces_and_noise() -> None:
+    ctl = calibrated()
+    cal = ctl.calibration
+    assert cal is not None
+    # The estimated resting forces point where the fixture put them.
+    for j in range(3):
+        cos = cal.rest_force_E_N[j] @ GRASP_FORCE_E[j]
+        cos /= np.linalg.norm(cal.rest_force_E_N[j]) * np.linalg.norm(GRASP_FORCE_E[j])
+        assert cos > 0.95
+    assert np.all(np.linalg.eigvalsh(cal.load_change_cov_N2) > 0)
+    assert np.all(np.diag(cal.feature_noise_cov_rad2) > 0)
+    # Steady grasp: no events, efforts at the feed-forward squeeze, within limits.
+    results = run(ctl, grasp_frames(6.0 + DT, 2.0, np.random.default_rng(3)))
+    assert sum(r.event for r in results) <= 2
+    assert all(np.all(np.abs(r.efforts_Nm) <= ctl.effort_controller.limits_Nm) for r in results)
+
+
+def test_back_pull_releases_and_push_does_not(model: GaussianDirectionClassifier) -> None:
+    rng = np.random.default_rng(21)
+    for kind in ("front", "up", "down", "joint_grasp"):
+        ctl = calibrated(model)
+        results = run(ctl, perturbation(6.0 + DT, kind, rng))
+        assert not any(r.released for r in results), kind
+    ctl = calibrated(model)
+    results = run(ctl, perturbation(6.0 + DT, "back", rng))
+    released = [r for r in results if r.released]
+    assert released, "a back pull must release"
+    first = released[0]
+    assert first.release_time_s == first.timestamp_s
+    # Never before t_th after the first event frame of the episode.
+    first_event = next(r.timestamp_s for r in results if r.event)
+    assert first.release_time_s - first_event >= 0.25 - 1e-9
+    # Released efforts open the hand: opposite to the squeeze.
+    hold = ctl.effort_controller.efforts(
+        ctl._p.hold_jacobians, ctl.calibration.reference_force_B_N, None
+    )
+    assert np.sign(first.efforts_Nm[hold != 0] @ hold[hold != 0]) < 0
+
+
+def test_stays_released_until_reset(model: GaussianDirectionClassifier) -> None:
+    rng = np.random.default_rng(22)
+    ctl = calibrated(model)
+    results = run(ctl, perturbation(6.0 + DT, "back", rng))
+    assert results[-1].released
+    later = run(ctl, grasp_frames(results[-1].timestamp_s + DT, 1.0, rng))
+    assert all(r.released for r in later)
+    ctl.reset()
+    assert not ctl.released
+
+
+def faulty(kind: str, frame: SensorFrame, prev_t: float) -> SensorFrame:
+    el = frame.electrodes_counts.copy()
+    pdc = frame.pdc_counts.copy()
+    q = frame.joint_positions_rad.copy()
+    t = frame.timestamp_s
+    if kind == "nan_electrode":
+        el[1, 4] = np.nan
+    elif kind == "inf_joint":
+        q[3] = np.inf
+    elif kind == "nan_time":
+        t = math.nan
+    elif kind == "saturated_high":
+        el[0, 0] = 4095
+    elif kind == "saturated_low":
+        pdc[2] = 0
+    elif kind == "time_back":
+        t = prev_t - 0.005
+    elif kind == "time_repeat":
+        t = prev_t
+    elif kind == "gap":
+        t = prev_t + 0.2
+    return SensorFrame(t, pdc, el, q)
+
+
+@pytest.mark.parametrize(
+    ("kind", "fault"),
+    [
+        ("nan_electrode", FaultKind.NONFINITE),
+        ("inf_joint", FaultKind.NONFINITE),
+        ("nan_time", FaultKind.NONFINITE),
+        ("saturated_high", FaultKind.SATURATED),
+        ("saturated_low", FaultKind.SATURATED),
+        ("time_back", FaultKind.TIME_NOT_INCREASING),
+        ("time_repeat", FaultKind.TIME_NOT_INCREASING),
+        ("gap", FaultKind.GAP),
+    ],
+)
+def test_bad_input_faults_holds_and_never_releases(
+    model: GaussianDirectionClassifier, kind: str, fault: FaultKind
+) -> None:
+    """A fault in the middle of a back pull: the controller holds instead of releasing."""
+    rng = np.random.default_rng(23)
+    ctl = calibrated(model)
+    frames = perturbation(6.0 + DT, "back", rng)
+    results = run(ctl, frames[:10])
+    assert not results[-1].released
+    bad = ctl.step(faulty(kind, frames[10], frames[9].timestamp_s))
+    assert bad.fault is not None and bad.fault.kind is fault
+    rest = run(ctl, frames[11:])
+    assert all(r.fault is not None and not r.released for r in [bad, *rest])
+    hold = ctl.effort_controller.efforts(
+        ctl._p.hold_jacobians, ctl.calibration.reference_force_B_N, None
+    )
+    for r in rest:
+        np.testing.assert_allclose(r.efforts_Nm, hold)  # the feed-forward squeeze
+    ctl.clear_fault()
+    assert ctl.fault is None
+
+
+def test_frozen_sensor_faults() -> None:
+    ctl = calibrated(frozen_after_s=0.1)
+    frame = make_frame(6.0 + DT, GRASP_FORCE_E, rng=np.random.default_rng(1))
+    results = [
+        ctl.step(dataclasses.replace(frame, timestamp_s=6.0 + DT * (k + 1))) for k in range(15)
+    ]
+    faults = [r.fault for r in results]
+    assert faults[5] is None
+    assert faults[-1] is not None and faults[-1].kind is FaultKind.FROZEN
+
+
+def test_wrong_shapes_raise() -> None:
+    ctl = calibrated()
+    good = make_frame(6.0 + DT, GRASP_FORCE_E)
+    with pytest.raises(FrameError, match=r"\(3, 19\)"):
+        ctl.step(
+            SensorFrame(
+                good.timestamp_s,
+                good.pdc_counts,
+                good.electrodes_counts[:, :18],
+                good.joint_positions_rad,
+            )
+        )
+    with pytest.raises(FrameError):
+        SensorFrame.from_arrays(0.0, [1, 2], np.zeros((3, 19)), np.zeros(15))
+    with pytest.raises(FrameError):
+        ctl.step("not a frame")  # type: ignore[arg-type]
+
+
+def test_model_must_match_config(model: GaussianDirectionClassifier) -> None:
+    with pytest.raises(ValueError, match="release direction"):
+        HandoverController(model=model, config=ControllerConfig(release_direction="sideways"))

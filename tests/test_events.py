@@ -1,0 +1,70 @@
+"""Eq. 6: load-force change detection."""
+
+import numpy as np
+import pytest
+
+from letgo.events import (
+    LoadForceChangeDetector,
+    half_window_differences,
+    steady_state_covariance,
+)
+from letgo.window import TimeWindow
+
+
+def test_window_is_time_based_and_splits_in_equal_halves() -> None:
+    w = TimeWindow(0.05, (1,))
+    for k in range(10):
+        w.push(k * 0.01, np.array([float(k)]))
+    # 0.05 s at 100 Hz: samples 5..9 (t - t_i < 0.05).
+    np.testing.assert_array_equal(w.values()[:, 0], [5, 6, 7, 8, 9])
+    old, new = w.half_means()
+    assert old[0] == pytest.approx(5.5) and new[0] == pytest.approx(8.5)  # middle sample dropped
+    # A gap empties the window instead of stretching it.
+    w.push(1.0, np.array([42.0]))
+    assert len(w) == 1
+
+
+def test_window_wraps_its_ring_buffer() -> None:
+    w = TimeWindow(0.05, (2,), capacity=8)
+    for k in range(100):
+        w.push(k * 0.01, np.array([k, -k], dtype=float))
+    np.testing.assert_array_equal(w.values()[:, 0], [95, 96, 97, 98, 99])
+
+
+def test_change_is_mahalanobis_of_half_means() -> None:
+    cov = np.diag([0.01, 0.04, 0.09])
+    det = LoadForceChangeDetector(cov, threshold=10.0, window_s=0.04)
+    # Step of (0.1, 0.2, 0.3) N between halves: distance 1 + 1 + 1 = 3 per axis-scaled unit.
+    for k, f in enumerate([0.0, 0.0, 1.0, 1.0]):
+        change = det.update(k * 0.01, np.array([0.1, 0.2, 0.3]) * f)
+    assert change == pytest.approx(3.0)
+    assert not det.is_event(change)
+    assert not det.is_event(float("nan"))
+    assert det.is_event(10.0001)
+
+
+def test_steady_state_noise_gives_chi_square_three_and_a_step_fires() -> None:
+    rng = np.random.default_rng(1)
+    t = np.arange(0, 5.0, 0.01)
+    f = rng.normal(0.0, 0.02, (len(t), 3)) + np.array([0.0, 0.0, -1.0])
+    d = half_window_differences(t, f, 0.05)
+    cov = steady_state_covariance(d, min_std_N=1e-4)
+    det = LoadForceChangeDetector(cov, threshold=16.0)
+    changes = np.array([det.update(ti, fi) for ti, fi in zip(t, f, strict=True)])
+    changes = changes[np.isfinite(changes)]
+    assert 2.0 < changes.mean() < 4.0  # chi-square(3) has mean 3
+    assert (changes > 16.0).mean() < 0.01
+    # A 1 N pull ramping in 0.2 s (5 N/s, about 7 sigma between the half means) is an event.
+    fired = False
+    for k in range(20):
+        fired |= det.is_event(det.update(5.0 + 0.01 * k, np.array([0.05 * k, 0.0, -1.0])))
+    assert fired
+
+
+def test_covariance_validation() -> None:
+    with pytest.raises(ValueError):
+        LoadForceChangeDetector(np.zeros((3, 3)), 1.0)
+    with pytest.raises(ValueError):
+        steady_state_covariance(np.zeros((3, 3)))
+    cov = steady_state_covariance(np.zeros((50, 3)), min_std_N=0.01)
+    np.testing.assert_allclose(cov, np.eye(3) * 1e-4)
