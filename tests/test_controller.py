@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from conftest import GRASP_FORCE_E, grasp_frames, make_frame, rest_frames
+from conftest import GRASP_FORCE_E, grasp_frames, make_frame, perturbation_frames, rest_frames
 from letgo.calibration import CalibrationError
 from letgo.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
 from letgo.controller import ControllerConfig, HandoverController, NotCalibratedError
@@ -16,26 +16,7 @@ from letgo.faults import FaultKind
 from letgo.frames import FrameError, SensorFrame
 
 DT = 0.01
-# Per-class change of every fingertip force (fingertip frame, N) at the end of a perturbation.
-PUSH_E = {
-    "back": np.array([0.8, 0.0, 0.0]),
-    "front": np.array([-0.8, 0.0, 0.0]),
-    "up": np.array([0.0, 0.8, 0.0]),
-    "down": np.array([0.0, -0.8, 0.0]),
-}
-
-
-def perturbation(
-    t0: float, kind: str, rng: np.random.Generator, rise_s: float = 0.4, hold_s: float = 0.4
-) -> list[SensorFrame]:
-    frames = []
-    n = round((rise_s + hold_s) / DT)
-    for k in range(n):
-        t = t0 + k * DT
-        s = min(1.0, k * DT / rise_s)
-        delta = rng.normal(0, 0.03, 3) if kind == "joint_grasp" else PUSH_E[kind] * s
-        frames.append(make_frame(t, GRASP_FORCE_E + delta, rng=rng))
-    return frames
+perturbation = perturbation_frames
 
 
 def calibrated(model: GaussianDirectionClassifier | None = None, **config) -> HandoverController:

@@ -136,6 +136,13 @@ def estimate_force(
     )
 
 
+_AREA_DIRECTION_MATRIX = np.column_stack(
+    [ELECTRODE_AREAS_M2 * PASCAL_PER_PDC_COUNT, ELECTRODE_NORMALS]
+)
+"""``(19, 4)``: ``lambda @ M`` gives ``36.5 a`` (Eq. 3, scaled to counts) and
+``sum_i lambda_i n_i`` (Eq. 5) in one product."""
+
+
 def _estimate_force(
     electrodes: NDArray[np.float64],
     pdc: NDArray[np.float64],
@@ -143,12 +150,16 @@ def _estimate_force(
     rest_pdc: NDArray[np.float64],
     inv_drop: float,
 ) -> NDArray[np.float64]:
-    """:func:`estimate_force` without argument handling, for the 1 kHz loop."""
-    lam = np.clip((rest_electrodes - electrodes) * inv_drop, 0.0, 1.0)  # Eq. 4
-    rise = np.maximum(pdc - rest_pdc, 0.0)
-    magnitude = rise * PASCAL_PER_PDC_COUNT * (lam @ ELECTRODE_AREAS_M2)  # |f| = P a (Eq. 3)
-    direction = lam @ ELECTRODE_NORMALS  # sum_i lambda_i n_i, (..., 3)
+    """:func:`estimate_force` without argument handling, in few numpy calls (the 1 kHz loop).
+
+    ``norm + 1e-12`` in the denominator: with no contact both the magnitude and the direction
+    sum are exactly zero, so the result is exactly zero; with contact the norm of the direction
+    sum is at least of order 0.1, so the offset changes nothing measurable.
+    """
+    # Eq. 4. (np.minimum/np.maximum: np.clip costs several times more per call.)
+    lam = np.minimum(np.maximum((rest_electrodes - electrodes) * inv_drop, 0.0), 1.0)
+    ad = lam @ _AREA_DIRECTION_MATRIX  # (..., 4): 36.5 a, then sum_i lambda_i n_i
+    direction = ad[..., 1:]
     norm = np.sqrt((direction * direction).sum(axis=-1))
-    # Where nothing touches (norm 0) the scale is 0, not 0/0.
-    scale = np.where(norm > 1e-12, magnitude / np.maximum(norm, 1e-12), 0.0)
-    return direction * scale[..., None]
+    magnitude = np.maximum(pdc - rest_pdc, 0.0) * ad[..., 0]  # |f| = P a
+    return direction * (magnitude / (norm + 1e-12))[..., None]

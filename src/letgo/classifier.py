@@ -129,6 +129,9 @@ class GaussianDirectionClassifier:
         if self.means_ is None:
             raise RuntimeError("classifier is not fitted")
         X = np.asarray(X, dtype=np.float64)
+        if X.ndim == 1:  # the streaming case: one feature vector, fewer numpy calls
+            z1 = (self._L_inv @ (X - self.means_)[:, :, None])[:, :, 0]
+            return self._log_norm - 0.5 * (z1 * z1).sum(axis=1)
         diff = X[..., None, :] - self.means_  # (..., c, d)
         z = np.einsum("cij,...cj->...ci", self._L_inv, diff)
         return self._log_norm - 0.5 * np.einsum("...ci,...ci->...c", z, z)
@@ -267,9 +270,13 @@ class RecursiveBayes:
     def update(self, log_likelihood: NDArray[np.float64]) -> NDArray[np.float64]:
         """One step of Eq. 7 with the normaliser of Eq. 8; returns the posterior."""
         a = log_likelihood + self.forgetting * self.log_posterior
-        a = a - (a.max() + math.log(np.exp(a - a.max()).sum()))  # log-sum-exp normalisation
-        if self.floor > 0.0:
-            p = np.maximum(np.exp(a), self.floor)
-            a = np.log(p / p.sum())
-        self.log_posterior = a
-        return np.exp(a)
+        a = a - a.max()  # shifted: no overflow; the normalisation cancels the shift
+        if self.floor == 0.0:  # the plain recursion, exactly in log space
+            self.log_posterior = a - math.log(np.exp(a).sum())
+            return np.exp(self.log_posterior)
+        p = np.exp(a)
+        p *= 1.0 / p.sum()
+        p = np.maximum(p, self.floor)  # every class keeps >= p_min, so its log is finite
+        p *= 1.0 / p.sum()
+        self.log_posterior = np.log(p)
+        return p

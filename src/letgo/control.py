@@ -89,6 +89,7 @@ class EffortController:
         self.limits_Nm = effort_limits_vector() if limits_Nm is None else np.asarray(limits_Nm)
         if self.limits_Nm.shape != (N_JOINTS,):
             raise ValueError(f"limits must have shape ({N_JOINTS},)")
+        self._neg_limits_Nm = -self.limits_Nm
         if joint_gain is not None:
             for K, j in zip(joint_gain, finger_joints, strict=True):
                 if np.shape(K) != (len(j), len(j)):
@@ -107,14 +108,13 @@ class EffortController:
         if force_B_N is None:
             wrench = reference_force_B_N
         elif self.joint_gain is None:
-            wrench = reference_force_B_N + self.force_gain[:, None] * (
-                reference_force_B_N - force_B_N
-            )
+            error = reference_force_B_N - force_B_N
+            wrench = reference_force_B_N + self.force_gain[:, None] * error
         else:
             wrench = reference_force_B_N
         for f, (J, idx) in enumerate(zip(jacobians, self.finger_joints, strict=True)):
-            tau[idx] = J.T @ wrench[f]
+            tau[idx] = wrench[f] @ J  # J^T w
             if force_B_N is not None and self.joint_gain is not None:
-                tau[idx] += self.joint_gain[f] @ (J.T @ (reference_force_B_N[f] - force_B_N[f]))
-        np.clip(tau, -self.limits_Nm, self.limits_Nm, out=tau)
-        return tau
+                tau[idx] += self.joint_gain[f] @ ((reference_force_B_N[f] - force_B_N[f]) @ J)
+        # Never beyond the limits (np.minimum/np.maximum: cheaper than np.clip per call).
+        return np.maximum(np.minimum(tau, self.limits_Nm), self._neg_limits_Nm)

@@ -108,7 +108,7 @@ class ControllerConfig:
     frozen_after_s: float = 0.2
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(slots=True)  # not frozen: a frozen __init__ costs microseconds the loop lacks
 class StepResult:
     """What one step computed and decided.
 
@@ -368,10 +368,10 @@ class HandoverController:
         mean_E = p.feature_window.mean()
         if p.last_t is not None:
             p.kalman.predict(t - p.last_t)  # line 12
-        if ((mean_E * mean_E).sum(axis=1) >= cfg.min_contact_force_N**2).all():
+        if (mean_E * mean_E).sum(axis=1).min() >= cfg.min_contact_force_N**2:
             p.kalman.update(angle_deviation(mean_E, cal.rest_angles_rad))  # lines 6-11, 13
         p.last_t = t
-        X = p.kalman.x
+        X = p.kalman.x  # a new array each step
 
         event = p.detector.is_event(change)  # line 14
         if event:
@@ -395,6 +395,6 @@ class HandoverController:
             )  # line 23
         p.hold_jacobians = jacobians
         return StepResult(
-            t, f_E, f_B, load, change, event, X.copy(), p.posterior, p.direction, efforts,
+            t, f_E, f_B, load, change, event, X, p.posterior, p.direction, efforts,
             p.release.released, p.release.release_time_s, None,
         )  # fmt: skip

@@ -87,7 +87,7 @@ class FrameValidator:
                 )
             assert self._last_el is not None and self._last_pdc is not None
             same = (el == self._last_el).all(axis=1) & (pdc == self._last_pdc)
-            if same.any():
+            if same.any():  # rare: only then the per-finger bookkeeping
                 frozen = same & (t - self._unchanged_since >= self.frozen_after_s)
                 if frozen.any():
                     names = [FINGERS[j] for j in np.flatnonzero(frozen)]

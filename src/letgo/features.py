@@ -47,9 +47,8 @@ def wrap_angle(a: NDArray[np.float64] | float) -> NDArray[np.float64]:
 
 def spherical_angles(tip_force_N: NDArray[np.float64]) -> NDArray[np.float64]:
     """``(..., 2)`` azimuth and elevation (rad) of ``(..., 3)`` fingertip-frame forces,
-    measured in the feature frame ``S``."""
-    f_S = tip_force_N @ TIP_R_FEATURE  # row vectors: f_S = R^T f_E
-    x, y, z = f_S[..., 0], f_S[..., 1], f_S[..., 2]
+    measured in the feature frame ``S`` (``x_S = -z_E, y_S = y_E, z_S = x_E``)."""
+    x, y, z = -tip_force_N[..., 2], tip_force_N[..., 1], tip_force_N[..., 0]
     return np.stack([np.arctan2(y, x), np.arctan2(z, np.hypot(x, y))], axis=-1)
 
 
@@ -59,7 +58,12 @@ def angle_deviation(
     """Algorithm 1, lines 8-10: ``vartheta`` (6,) from the ``(3, 3)`` window-mean fingertip
     forces and the ``(3, 2)`` resting angles. Both differences are wrapped, so a force
     crossing the azimuth branch cut does not jump by ``2 pi``."""
-    return wrap_angle(spherical_angles(tip_force_N) - rest_angles_rad).reshape(N_ANGLES)
+    x, y, z = -tip_force_N[:, 2], tip_force_N[:, 1], tip_force_N[:, 0]
+    out = np.empty((3, 2))
+    out[:, 0] = np.arctan2(y, x)
+    out[:, 1] = np.arctan2(z, np.hypot(x, y))
+    out -= rest_angles_rad
+    return wrap_angle(out).reshape(N_ANGLES)
 
 
 class ConstantVelocityKalmanFilter:
@@ -76,8 +80,16 @@ class ConstantVelocityKalmanFilter:
     (rad^2/s^3), and the measurement noise ``R`` from calibration. Timestamps give ``dt``, so
     an irregular stream is filtered correctly.
 
+    Choice: ``F``, ``Q`` and ``H`` act on each angle separately, so with the diagonal of ``R``
+    the filter splits exactly into ``n`` independent two-state filters, computed here together
+    as arrays (``P`` is block-diagonal: per angle ``[[p_aa, p_ar], [p_ar, p_rr]]``). The
+    off-diagonal terms of the calibration covariance (a common-mode wobble of the grasp) are
+    left out of the filter; the classifier's full-covariance Gaussians see them in the
+    filtered features. This costs a dozen vector operations a step instead of 12x12 products
+    and a 6x6 solve, which the 1 kHz budget needs.
+
     Args:
-        measurement_cov: ``(n, n)`` ``R`` (rad^2).
+        measurement_cov: ``(n, n)`` ``R`` (rad^2); its diagonal is used.
         process_psd: ``q`` (rad^2/s^3), a scalar or ``(n,)``.
         initial_rate_std: prior standard deviation of the rates (rad/s).
     """
@@ -90,57 +102,59 @@ class ConstantVelocityKalmanFilter:
     ) -> None:
         R = np.asarray(measurement_cov, dtype=np.float64)
         n = R.shape[0]
-        if R.shape != (n, n):
-            raise ValueError("measurement covariance must be square")
+        if R.shape != (n, n) or not np.all(np.diag(R) > 0):
+            raise ValueError("measurement covariance must be square with a positive diagonal")
         self.n = n
-        self.R = R
+        self.r = np.diag(R).copy()
         self.q = np.broadcast_to(np.asarray(process_psd, dtype=np.float64), (n,)).copy()
         self._initial_rate_var = initial_rate_std**2
-        self.x = np.zeros(2 * n)
-        self.P = np.zeros((2 * n, 2 * n))
-        self._cached_dt = float("nan")
-        self._F = self._Q = self.P
         self.reset()
 
     def reset(self, angles: NDArray[np.float64] | None = None) -> None:
         """Start at ``angles`` (default zero, the resting direction) with zero rate."""
         n = self.n
-        self.x = np.zeros(2 * n)
-        if angles is not None:
-            self.x[:n] = angles
-        self.P = np.zeros((2 * n, 2 * n))
-        self.P[:n, :n] = self.R
-        self.P[n:, n:] = np.eye(n) * self._initial_rate_var
+        self.angle = np.zeros(n) if angles is None else np.array(angles, dtype=np.float64)
+        self.rate = np.zeros(n)
+        self.p_aa = self.r.copy()
+        self.p_ar = np.zeros(n)
+        self.p_rr = np.full(n, self._initial_rate_var)
 
-    def _transition(self, dt_s: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        # Timestamps on a nominal grid differ by float rounding: reuse within 1 us.
-        if not abs(dt_s - self._cached_dt) < 1e-6:
-            n = self.n
-            eye, qI = np.eye(n), np.diag(self.q)
-            self._F = np.block([[eye, dt_s * eye], [np.zeros((n, n)), eye]])
-            self._Q = np.block(
-                [[qI * dt_s**3 / 3.0, qI * dt_s**2 / 2.0], [qI * dt_s**2 / 2.0, qI * dt_s]]
-            )
-            self._cached_dt = dt_s
-        return self._F, self._Q
+    @property
+    def x(self) -> NDArray[np.float64]:
+        """The state ``X = (vartheta, d vartheta/dt)``, ``(2n,)``."""
+        return np.concatenate((self.angle, self.rate))
+
+    @property
+    def P(self) -> NDArray[np.float64]:
+        """The full ``(2n, 2n)`` covariance (block-diagonal per angle)."""
+        n = self.n
+        d = np.arange(n)
+        P = np.zeros((2 * n, 2 * n))
+        P[d, d], P[n + d, n + d] = self.p_aa, self.p_rr
+        P[d, n + d] = P[n + d, d] = self.p_ar
+        return P
 
     def predict(self, dt_s: float) -> None:
-        """``X_{k|k-1} = F X``, ``P_{k|k-1} = F P F^T + Q`` (line 12). ``F`` and ``Q`` are
-        rebuilt only when ``dt`` changes by more than 1 us (a steady stream reuses them)."""
-        F, Q = self._transition(dt_s)
-        self.x = F @ self.x
-        self.P = F @ self.P @ F.T + Q
+        """``X_{k|k-1} = F X``, ``P_{k|k-1} = F P F^T + Q`` (line 12)."""
+        q = self.q
+        self.angle = self.angle + dt_s * self.rate
+        p_ar_dt = self.p_ar + dt_s * self.p_rr
+        self.p_aa = self.p_aa + dt_s * (self.p_ar + p_ar_dt) + q * (dt_s**3 / 3.0)
+        self.p_ar = p_ar_dt + q * (dt_s**2 / 2.0)
+        self.p_rr = self.p_rr + q * dt_s
 
     def update(self, z: NDArray[np.float64], angular: bool = True) -> None:
         """Measurement update with ``z`` (line 13). With ``angular`` the innovation is
         wrapped to ``[-pi, pi)``."""
-        n = self.n
-        innovation = z - self.x[:n]
+        innovation = z - self.angle
         if angular:
             innovation = wrap_angle(innovation)
-        S = self.P[:n, :n] + self.R
-        # K = P H^T S^{-1}; S is symmetric so solve S K^T = H P.
-        K = np.linalg.solve(S, self.P[:n, :]).T
-        self.x = self.x + K @ innovation
-        self.P = self.P - K @ self.P[:n, :]
-        self.P = 0.5 * (self.P + self.P.T)
+        s = self.p_aa + self.r
+        k_a = self.p_aa / s
+        k_r = self.p_ar / s
+        self.angle = self.angle + k_a * innovation
+        self.rate = self.rate + k_r * innovation
+        # P <- (I - K H) P, per angle.
+        self.p_rr = self.p_rr - k_r * self.p_ar
+        self.p_ar = (1.0 - k_a) * self.p_ar
+        self.p_aa = (1.0 - k_a) * self.p_aa
