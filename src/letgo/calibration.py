@@ -62,8 +62,18 @@ class Calibration:
 
     Attributes:
         sensor_rest: the no-contact levels the forces were computed with.
-        reference_force_B_N: ``(3, 3)`` mean fingertip force per finger, base frame: the
-            stable-grasp reference ``^B \\bar f_j`` of Eq. 2.
+        reference_force_B_N: ``(3, 3)`` the stable-grasp wrench ``^B \\bar F_j`` per finger that
+            the effort law's feed-forward holds (N, base frame): Eq. 1 from the efforts that held
+            the grasp during calibration when they are known, else the estimated forces.
+        estimated_force_B_N: ``(3, 3)`` mean *estimated* fingertip force per finger (base frame,
+            Eq. 5 units): the resting value the feedback compares the estimates with.
+        force_scale: ``(3,)`` ``|reference| / |estimated|`` per finger: newtons per unit of the
+            estimate (1 when no efforts were given). Eq. 5's ``|f| = P a`` is not a calibrated
+            force: on the simulated sensor it reads about a sixth of the true force.
+        hold_residual_Nm: ``(15,)`` the hold efforts minus ``J^T reference`` at the calibrated
+            configuration (zeros without hold efforts): a constant joint-space feed-forward.
+        load_force_cov_N2: ``(3, 3)`` covariance of the estimated load force itself at rest
+            (how far from rest the load may wander without anybody pulling).
         rest_force_E_N: ``(3, 3)`` mean fingertip force per finger, fingertip frame: the
             resting forces ``^E \\bar f_j`` of Sect. 2.4.
         rest_angles_rad: ``(3, 2)`` azimuth/elevation of ``rest_force_E_N`` (feature frame).
@@ -75,6 +85,10 @@ class Calibration:
 
     sensor_rest: SensorRest
     reference_force_B_N: NDArray[np.float64]
+    estimated_force_B_N: NDArray[np.float64]
+    force_scale: NDArray[np.float64]
+    hold_residual_Nm: NDArray[np.float64]
+    load_force_cov_N2: NDArray[np.float64]
     rest_force_E_N: NDArray[np.float64]
     rest_angles_rad: NDArray[np.float64]
     load_change_cov_N2: NDArray[np.float64]
@@ -86,6 +100,10 @@ class Calibration:
         out: dict[str, Any] = {"sensor_rest": self.sensor_rest.to_dict()}
         for k in (
             "reference_force_B_N",
+            "estimated_force_B_N",
+            "force_scale",
+            "hold_residual_Nm",
+            "load_force_cov_N2",
             "rest_force_E_N",
             "rest_angles_rad",
             "load_change_cov_N2",
@@ -102,6 +120,10 @@ class Calibration:
             return cls(
                 sensor_rest=SensorRest.from_dict(d["sensor_rest"]),
                 reference_force_B_N=np.asarray(d["reference_force_B_N"], float).reshape(3, 3),
+                estimated_force_B_N=np.asarray(d["estimated_force_B_N"], float).reshape(3, 3),
+                force_scale=np.asarray(d["force_scale"], float).reshape(3),
+                hold_residual_Nm=np.asarray(d["hold_residual_Nm"], float).reshape(15),
+                load_force_cov_N2=np.asarray(d["load_force_cov_N2"], float).reshape(3, 3),
                 rest_force_E_N=np.asarray(d["rest_force_E_N"], float).reshape(3, 3),
                 rest_angles_rad=np.asarray(d["rest_angles_rad"], float).reshape(3, 2),
                 load_change_cov_N2=np.asarray(d["load_change_cov_N2"], float).reshape(3, 3),

@@ -9,6 +9,16 @@ from collections.abc import Sequence
 
 
 def _cmd_bench(args: argparse.Namespace) -> int:
+    if args.sim:
+        from letgo.sim.bench import bench_sim
+
+        result = bench_sim(args.seed)
+        if args.json:
+            print(json.dumps(result))
+        else:
+            for k, v in result.items():
+                print(f"{k}: {v}")
+        return 0
     from letgo.bench import bench_core
 
     result = bench_core(args.frames, args.seed)
@@ -30,6 +40,122 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     return 0
 
 
+def _progress(description: str):
+    """A rich progress bar as a ``progress(done, total)`` callback, and its context."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
+
+    bar = Progress(
+        "[progress.description]{task.description}", BarColumn(), MofNCompleteColumn(),
+        TimeElapsedColumn(), transient=False,
+    )  # fmt: skip
+    task = bar.add_task(description, total=None)
+
+    def update(done: int, total: int) -> None:
+        bar.update(task, completed=done, total=total)
+
+    return bar, update
+
+
+def _load_model(path: str | None, config):
+    from letgo.classifier import GaussianDirectionClassifier
+    from letgo.sim.demo import default_model
+
+    if path is not None:
+        return GaussianDirectionClassifier.load(path)
+    bar, update = _progress("training the default model (first run only)")
+    with bar:
+        model, _, _ = default_model(config, update)
+    return model
+
+
+def _cmd_demo(args: argparse.Namespace) -> int:
+    import os
+    from pathlib import Path
+
+    if args.video:
+        os.environ.setdefault("MUJOCO_GL", "egl")
+    from rich.console import Console
+
+    from letgo.controller import ControllerConfig
+    from letgo.sim.demo import default_model, run_demo
+
+    console = Console()
+    config = ControllerConfig()
+    if args.model:
+        model = _load_model(args.model, config)
+    else:
+        bar, update = _progress("training the default model on simulated cube trials")
+        from letgo.sim.training import cache_dir
+
+        with bar:
+            model, path, trained = default_model(config, update, retrain=args.retrain)
+        console.print(
+            f"model: {path} ({'trained now' if trained else 'cached'}; cache: {cache_dir()})"
+        )
+    out = Path(args.out)
+    video = out / "handover.gif" if args.video else None
+    outcome = run_demo(model, out, config, video=video)
+    for line in outcome.lines:
+        console.print(line)
+    console.print(
+        f"simulated {outcome.result.series['t'][-1] + 6.1:.1f} s in {outcome.wall_s:.1f} s"
+    )
+    for p in outcome.plots:
+        console.print(f"wrote {p}")
+    console.print(
+        "[green]handover as expected[/green]" if outcome.ok else "[red]unexpected outcome[/red]"
+    )
+    return 0 if outcome.ok else 1
+
+
+def _cmd_simulate(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from rich.console import Console
+
+    from letgo.controller import ControllerConfig
+    from letgo.sim.campaign import run_scenario, write_results
+    from letgo.sim.scenario import ScenarioError, load_scenario
+
+    console = Console()
+    try:
+        scenario = load_scenario(args.scenario)
+    except ScenarioError as exc:
+        console.print(f"[red]{exc}[/red]")
+        return 2
+    config = ControllerConfig()
+    model = _load_model(args.model, config)
+    bar, update = _progress(f"simulating {len(scenario.trials)} trials")
+    with bar:
+        results = run_scenario(scenario, model, config, workers=args.workers, progress=update)
+    path = write_results(results, Path(args.out))
+    released = sum(r.released for r in results)
+    console.print(
+        f"{len(results)} trials: {released} released, {sum(r.dropped for r in results)} dropped, "
+        f"{sum(r.false_release for r in results)} false releases -> {path}"
+    )
+    return 0
+
+
+def _cmd_fig2(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from letgo.sim.fig2 import plot_fig2, run_fig2
+
+    result = run_fig2(args.push)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    plot_fig2(result, out / "fig2.png")
+    summary = result.to_json()
+    if args.json:
+        print(json.dumps(summary))
+    else:
+        for k, v in summary.items():
+            print(f"{k}: {v:.3f}")
+        print(f"wrote {out / 'fig2.png'}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="letgo", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -37,7 +163,30 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--frames", type=int, default=10_000, help="frames to time (>= 10000)")
     bench.add_argument("--seed", type=int, default=0)
     bench.add_argument("--json", action="store_true", help="print one JSON object")
+    bench.add_argument(
+        "--sim", action="store_true", help="time the simulator with the core in the loop"
+    )
     bench.set_defaults(func=_cmd_bench)
+
+    demo = sub.add_parser("demo", help="one simulated handover: push, twist, pull")
+    demo.add_argument("--model", help="a model file (default: the cached default model)")
+    demo.add_argument("--out", default="letgo-demo", help="output folder for the plots")
+    demo.add_argument("--video", action="store_true", help="also render an animated GIF")
+    demo.add_argument("--retrain", action="store_true", help="retrain the default model")
+    demo.set_defaults(func=_cmd_demo)
+
+    sim = sub.add_parser("simulate", help="run a scenario file's trials with the core in the loop")
+    sim.add_argument("scenario", help="scenario YAML (docs/scenarios.md)")
+    sim.add_argument("--model", help="a model file (default: the cached default model)")
+    sim.add_argument("--out", required=True, help="output folder (results.jsonl)")
+    sim.add_argument("--workers", type=int, default=None, help="processes (default: cores)")
+    sim.set_defaults(func=_cmd_simulate)
+
+    fig2 = sub.add_parser("fig2", help="the paper's Fig. 2: position vs effort control")
+    fig2.add_argument("--push", type=float, default=1.0, help="push on the finger (N)")
+    fig2.add_argument("--out", default="letgo-fig2")
+    fig2.add_argument("--json", action="store_true")
+    fig2.set_defaults(func=_cmd_fig2)
     return parser
 
 

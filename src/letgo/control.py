@@ -101,20 +101,37 @@ class EffortController:
         jacobians: Sequence[NDArray[np.float64]],
         reference_force_B_N: NDArray[np.float64],
         force_B_N: NDArray[np.float64] | None,
+        measured_reference_B_N: NDArray[np.float64] | None = None,
+        measured_scale: NDArray[np.float64] | None = None,
+        joint_feedforward_Nm: NDArray[np.float64] | None = None,
     ) -> NDArray[np.float64]:
-        """Joint efforts ``(15,)`` in N m. ``force_B_N=None`` gives the feed-forward hold only
-        (used in a fault, when the measured forces cannot be trusted)."""
+        """Joint efforts ``(15,)`` in N m.
+
+        ``Gamma_j = J_j^T (f_ref_j + K_j s_j (m_ref_j - f_j))``: the feed-forward holds the
+        grasp wrench ``f_ref`` (N); the feedback acts on the measured forces ``f`` against
+        their own resting value ``m_ref`` (default ``f_ref``), scaled by ``s`` (default 1) into
+        newtons. With the defaults this is Eq. 2 plus feed-forward. ``force_B_N=None`` gives
+        the feed-forward hold only (used in a fault, when the sensors cannot be trusted).
+        ``joint_feedforward_Nm`` (15,) is added in joint space before the limits.
+        """
         tau = np.zeros(N_JOINTS)
-        if force_B_N is None:
+        error = None
+        if force_B_N is not None:
+            m_ref = (
+                reference_force_B_N if measured_reference_B_N is None else measured_reference_B_N
+            )
+            error = m_ref - force_B_N
+            if measured_scale is not None:
+                error = error * measured_scale[:, None]
+        if error is None or self.joint_gain is not None:
             wrench = reference_force_B_N
-        elif self.joint_gain is None:
-            error = reference_force_B_N - force_B_N
-            wrench = reference_force_B_N + self.force_gain[:, None] * error
         else:
-            wrench = reference_force_B_N
+            wrench = reference_force_B_N + self.force_gain[:, None] * error
         for f, (J, idx) in enumerate(zip(jacobians, self.finger_joints, strict=True)):
             tau[idx] = wrench[f] @ J  # J^T w
-            if force_B_N is not None and self.joint_gain is not None:
-                tau[idx] += self.joint_gain[f] @ ((reference_force_B_N[f] - force_B_N[f]) @ J)
+            if error is not None and self.joint_gain is not None:
+                tau[idx] += self.joint_gain[f] @ (error[f] @ J)
+        if joint_feedforward_Nm is not None:
+            tau += joint_feedforward_Nm
         # Never beyond the limits (np.minimum/np.maximum: cheaper than np.clip per call).
         return np.maximum(np.minimum(tau, self.limits_Nm), self._neg_limits_Nm)

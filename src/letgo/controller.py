@@ -48,11 +48,14 @@ from letgo.features import (
     angle_deviation,
     spherical_angles,
 )
-from letgo.frames import FINGERS, SensorFrame
+from letgo.frames import FINGERS, N_JOINTS, SensorFrame
 from letgo.kinematics import HandKinematics
 from letgo.kinematics_mj import MujocoHandKinematics
 from letgo.release import ReleaseRule
 from letgo.window import TimeWindow
+
+RETURNING = "<returning>"
+"""What the release rule sees on a frame whose force directions move back towards rest."""
 
 
 class NotCalibratedError(RuntimeError):
@@ -85,17 +88,34 @@ class ControllerConfig:
         min_contact_force_N: a finger whose window-mean force is weaker has no usable direction;
             its angles are not measured (the filter only predicts).
         max_gap_s, frozen_after_s: see :class:`letgo.faults.FrameValidator`.
+        release_only_outward: beyond the paper, count a frame towards ``t_th`` only while the
+            load force moves away from its resting value,
+            ``(<W^2> - f_L0) . (<W^2> - <W^1>) > 0``. When a receiver stops pushing, the
+            fingertip forces swing back through the opposite direction: the end of a forward
+            push looks like the start of a backward pull, and in simulation it was classified
+            ``back``. A returning frame restarts the release clock.
+        count_sustained_pull: beyond the paper, let the ``t_th`` clock of ``h*`` also run on
+            frames without a load-force change while the load stays where the pull took it:
+            its deviation from rest, in newtons (each finger's estimate scaled by
+            ``Calibration.force_scale``), is at least ``min_sustained_pull_N`` and at least
+            half of its value at the last counted event frame, along the same direction.
+            Algorithm 1 updates only on changes, so a receiver who pulls and then holds
+            steadily would never be handed the object; a load that falls back restarts the
+            clock. Off by default: in simulation the grasp settled after a push with the
+            estimated load 0.8 N away from rest, enough to count as a sustained pull (a false
+            release); estimates of the absolute load are not trustworthy, only its changes.
+        min_sustained_pull_N: see ``count_sustained_pull``.
     """
 
     window_s: float = DEFAULT_WINDOW_S
-    load_change_threshold: float = 25.0
+    load_change_threshold: float = 30.0
     quiet_reset_s: float = 0.3
     release_direction: str = "back"
     t_th_s: float = 0.25
     saturation_drop_counts: float = biotac.DEFAULT_SATURATION_DROP_COUNTS
     kalman_process_psd: float = 50.0
     feature_noise_floor_rad: float = 0.005
-    load_change_min_std_N: float = 0.005
+    load_change_min_std_N: float = 0.0005
     posterior_forgetting: float = 0.9
     posterior_floor: float = 1e-3
     force_gain: float = 0.5
@@ -106,6 +126,9 @@ class ControllerConfig:
     min_contact_force_N: float = 0.02
     max_gap_s: float = 0.05
     frozen_after_s: float = 0.2
+    release_only_outward: bool = False
+    count_sustained_pull: bool = False
+    min_sustained_pull_N: float = 0.5
 
 
 @dataclass(slots=True)  # not frozen: a frozen __init__ costs microseconds the loop lacks
@@ -157,6 +180,10 @@ class _Pipeline:
     posterior: NDArray[np.float64] | None = None
     direction: str | None = None
     hold_jacobians: tuple[NDArray[np.float64], ...] = field(default_factory=tuple)
+    rest_load: NDArray[np.float64] = field(default_factory=lambda: np.zeros(3))
+    scaled_load_window: TimeWindow | None = None  # newtons: sum_j s_j f_j
+    rest_scaled_load: NDArray[np.float64] = field(default_factory=lambda: np.zeros(3))
+    counted_dev: NDArray[np.float64] | None = None  # load deviation at the last counted event
 
 
 class HandoverController:
@@ -242,11 +269,22 @@ class HandoverController:
         return f_E, f_B, kin.jacobians
 
     def calibrate(
-        self, frames: Sequence[SensorFrame], sensor_rest: SensorRest | None = None
+        self,
+        frames: Sequence[SensorFrame],
+        sensor_rest: SensorRest | None = None,
+        hold_efforts_Nm: NDArray[np.float64] | None = None,
     ) -> Calibration:
         """Calibrate on at least ``min_calibration_s`` of a steady grasp (no perturbation).
 
-        Uses ``sensor_rest`` if given, else the result of :meth:`tare`.
+        Args:
+            frames: the steady grasp.
+            sensor_rest: no-contact levels; default: the result of :meth:`tare`.
+            hold_efforts_Nm: ``(15,)`` the efforts (beyond gravity compensation) that held the
+                grasp during these frames, if known — the robot's own grasp controller knows
+                what it commanded. Then the reference wrench is Eq. 1,
+                ``^B F_j = (J_j^T)^+ Gamma_j``, in newtons, and the estimates (Eq. 5, whose
+                scale is not calibrated) are scaled to it per finger for the feedback.
+                Without them the estimated forces are the reference (scale 1).
         """
         if sensor_rest is not None:
             self.sensor_rest = sensor_rest
@@ -272,9 +310,35 @@ class HandoverController:
             thetas.append(angle_deviation(win.mean(), rest_angles))
         thetas_arr = np.array(thetas)
         R = np.cov(thetas_arr, rowvar=False) + np.eye(6) * cfg.feature_noise_floor_rad**2
+        est_B = f_B.mean(axis=0)
+        residual = np.zeros(N_JOINTS)
+        if hold_efforts_Nm is None:
+            ref_B, scale = est_B, np.ones(3)
+        else:
+            tau = np.asarray(hold_efforts_Nm, dtype=np.float64)
+            if tau.shape != (N_JOINTS,) or not np.isfinite(tau).all():
+                raise CalibrationError("hold_efforts_Nm must be a finite (15,) vector")
+            jacs = self.kinematics.fingertips(
+                np.mean([f.joint_positions_rad for f in frames], axis=0)
+            ).jacobians
+            ref_B = np.array(
+                [np.linalg.lstsq(J.T, tau[list(j)], rcond=None)[0]  # Eq. 1: (J^T)^+ Gamma
+                 for J, j in zip(jacs, self.kinematics.finger_joints, strict=True)]
+            )  # fmt: skip
+            scale = np.linalg.norm(ref_B, axis=1) / np.linalg.norm(est_B, axis=1)
+            # The part of the hold efforts no fingertip force explains (posture, a thumb's
+            # fifth joint): kept as a constant, so that at the calibrated configuration the
+            # feed-forward equals the efforts that held the grasp and taking over is seamless.
+            for J, j, f in zip(jacs, self.kinematics.finger_joints, ref_B, strict=True):
+                residual[list(j)] = tau[list(j)] - f @ J
         self.calibration = Calibration(
             sensor_rest=self.sensor_rest,
-            reference_force_B_N=f_B.mean(axis=0),
+            reference_force_B_N=ref_B,
+            estimated_force_B_N=est_B,
+            force_scale=scale,
+            hold_residual_Nm=residual,
+            load_force_cov_N2=np.cov(f_B.sum(axis=1), rowvar=False)
+            + np.eye(3) * cfg.load_change_min_std_N**2,
             rest_force_E_N=rest_E,
             rest_angles_rad=rest_angles,
             load_change_cov_N2=load_cov,
@@ -317,6 +381,9 @@ class HandoverController:
             ),
             release=ReleaseRule(cfg.release_direction, cfg.t_th_s),
             hold_jacobians=self._hold_jacobians,
+            rest_load=cal.estimated_force_B_N.sum(axis=0),
+            scaled_load_window=TimeWindow(cfg.window_s / 2, (3,)),
+            rest_scaled_load=cal.force_scale @ cal.estimated_force_B_N,
         )
         self.fault = None
         self.validator.reset()
@@ -340,7 +407,12 @@ class HandoverController:
         p, cal = self._p, self.calibration
         assert p is not None and cal is not None
         z3 = np.zeros((3, 3))
-        eff = self.effort_controller.efforts(p.hold_jacobians, cal.reference_force_B_N, None)
+        eff = self.effort_controller.efforts(
+            p.hold_jacobians,
+            cal.reference_force_B_N,
+            None,
+            joint_feedforward_Nm=cal.hold_residual_Nm,
+        )
         if p.release.released:  # stays open: a fault after the release does not re-grasp
             eff = -self.config.release_opening_scale * eff
         return StepResult(
@@ -374,6 +446,8 @@ class HandoverController:
         X = p.kalman.x  # a new array each step
 
         event = p.detector.is_event(change)  # line 14
+        assert p.scaled_load_window is not None
+        p.scaled_load_window.push(t, cal.force_scale @ f_B)  # load in newtons (newer half-window)
         if event:
             if t - p.last_event_t >= cfg.quiet_reset_s:  # a new episode: uniform priors
                 if p.bayes is not None:
@@ -383,11 +457,32 @@ class HandoverController:
             if p.bayes is not None and self.model is not None:
                 p.posterior = p.bayes.update(self.model.log_likelihood(X))  # line 15, Eq. 7-8
                 p.direction = self.model.classes[int(np.argmax(p.posterior))]  # line 16
-                p.release.update(t, p.direction)  # lines 17-21
+                det = p.detector
+                returning = (
+                    cfg.release_only_outward
+                    and float((det.newer_mean - p.rest_load) @ (det.newer_mean - det.older_mean))
+                    <= 0.0
+                )
+                p.release.update(t, RETURNING if returning else p.direction)  # lines 17-21
+                dev_N = p.scaled_load_window.mean() - p.rest_scaled_load
+                counts = p.release.direction == cfg.release_direction
+                strong = float(dev_N @ dev_N) >= cfg.min_sustained_pull_N**2
+                p.counted_dev = dev_N if counts and strong else None
+        elif cfg.count_sustained_pull and p.counted_dev is not None and not p.release.released:
+            dev = p.scaled_load_window.mean() - p.rest_scaled_load
+            ref = p.counted_dev
+            sustained = float(dev @ dev) >= cfg.min_sustained_pull_N**2 and (
+                float(dev @ ref) >= 0.5 * float(ref @ ref)
+            )
+            if sustained:
+                p.release.update(t, cfg.release_direction)
+            else:
+                p.release.update(t, RETURNING)
+                p.counted_dev = None
 
         if p.release.released:
             efforts = -cfg.release_opening_scale * self.effort_controller.efforts(
-                jacobians, cal.reference_force_B_N, None
+                jacobians, cal.reference_force_B_N, None, joint_feedforward_Nm=cal.hold_residual_Nm
             )
         else:
             efforts = self.effort_controller.efforts(

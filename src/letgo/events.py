@@ -42,7 +42,7 @@ def half_window_differences(
 
 
 def steady_state_covariance(
-    differences_N: NDArray[np.float64], min_std_N: float = 0.005
+    differences_N: NDArray[np.float64], min_std_N: float = 0.0005
 ) -> NDArray[np.float64]:
     """Covariance of ``<W*>`` at rest (second moment about zero: at rest its mean is zero, and
     a slow drift then counts as noise, which is the conservative side), with a floor of
@@ -81,6 +81,8 @@ class LoadForceChangeDetector:
         self.precision = np.linalg.inv(cov)
         self.threshold = float(threshold)
         self.window = TimeWindow(window_s, (3,))
+        self.older_mean = np.zeros(3)
+        self.newer_mean = np.zeros(3)
 
     def reset(self) -> None:
         self.window.clear()
@@ -92,6 +94,7 @@ class LoadForceChangeDetector:
         if len(self.window) < 2 or self.window.span_s() < 0.5 * self.window.duration_s:
             return float("nan")
         w1, w2 = self.window.half_means()
+        self.older_mean, self.newer_mean = w1, w2
         d = w1 - w2
         return float(d @ self.precision @ d)
 

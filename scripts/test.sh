@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Set up (a venv in .venv with the pinned dependencies) and run letgo's checks and tests.
+# Extra arguments go to pytest, e.g. `bash scripts/test.sh -k biotac`.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+PYTHON=${PYTHON:-python3}
+[ -x .venv/bin/python ] || "$PYTHON" -m venv .venv
+.venv/bin/python -m pip install -q --disable-pip-version-check -e '.[test]'
+.venv/bin/ruff check src tests tools
+.venv/bin/ruff format --check src tests tools
+.venv/bin/python -m pytest -q "$@"

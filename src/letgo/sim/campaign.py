@@ -1,0 +1,56 @@
+"""Running a scenario's trials (in parallel) and writing ``results.jsonl``."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+from letgo.classifier import GaussianDirectionClassifier
+from letgo.controller import ControllerConfig
+from letgo.sim.handover import SimConfig, TrialResult, run_trial
+from letgo.sim.scenario import Scenario
+from letgo.sim.training import map_trials
+
+
+def trial_seeds(scenario: Scenario) -> list[int]:
+    """One independent seed per trial, from the scenario's seed (identical runs, any order)."""
+    return [
+        int(s) for s in np.random.SeedSequence(scenario.seed).generate_state(len(scenario.trials))
+    ]
+
+
+def _run(args: tuple) -> TrialResult:
+    trial, index, seed, model_dict, ccfg, scfg = args
+    model = None if model_dict is None else GaussianDirectionClassifier.from_dict(model_dict)
+    result = run_trial(trial, index, seed, model, ccfg, scfg)
+    result.steps = []  # not sent back between processes: the series carry what is needed
+    return result
+
+
+def run_scenario(
+    scenario: Scenario,
+    model: GaussianDirectionClassifier | None,
+    controller_config: ControllerConfig | None = None,
+    sim_config: SimConfig | None = None,
+    workers: int | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> list[TrialResult]:
+    """Every trial with the core in the loop; results in trial order."""
+    md = None if model is None else model.to_dict()
+    jobs = [
+        (t, i, s, md, controller_config, sim_config)
+        for i, (t, s) in enumerate(zip(scenario.trials, trial_seeds(scenario), strict=True))
+    ]
+    return map_trials(_run, jobs, workers, progress)
+
+
+def write_results(results: list[TrialResult], out_dir: Path) -> Path:
+    out_dir.mkdir(parents=True, exist_ok=True)
+    path = out_dir / "results.jsonl"
+    with path.open("w") as fh:
+        for r in results:
+            fh.write(json.dumps(r.to_json()) + "\n")
+    return path

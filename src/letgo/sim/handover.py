@@ -1,0 +1,358 @@
+"""One simulated handover with the full letgo core in the loop.
+
+A trial, in simulated time:
+
+1. **Tare** (0.6 s): the hand is open, the BioTACs touch nothing; the emulator's frames give
+   the sensors' no-contact levels (:meth:`HandoverController.tare`).
+2. **Grasp and calibration** (0.5 s settle + 5 s): the stored grasp keyframe is loaded and held
+   by the hand's own pre-handover grasp (the keyframe's joint torques, open loop, scaled to the
+   trial's grasp force) while the core records 5 s of steady grasp
+   (:meth:`HandoverController.calibrate`). Time 0 of the scenario is the end of calibration.
+3. **Handover**: every 10 ms the emulator turns the fingertip contacts into a raw BioTAC frame,
+   the core steps on it (with the joint angles) and its efforts drive the finger motors until
+   the next frame; the receiver acts on the object every physics step.
+
+What the core sees is only what a real hand gives: raw counts, joint angles, timestamps. The
+simulator's truth (true contact forces, object pose, what the receiver does) is recorded for
+scoring only.
+
+The hand's low level (what a real Shadow hand's joint controllers provide under letgo's
+efforts) adds gravity compensation of the fingers, joint damping and a weak posture spring
+towards the grasp, as in the simulation notes.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import mujoco
+import numpy as np
+from numpy.typing import NDArray
+
+from letgo.classifier import GaussianDirectionClassifier
+from letgo.controller import ControllerConfig, HandoverController, StepResult
+from letgo.frames import FINGERS, N_JOINTS, SensorFrame
+from letgo.sim.biotac_emulator import (
+    BiotacEmulator,
+    BiotacEmulatorParams,
+    FingertipContact,
+    combine_contacts,
+    contact_from_mujoco,
+)
+from letgo.sim.fingertips import HandIndex
+from letgo.sim.grasps import get_grasp
+from letgo.sim.hand_model import TIP_GEOM
+from letgo.sim.objects import OBJECT_BODY, OBJECT_GEOM, get_object
+from letgo.sim.receiver import Receiver
+from letgo.sim.scenario import Trial
+from letgo.sim.scene import build_scene, reset_to_grasp
+
+SHAPE_TO_OBJECT = {
+    "cube": "cube",
+    "cylinder": "cylinder",
+    "octagonal_prism": "octagon",
+    "triangular_prism": "triangle",
+    "sphere": "sphere",
+}
+"""Scenario shape names to :data:`letgo.sim.objects.OBJECTS` keys."""
+
+
+@dataclass(frozen=True)
+class SimConfig:
+    """Timing and the hand's low level.
+
+    Attributes:
+        frame_period_s: BioTAC frame period (100 Hz).
+        tare_s, settle_s, calibration_s: phase lengths (s).
+        tail_s: simulated time after the last perturbation ends.
+        after_release_s: simulated time after a release (to see a drop or the taking).
+        posture_kp_Nm_per_rad, damping_Nms_per_rad: the low level's posture spring and damping.
+        drop_height_m: the object counts as dropped once this far below its grasp height.
+    """
+
+    frame_period_s: float = 0.01
+    tare_s: float = 0.6
+    settle_s: float = 0.5
+    calibration_s: float = 5.0
+    tail_s: float = 1.0
+    after_release_s: float = 0.6
+    posture_kp_Nm_per_rad: float = 0.3
+    damping_Nms_per_rad: float = 0.01
+    drop_height_m: float = 0.05
+
+
+@dataclass
+class TrialResult:
+    """Outcome and time series of one trial (times in s from the end of calibration)."""
+
+    trial: int
+    name: str | None
+    label: str | None
+    object: str
+    released: bool
+    release_time: float | None
+    dropped: bool
+    taken: bool
+    false_release: bool
+    peak_contact_force_N: float
+    peak_joint_effort_Nm: float
+    fault: str | None
+    series: dict[str, Any] = field(default_factory=dict)
+    steps: list[StepResult] = field(default_factory=list, repr=False)
+
+    def to_json(self, with_series: bool = True) -> dict[str, Any]:
+        d = {k: v for k, v in dataclasses.asdict(self).items() if k not in ("series", "steps")}
+        if with_series:
+            d["series"] = self.series
+        return d
+
+
+def object_spec_for(trial: Trial):
+    """The trial's object: the stored grasp's geometry with the trial's mass and friction.
+
+    A ``size`` other than the stored grasp's (beyond 2 %) is refused: the grasp keyframe was
+    computed for that geometry and a different one would start in a wrong contact state.
+    """
+    base = get_object(SHAPE_TO_OBJECT[trial.object.shape])
+    if trial.object.size is not None:
+        size = tuple(trial.object.size)
+        if len(size) != len(base.size_m) or not np.allclose(size, base.size_m, rtol=0.02):
+            raise ValueError(
+                f"object.size {list(size)} differs from the stored {trial.object.shape} grasp's "
+                f"{list(base.size_m)}; only mass and friction may change without a new grasp"
+            )
+    changes: dict[str, float] = {"mass_kg": trial.object.mass}
+    if trial.object.friction is not None:
+        changes["friction"] = trial.object.friction
+    return base.with_(**changes)
+
+
+class HandoverSim:
+    """The simulated hand, object, sensors and receiver of one trial."""
+
+    def __init__(
+        self, trial: Trial, seed: int, config: SimConfig | None = None, actuation: str = "effort"
+    ) -> None:
+        self.trial = trial
+        self.config = config or SimConfig()
+        self.obj = object_spec_for(trial)
+        self.grasp = get_grasp(self.obj.name)
+        self.model = build_scene(self.obj, actuation=actuation)  # type: ignore[arg-type]
+        self.data = mujoco.MjData(self.model)
+        self.index = HandIndex(self.model)
+        m = self.model
+        self.dt = float(m.opt.timestep)
+        self.substeps = round(self.config.frame_period_s / self.dt)
+        self._tip_geoms = [
+            mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, TIP_GEOM[f]) for f in FINGERS
+        ]
+        self._obj_geom = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, OBJECT_GEOM)
+        self._obj_body = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, OBJECT_BODY)
+        self._motor = np.array(
+            [m.actuator_biastype[a] == mujoco.mjtBias.mjBIAS_NONE for a in range(m.nu)]
+        )
+        rng = np.random.default_rng(seed)
+        noise = trial.sensor_noise
+        base = BiotacEmulatorParams()
+        params = dataclasses.replace(
+            base,
+            electrode_noise_std_counts=base.electrode_noise_std_counts * noise,
+            pdc_noise_std_counts=base.pdc_noise_std_counts * noise,
+        )
+        self.emulator = BiotacEmulator(3, params, seed=int(rng.integers(2**31)))
+        self.receiver = Receiver(
+            list(trial.perturbations),
+            np.random.default_rng(rng.integers(2**31)),
+            self.obj.mass_kg,
+            float(m.body_inertia[self._obj_body].min()),
+            self.dt,
+        )
+        self._force_buf = np.zeros(6)
+        reset_to_grasp(self.model, self.data)
+        self.q_ref = self.data.qpos[self.index.qpos_adr].copy()
+        # The keyframe's torques held the object offline and include the fingers' gravity
+        # compensation; the low level adds that itself, so keep the rest, scaled to the
+        # trial's grasp force.
+        squeeze = self.grasp.hold.squeeze_N
+        scale = 1.0 if trial.grasp_force is None else trial.grasp_force / squeeze
+        bias = np.zeros(N_JOINTS)
+        bias[self.index.finger_mask] = self.data.qfrc_bias[self.index.finger_dof_all]
+        tau = np.zeros(N_JOINTS)
+        tau[self._motor] = self.data.ctrl[self._motor]
+        self.grasp_efforts_Nm = (tau - bias) * scale
+        self.z0 = float(self.data.xpos[self._obj_body][2])
+
+    # -- sensing -----------------------------------------------------------------------------
+    def contacts(self) -> list[FingertipContact]:
+        """The fingertip contact states (simulator truth, for the emulator only)."""
+        m, d = self.model, self.data
+        per_finger: list[list[FingertipContact]] = [[], [], []]
+        for k in range(d.ncon):
+            c = d.contact[k]
+            g1, g2 = c.geom1, c.geom2
+            for f, tip in enumerate(self._tip_geoms):
+                if (g1 == tip and g2 == self._obj_geom) or (g2 == tip and g1 == self._obj_geom):
+                    mujoco.mj_contactForce(m, d, k, self._force_buf)
+                    site = self.index.site_ids[f]
+                    per_finger[f].append(
+                        contact_from_mujoco(
+                            c.pos,
+                            c.frame,
+                            self._force_buf,
+                            g1 == tip,
+                            d.site_xmat[site].reshape(3, 3),
+                            d.site_xpos[site],
+                        )
+                    )
+        return [combine_contacts(cs) for cs in per_finger]
+
+    def true_tip_forces_N(self, contacts: list[FingertipContact]) -> NDArray[np.float64]:
+        """Magnitude of each fingertip's contact force (simulator truth, for scoring)."""
+        return np.array(
+            [
+                math.hypot(c.normal_force_n, float(np.linalg.norm(c.tangential_force_n)))
+                for c in contacts
+            ]
+        )
+
+    def frame(self, t_s: float, contacts: list[FingertipContact] | None) -> SensorFrame:
+        """A raw frame as a real hand would deliver it."""
+        cs: list[FingertipContact | None] = (
+            [None, None, None] if contacts is None else list(contacts)
+        )
+        el, pdc = self.emulator.emulate(cs, t_s)
+        q = self.data.qpos[self.index.qpos_adr]
+        return SensorFrame.from_arrays(t_s, pdc, el, q)
+
+    # -- acting ------------------------------------------------------------------------------
+    def apply_efforts(self, efforts_Nm: NDArray[np.float64]) -> None:
+        """The hand's low level: letgo's efforts plus gravity compensation, damping and a weak
+        posture spring, into the finger motors (MuJoCo clips to the actuator limits)."""
+        d, idx, cfg = self.data, self.index, self.config
+        tau = np.array(efforts_Nm, dtype=np.float64)
+        dofs, fingers = idx.finger_dof_all, idx.finger_mask
+        tau[fingers] += (
+            d.qfrc_bias[dofs]
+            - cfg.damping_Nms_per_rad * d.qvel[dofs]
+            + cfg.posture_kp_Nm_per_rad * (self.q_ref[fingers] - d.qpos[idx.finger_qpos_all])
+        )
+        d.ctrl[self._motor] = tau[self._motor]
+
+    def physics(self, t_trial_s: float, released: bool, n: int) -> None:
+        """``n`` physics steps with the receiver acting on the object."""
+        m, d, b = self.model, self.data, self._obj_body
+        for i in range(n):
+            pos = d.xpos[b]
+            quat = d.xquat[b]
+            vel = d.cvel[b][3:]  # linear velocity (com-based)
+            omega = d.cvel[b][:3]
+            f, tau = self.receiver.wrench(t_trial_s + i * self.dt, pos, quat, vel, omega, released)
+            d.xfrc_applied[b, :3] = f
+            d.xfrc_applied[b, 3:] = tau
+            mujoco.mj_step(m, d)
+
+    def object_height_drop_m(self) -> float:
+        return self.z0 - float(self.data.xpos[self._obj_body][2])
+
+
+def run_trial(
+    trial: Trial,
+    index: int,
+    seed: int,
+    model: GaussianDirectionClassifier | None,
+    controller_config: ControllerConfig | None = None,
+    sim_config: SimConfig | None = None,
+    on_frame: Callable[[StepResult], None] | None = None,
+    frame_hook: Callable[[HandoverSim, float], None] | None = None,
+) -> TrialResult:
+    """Simulate one handover with the core in the loop (see the module docstring)."""
+    sim = HandoverSim(trial, seed, sim_config)
+    cfg = sim.config
+    ctl = HandoverController(model=model, config=controller_config)
+    period = cfg.frame_period_s
+    # 1. Tare: nothing touches the fingertips.
+    t_cal_end = cfg.tare_s + cfg.settle_s + cfg.calibration_s
+    n_tare = round(cfg.tare_s / period)
+    ctl.tare([sim.frame(k * period - t_cal_end, None) for k in range(n_tare)])
+    # 2. Grasp (open-loop keyframe torques) and 5 s of calibration frames.
+    calib: list[SensorFrame] = []
+    n_hold = round((cfg.settle_s + cfg.calibration_s) / period)
+    n_settle = round(cfg.settle_s / period)
+    t = cfg.tare_s - t_cal_end
+    for k in range(n_hold):
+        sim.apply_efforts(sim.grasp_efforts_Nm)
+        sim.physics(t, False, sim.substeps)
+        t = cfg.tare_s + (k + 1) * period - t_cal_end
+        frame = sim.frame(t, sim.contacts())
+        if k >= n_settle:
+            calib.append(frame)
+    ctl.calibrate(calib, hold_efforts_Nm=sim.grasp_efforts_Nm)
+    # 3. Handover.
+    t_end = max(p.end for p in trial.perturbations) + cfg.tail_s
+    series: dict[str, list[Any]] = {
+        k: [] for k in ("t", "force_E_N", "true_force_N", "load_change", "event", "posterior",
+                        "direction", "object_pos_m", "efforts_Nm")
+    }  # fmt: skip
+    steps: list[StepResult] = []
+    release_t: float | None = None
+    peak_force = 0.0
+    peak_effort = 0.0
+    t = 0.0
+    max_drop = 0.0
+    while t < t_end - 1e-9:
+        contacts = sim.contacts()
+        frame = sim.frame(t, contacts)
+        r = ctl.step(frame)
+        steps.append(r)
+        if on_frame is not None:
+            on_frame(r)
+        if frame_hook is not None:
+            frame_hook(sim, t)
+        if r.released and release_t is None:
+            release_t = r.release_time_s
+            sim.receiver.on_release(t, sim.data.xpos[sim._obj_body].copy())
+            t_end = min(t_end, t + cfg.after_release_s)
+        true_f = sim.true_tip_forces_N(contacts)
+        peak_force = max(peak_force, float(true_f.max()))
+        if not r.released:
+            peak_effort = max(peak_effort, float(np.abs(r.efforts_Nm).max()))
+        row = {
+            "t": t,
+            "force_E_N": r.tip_force_E_N.tolist(),
+            "true_force_N": true_f.tolist(),
+            "load_change": None if math.isnan(r.load_change) else r.load_change,
+            "event": r.event,
+            "posterior": None if r.posterior is None else r.posterior.tolist(),
+            "direction": r.direction,
+            "object_pos_m": sim.data.xpos[sim._obj_body].tolist(),
+            "efforts_Nm": r.efforts_Nm.tolist(),
+        }
+        for key, value in row.items():
+            series[key].append(value)
+        sim.apply_efforts(r.efforts_Nm)
+        sim.physics(t, r.released, sim.substeps)
+        t = round(t + period, 9)
+        max_drop = max(max_drop, sim.object_height_drop_m())
+    released = release_t is not None
+    taken = sim.receiver.taken
+    dropped = (not taken) and max_drop >= cfg.drop_height_m
+    return TrialResult(
+        trial=index,
+        name=trial.name,
+        label=trial.label,
+        object=trial.object.shape,
+        released=released,
+        release_time=release_t,
+        dropped=dropped,
+        taken=taken,
+        false_release=released and not taken,
+        peak_contact_force_N=peak_force,
+        peak_joint_effort_Nm=peak_effort,
+        fault=None if ctl.fault is None else ctl.fault.message,
+        series=series,
+        steps=steps,
+    )

@@ -1,0 +1,172 @@
+"""Scenario files: what the simulated receiver does in each trial (schema in
+``docs/scenarios.md``).
+
+A scenario is YAML with a top-level ``seed`` and a list ``trials``. Every field is validated;
+an unknown field or a bad value is refused with an error that names it (:class:`ScenarioError`).
+
+Directions are from the receiver's viewpoint and defined once, in ``docs/frames.md``: the
+receiver stands at world ``+x`` facing the robot, so ``back`` (towards the receiver, the
+release direction) is ``+x``, ``front`` is ``-x``, ``up`` ``+z``, ``down`` ``-z``, the
+receiver's ``right`` ``+y`` and ``left`` ``-y``. Torque axes: ``roll`` about ``+x`` (the
+back-front axis), ``pitch`` about ``+y``, ``yaw`` about ``+z`` (right-handed); a leading ``-``
+reverses one.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Literal
+
+import numpy as np
+import yaml
+from numpy.typing import NDArray
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+DIRECTIONS: dict[str, tuple[float, float, float]] = {
+    "back": (1.0, 0.0, 0.0),
+    "front": (-1.0, 0.0, 0.0),
+    "up": (0.0, 0.0, 1.0),
+    "down": (0.0, 0.0, -1.0),
+    "right": (0.0, 1.0, 0.0),
+    "left": (0.0, -1.0, 0.0),
+}
+"""Receiver-viewpoint directions as world unit vectors (``docs/frames.md``)."""
+
+TORQUE_AXES: dict[str, tuple[float, float, float]] = {
+    "roll": (1.0, 0.0, 0.0),
+    "pitch": (0.0, 1.0, 0.0),
+    "yaw": (0.0, 0.0, 1.0),
+}
+"""Receiver-viewpoint torque axes as world unit vectors."""
+
+SHAPES = ("cube", "cylinder", "octagonal_prism", "triangular_prism", "sphere")
+
+
+class ScenarioError(ValueError):
+    """A scenario file that is not valid; the message names the field."""
+
+
+def _unit(
+    value: str | list[float], names: dict[str, tuple[float, float, float]], what: str
+) -> str | list[float]:
+    if isinstance(value, str):
+        key = value[1:] if value.startswith("-") else value
+        if key not in names:
+            raise ValueError(f"unknown {what} {value!r}; use one of {sorted(names)} or a 3-vector")
+        return value
+    v = np.asarray(value, dtype=float)
+    if v.shape != (3,) or not np.all(np.isfinite(v)) or np.linalg.norm(v) < 1e-9:
+        raise ValueError(f"{what} must be a name or a non-zero 3-vector, got {value!r}")
+    return [float(x) for x in v]
+
+
+def resolve(
+    value: str | list[float], names: dict[str, tuple[float, float, float]]
+) -> NDArray[np.float64]:
+    """A direction or axis (name, ``-name`` or vector) as a world unit vector."""
+    if isinstance(value, str):
+        sign = -1.0 if value.startswith("-") else 1.0
+        return sign * np.array(names[value.lstrip("-")])
+    v = np.asarray(value, dtype=float)
+    return v / np.linalg.norm(v)
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class ObjectConfig(_Strict):
+    """The object handed over. ``size`` (m) as in :mod:`letgo.sim.objects` for that shape
+    (box: x y z; cylinder and prisms: diameter, length; sphere: diameter); default: the paper's."""
+
+    shape: Literal["cube", "cylinder", "octagonal_prism", "triangular_prism", "sphere"]
+    mass: Annotated[float, Field(gt=0.0, le=1.0, description="kg")]
+    size: list[Annotated[float, Field(gt=0.005, le=0.15)]] | None = None
+    friction: Annotated[float, Field(gt=0.05, le=3.0)] | None = None
+
+
+class Perturbation(_Strict):
+    """One thing the receiver does. Force magnitudes in N (``pull``, ``impulse``, ``hold``),
+    torque magnitudes in N m (``torque``); times in s from the end of calibration."""
+
+    kind: Literal["pull", "torque", "impulse", "hold"]
+    direction: str | list[float] | None = None
+    axis: str | list[float] | None = None
+    magnitude: Annotated[float, Field(ge=0.0, le=50.0)]
+    onset: Annotated[float, Field(ge=0.0, le=120.0)]
+    duration: Annotated[float, Field(gt=0.0, le=60.0)]
+    rise: Annotated[float, Field(ge=0.0, le=10.0)] = 0.2
+    off_axis_deg: Annotated[float, Field(ge=0.0, le=90.0)] = 0.0
+    tremor: Annotated[float, Field(ge=0.0, le=5.0)] = 0.0
+
+    @field_validator("direction")
+    @classmethod
+    def _direction(cls, v: str | list[float] | None) -> str | list[float] | None:
+        return None if v is None else _unit(v, DIRECTIONS, "direction")
+
+    @field_validator("axis")
+    @classmethod
+    def _axis(cls, v: str | list[float] | None) -> str | list[float] | None:
+        return None if v is None else _unit(v, TORQUE_AXES, "axis")
+
+    @model_validator(mode="after")
+    def _needs(self) -> Perturbation:
+        if self.kind in ("pull", "impulse") and self.direction is None:
+            raise ValueError(f"a {self.kind} needs a direction")
+        if self.kind == "torque" and self.axis is None:
+            raise ValueError("a torque needs an axis")
+        if self.kind != "torque" and self.axis is not None:
+            raise ValueError(f"a {self.kind} has no axis (use direction)")
+        if self.kind in ("torque", "hold") and self.direction is not None:
+            raise ValueError(f"a {self.kind} has no direction")
+        if self.rise > self.duration:
+            raise ValueError("rise must not exceed duration")
+        return self
+
+    @property
+    def end(self) -> float:
+        return self.onset + self.duration
+
+
+class Trial(_Strict):
+    """One handover: an object, an optional grasp force (N per finger, default the stored
+    grasp's) and sensor-noise scale, and what the receiver does."""
+
+    name: str | None = None
+    object: ObjectConfig
+    grasp_force: Annotated[float, Field(gt=0.1, le=10.0)] | None = None
+    sensor_noise: Annotated[float, Field(ge=0.0, le=10.0)] = 1.0
+    perturbations: list[Perturbation] = Field(min_length=1)
+    label: str | None = None
+
+
+class Scenario(_Strict):
+    seed: int
+    trials: list[Trial] = Field(min_length=1)
+
+
+def _describe(exc: ValidationError) -> str:
+    lines = []
+    for err in exc.errors():
+        where = ".".join(str(p) for p in err["loc"])
+        msg = err["msg"]
+        if err["type"] == "extra_forbidden":
+            msg = "unknown field"
+        lines.append(f"{where}: {msg}")
+    return "; ".join(lines)
+
+
+def parse_scenario(data: object) -> Scenario:
+    try:
+        return Scenario.model_validate(data)
+    except ValidationError as exc:
+        raise ScenarioError(f"invalid scenario: {_describe(exc)}") from exc
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read and validate a scenario file."""
+    try:
+        data = yaml.safe_load(Path(path).read_text())
+    except (OSError, yaml.YAMLError) as exc:
+        raise ScenarioError(f"cannot read scenario {path}: {exc}") from exc
+    return parse_scenario(data)

@@ -1,0 +1,173 @@
+"""Training a direction model from simulated trials, the way the paper trained on the real hand
+(Sect. 3): the cube only, 5 to 10 trials per class; for the directional classes the feature
+vectors of the frames where the load-force change exceeds the threshold while the receiver
+acts, for the joint grasp every frame of the steady hold (sampled at a fixed rate, not by the
+event detector).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import asdict
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+import letgo
+from letgo.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
+from letgo.controller import ControllerConfig
+from letgo.sim.handover import SimConfig, TrialResult, run_trial
+from letgo.sim.scenario import Scenario, Trial, parse_scenario
+
+DIRECTIONAL = ("back", "front", "up", "down")
+RELAX = "relax"
+"""Beyond the paper's five events: the receiver letting go of a pull. While the forces swing
+back towards rest they pass through the opposite direction (the end of a forward push looks
+like the start of a backward pull), so these frames get a class of their own."""
+TRAINING_CLASSES = (*DEFAULT_CLASSES, RELAX)
+
+
+def training_scenario(seed: int = 0, trials_per_class: int = 8, shape: str = "cube") -> Scenario:
+    """Labelled training trials: pulls of 1.5-4 N in each direction with varied rise, length
+    and off-axis angle, and steady joint grasps with small random forces."""
+    rng = np.random.default_rng(seed)
+    trials: list[dict[str, Any]] = []
+    for k in range(trials_per_class):
+        for cls in DEFAULT_CLASSES:
+            obj = {"shape": shape, "mass": float(rng.uniform(0.04, 0.08))}
+            if cls == "joint_grasp":
+                p = {
+                    "kind": "hold",
+                    "magnitude": float(rng.uniform(0.2, 0.5)),
+                    "onset": 0.5,
+                    "duration": 3.0,
+                    "rise": 0.3,
+                    "tremor": float(rng.uniform(0.02, 0.08)),
+                }
+            else:
+                rise = float(rng.uniform(0.2, 0.6))
+                p = {"kind": "pull", "direction": cls, "magnitude": float(rng.uniform(1.5, 4.0)),
+                     "onset": 0.5, "duration": rise + float(rng.uniform(0.6, 1.2)), "rise": rise,
+                     "off_axis_deg": float(rng.uniform(0.0, 10.0)),
+                     "tremor": float(rng.uniform(0.0, 0.05))}  # fmt: skip
+            trials.append({"name": f"train-{cls}-{k}", "label": cls, "object": obj,
+                           "perturbations": [p]})  # fmt: skip
+    return parse_scenario({"seed": seed, "trials": trials})
+
+
+RELAX_TAIL_S = 0.3
+"""After a pull's ramp-down ends, the grasp keeps settling for about this long."""
+
+
+def training_samples(trial: Trial, result: TrialResult) -> tuple[NDArray[np.float64], list[str]]:
+    """Feature vectors of one training trial and their labels (see the module docstring).
+
+    A pull's frames count from its onset until its ramp-down begins: while the receiver lets
+    go, the forces still lean the pull's way but move back, and labelling those frames as the
+    pull would teach the model to release as the receiver stops pulling (found in simulation:
+    a back pull's release phase was classified ``back`` and the object dropped)."""
+    label = trial.label
+    if label is None:
+        raise ValueError(f"training trial {trial.name!r} has no label")
+    X, y = [], []
+    for p in trial.perturbations:
+        for r in result.steps:
+            t = r.timestamp_s
+            if label == "joint_grasp":
+                if p.onset + p.rise <= t < p.end - p.rise:
+                    X.append(r.features)
+                    y.append(label)
+            elif r.event and p.onset <= t < p.end - p.rise:
+                X.append(r.features)
+                y.append(label)
+            elif r.event and p.end - p.rise <= t < p.end + RELAX_TAIL_S:
+                X.append(r.features)
+                y.append(RELAX)
+    return np.array(X).reshape(-1, 12), y
+
+
+def _run_one(
+    args: tuple[Trial, int, int, ControllerConfig, SimConfig],
+) -> tuple[NDArray, list[str]]:
+    trial, index, seed, ccfg, scfg = args
+    result = run_trial(trial, index, seed, None, ccfg, scfg)
+    return training_samples(trial, result)
+
+
+def map_trials(
+    fn: Callable[[Any], Any],
+    jobs: Sequence[Any],
+    workers: int | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> list[Any]:
+    """``[fn(j) for j in jobs]`` over a local process pool, results in job order."""
+    workers = workers or max(1, min(len(jobs), os.cpu_count() or 1))
+    if workers == 1:
+        out = []
+        for i, j in enumerate(jobs):
+            out.append(fn(j))
+            if progress:
+                progress(i + 1, len(jobs))
+        return out
+    with ProcessPoolExecutor(workers) as pool:
+        out = []
+        for i, r in enumerate(pool.map(fn, jobs)):
+            out.append(r)
+            if progress:
+                progress(i + 1, len(jobs))
+        return out
+
+
+def train_model(
+    scenario: Scenario,
+    controller_config: ControllerConfig | None = None,
+    sim_config: SimConfig | None = None,
+    workers: int | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> GaussianDirectionClassifier:
+    """Simulate the labelled trials with the core in the loop (no model: it holds and never
+    releases) and fit the Gaussians."""
+    ccfg = controller_config or ControllerConfig()
+    scfg = sim_config or SimConfig()
+    seeds = np.random.SeedSequence(scenario.seed).generate_state(len(scenario.trials))
+    jobs = [
+        (t, i, int(s), ccfg, scfg)
+        for i, (t, s) in enumerate(zip(scenario.trials, seeds, strict=True))
+    ]
+    parts = map_trials(_run_one, jobs, workers, progress)
+    X = np.concatenate([p[0] for p in parts])
+    y = [label for p in parts for label in p[1]]
+    model = GaussianDirectionClassifier(TRAINING_CLASSES).fit(X, y)
+    model.metadata = {
+        "letgo_version": letgo.__version__,
+        "trained_on": sorted({t.object.shape for t in scenario.trials}),
+        "training_seed": scenario.seed,
+        "n_trials": len(scenario.trials),
+        "n_samples_per_class": dict(zip(model.classes, model.n_samples_.tolist(), strict=True)),  # type: ignore[union-attr]
+        "controller_config": asdict(ccfg),
+        "sim_config": asdict(scfg),
+    }
+    return model
+
+
+def cache_dir() -> Path:
+    base = os.environ.get("LETGO_CACHE") or os.path.join(
+        os.environ.get("XDG_CACHE_HOME", os.path.expanduser("~/.cache")), "letgo"
+    )
+    return Path(base)
+
+
+def default_model_path(trials_per_class: int, seed: int, ccfg: ControllerConfig) -> Path:
+    """Cache path keyed by everything the model depends on."""
+    key = json.dumps(
+        {"v": letgo.__version__, "n": trials_per_class, "seed": seed, "cfg": asdict(ccfg)},
+        sort_keys=True,
+    )
+    digest = hashlib.sha256(key.encode()).hexdigest()[:12]
+    return cache_dir() / f"default-model-{digest}.json"
