@@ -72,6 +72,9 @@ class SimConfig:
         after_release_s: simulated time after a release (to see a drop or the taking).
         posture_kp_Nm_per_rad, damping_Nms_per_rad: the low level's posture spring and damping.
         drop_height_m: the object counts as dropped once this far below its grasp height.
+        default_grasp_force_N: squeeze per finger when a trial gives no ``grasp_force``. The
+            stored grasps were found at 1.5 N; at that squeeze a 10 N, 20 ms bump backwards or
+            downwards knocked a 60 g object out of the fingers, at 2 N none did.
     """
 
     frame_period_s: float = 0.01
@@ -83,6 +86,7 @@ class SimConfig:
     posture_kp_Nm_per_rad: float = 0.3
     damping_Nms_per_rad: float = 0.01
     drop_height_m: float = 0.05
+    default_grasp_force_N: float = 2.0
 
 
 @dataclass
@@ -178,7 +182,8 @@ class HandoverSim:
         # compensation; the low level adds that itself, so keep the rest, scaled to the
         # trial's grasp force.
         squeeze = self.grasp.hold.squeeze_N
-        scale = 1.0 if trial.grasp_force is None else trial.grasp_force / squeeze
+        grasp_force = trial.grasp_force or self.config.default_grasp_force_N
+        scale = grasp_force / squeeze
         bias = np.zeros(N_JOINTS)
         bias[self.index.finger_mask] = self.data.qfrc_bias[self.index.finger_dof_all]
         tau = np.zeros(N_JOINTS)

@@ -1,0 +1,184 @@
+"""The simulator with the full core in the loop: releases, non-releases, drops, outputs.
+
+A small model is trained once from simulated cube trials (as ``letgo demo`` does, with fewer
+trials) and used throughout.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from letgo.classifier import GaussianDirectionClassifier
+from letgo.controller import ControllerConfig
+from letgo.sim.campaign import run_scenario, write_results
+from letgo.sim.demo import run_demo
+from letgo.sim.scenario import load_scenario, parse_scenario
+from letgo.sim.training import TRAINING_CLASSES, train_model, training_scenario
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def model() -> GaussianDirectionClassifier:
+    return train_model(training_scenario(seed=0, trials_per_class=5))
+
+
+def scenario(trials: list[dict], seed: int = 5):
+    return parse_scenario({"seed": seed, "trials": trials})
+
+
+def trial(shape: str, *perturbations: dict, mass: float = 0.06) -> dict:
+    return {"object": {"shape": shape, "mass": mass}, "perturbations": list(perturbations)}
+
+
+def pull(direction: str, magnitude: float, rise: float = 0.6, onset: float = 0.8) -> dict:
+    return {
+        "kind": "pull",
+        "direction": direction,
+        "magnitude": magnitude,
+        "onset": onset,
+        "duration": rise + 1.4,
+        "rise": rise,
+        "tremor": 0.03,
+    }
+
+
+def test_model_has_the_training_classes(model: GaussianDirectionClassifier) -> None:
+    assert model.classes == TRAINING_CLASSES
+    assert model.metadata["trained_on"] == ["cube"]
+    assert all(n > 20 for n in model.n_samples_)
+
+
+def test_backward_pulls_release_and_the_receiver_takes_the_object(model) -> None:
+    sc = scenario(
+        [trial("cube", pull("back", f, rise)) for f, rise in ((2.0, 0.6), (3.0, 0.7), (4.0, 0.8))]
+    )
+    for r in run_scenario(sc, model, workers=2):
+        assert r.released, f"trial {r.trial}: a backward pull must release"
+        assert r.release_time is not None and r.release_time > 0.8
+        assert r.taken and not r.dropped and not r.false_release
+        print(f"back pull trial {r.trial}: released {r.release_time - 0.8:.2f} s after onset")
+
+
+def test_nothing_but_a_backward_pull_releases(model) -> None:
+    sc = scenario(
+        [
+            trial("cube", pull("front", 3.0)),
+            trial("cube", pull("up", 2.0)),
+            trial("cube", pull("down", 2.0)),
+            trial("cube", pull("left", 2.0)),
+            trial(
+                "cube",
+                {
+                    "kind": "torque",
+                    "axis": "roll",
+                    "magnitude": 0.03,
+                    "onset": 0.8,
+                    "duration": 1.5,
+                    "rise": 0.4,
+                },
+            ),
+            trial(
+                "cube",
+                {
+                    "kind": "torque",
+                    "axis": "-yaw",
+                    "magnitude": 0.03,
+                    "onset": 0.8,
+                    "duration": 1.5,
+                    "rise": 0.4,
+                },
+            ),
+            trial(
+                "cube",
+                {
+                    "kind": "impulse",
+                    "direction": "back",
+                    "magnitude": 10.0,
+                    "onset": 0.8,
+                    "duration": 0.02,
+                    "rise": 0.0,
+                },
+            ),
+            trial(
+                "cube",
+                {
+                    "kind": "hold",
+                    "magnitude": 0.4,
+                    "onset": 0.5,
+                    "duration": 2.5,
+                    "rise": 0.3,
+                    "tremor": 0.05,
+                },
+            ),
+        ]
+    )
+    for r in run_scenario(sc, model, workers=2):
+        assert not r.released, (
+            f"trial {r.trial} ({sc.trials[r.trial].perturbations[0].kind}) released"
+        )
+        assert not r.dropped
+
+
+KNOWN_DROPS = {("cylinder", "impulse down")}
+"""A 10 N, 20 ms bump straight down knocks the round cylinder out of the 2 N pinch (its
+contacts are lines the object rolls on); a firmer grasp only makes it pop out sooner."""
+
+
+@pytest.mark.parametrize("shape", ["cube", "cylinder", "octagonal_prism"])
+def test_no_drop_under_4N_pulls_and_10N_bumps(shape: str) -> None:
+    """Without a model the core only holds: it must keep the object, except for the one
+    documented case."""
+    kinds, trials = [], []
+    for d in ("back", "front", "up", "down"):
+        kinds.append(f"pull {d}")
+        trials.append(trial(shape, pull(d, 4.0, rise=0.3)))
+        kinds.append(f"impulse {d}")
+        bump = {"kind": "impulse", "direction": d, "magnitude": 10.0, "onset": 0.8,
+                "duration": 0.02, "rise": 0.0}  # fmt: skip
+        trials.append(trial(shape, bump))
+    dropped = set()
+    for kind, r in zip(kinds, run_scenario(scenario(trials), None, workers=2), strict=True):
+        assert not r.released
+        assert r.peak_joint_effort_Nm <= 2.0 + 1e-9  # within the core's limits
+        if r.dropped:
+            dropped.add((shape, kind))
+    assert dropped == {k for k in KNOWN_DROPS if k[0] == shape}
+
+
+def test_demo_hands_over(model, tmp_path: Path) -> None:
+    outcome = run_demo(model, tmp_path, ControllerConfig())
+    assert outcome.ok, "\n".join(outcome.lines)
+    for p in outcome.plots:
+        assert p.exists() and p.stat().st_size > 10_000
+
+
+def test_results_jsonl(model, tmp_path: Path) -> None:
+    sc = load_scenario(ROOT / "scenarios" / "example.yaml")
+    results = run_scenario(sc, model, workers=2)
+    path = write_results(results, tmp_path)
+    rows = [json.loads(line) for line in path.read_text().splitlines()]
+    assert len(rows) == len(sc.trials)
+    for row in rows:
+        for key in (
+            "trial",
+            "released",
+            "release_time",
+            "dropped",
+            "peak_contact_force_N",
+            "peak_joint_effort_Nm",
+        ):
+            assert key in row
+        assert len(row["series"]["t"]) == len(row["series"]["force_E_N"]) > 100
+    assert rows[0]["released"] and not rows[1]["released"]
+
+
+def test_identical_seeds_give_identical_results(model) -> None:
+    sc = scenario([trial("cube", pull("back", 2.5))], seed=9)
+    a = run_scenario(sc, model, workers=1)[0]
+    b = run_scenario(sc, model, workers=1)[0]
+    assert a.release_time == b.release_time
+    assert a.series["force_E_N"] == b.series["force_E_N"]

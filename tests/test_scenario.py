@@ -1,0 +1,118 @@
+"""Scenario files: validation with errors that name the field, and the direction names."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from letgo.sim.scenario import (
+    DIRECTIONS,
+    ScenarioError,
+    load_scenario,
+    parse_scenario,
+    resolve,
+)
+
+GOOD = {
+    "seed": 3,
+    "trials": [
+        {
+            "object": {"shape": "cube", "mass": 0.1},
+            "perturbations": [
+                {
+                    "kind": "pull",
+                    "direction": "back",
+                    "magnitude": 2.0,
+                    "onset": 1.0,
+                    "duration": 1.0,
+                },
+                {
+                    "kind": "torque",
+                    "axis": "-yaw",
+                    "magnitude": 0.02,
+                    "onset": 2.5,
+                    "duration": 0.5,
+                },
+                {
+                    "kind": "impulse",
+                    "direction": [0, 1, 1],
+                    "magnitude": 8.0,
+                    "onset": 3.5,
+                    "duration": 0.02,
+                    "rise": 0.0,
+                },
+            ],
+        }
+    ],
+}
+
+
+def test_valid_scenario_parses() -> None:
+    sc = parse_scenario(GOOD)
+    assert sc.seed == 3 and len(sc.trials[0].perturbations) == 3
+    np.testing.assert_allclose(resolve("back", DIRECTIONS), [1, 0, 0])
+    np.testing.assert_allclose(resolve("-up", DIRECTIONS), [0, 0, -1])
+    np.testing.assert_allclose(resolve([0, 3, 4], DIRECTIONS), [0, 0.6, 0.8])
+
+
+def mutated(path: list, value) -> dict:
+    import copy
+
+    d = copy.deepcopy(GOOD)
+    node = d
+    for key in path[:-1]:
+        node = node[key]
+    if value is KeyError:
+        del node[path[-1]]
+    else:
+        node[path[-1]] = value
+    return d
+
+
+@pytest.mark.parametrize(
+    ("path", "value", "message"),
+    [
+        (
+            ["trials", 0, "perturbations", 0, "magnitud"],
+            2.0,
+            r"perturbations\.0\.magnitud: unknown field",
+        ),
+        (["colour"], "red", r"colour: unknown field"),
+        (["trials", 0, "object", "shape"], "torus", r"object\.shape"),
+        (["trials", 0, "object", "mass"], -1.0, r"object\.mass"),
+        (
+            ["trials", 0, "perturbations", 0, "direction"],
+            "sideways",
+            r"unknown direction 'sideways'",
+        ),
+        (["trials", 0, "perturbations", 0, "direction"], KeyError, r"needs a direction"),
+        (["trials", 0, "perturbations", 1, "axis"], [0, 0, 0], r"non-zero 3-vector"),
+        (["trials", 0, "perturbations", 0, "duration"], 0.0, r"perturbations\.0\.duration"),
+        (["trials", 0, "perturbations", 0, "rise"], 5.0, r"rise must not exceed duration"),
+        (["seed"], KeyError, r"seed: Field required"),
+        (["trials"], [], r"trials"),
+    ],
+)
+def test_bad_scenarios_are_refused_naming_the_field(path: list, value, message: str) -> None:
+    with pytest.raises(ScenarioError, match=message):
+        parse_scenario(mutated(path, value))
+
+
+def test_load_from_yaml(tmp_path: Path) -> None:
+    p = tmp_path / "s.yaml"
+    p.write_text(
+        "seed: 1\ntrials:\n  - object: {shape: cylinder, mass: 0.05}\n"
+        "    perturbations:\n      - {kind: hold, magnitude: 0.3, onset: 0.5, duration: 2}\n"
+    )
+    assert load_scenario(p).trials[0].object.shape == "cylinder"
+    p.write_text("seed: [unclosed")
+    with pytest.raises(ScenarioError, match="cannot read"):
+        load_scenario(p)
+
+
+def test_example_scenarios_in_the_repo_are_valid() -> None:
+    root = Path(__file__).resolve().parents[1] / "scenarios"
+    files = sorted(root.glob("*.yaml"))
+    assert files, "the repo ships example scenarios"
+    for f in files:
+        load_scenario(f)
