@@ -64,3 +64,26 @@ def test_kalman_filters_noise_and_uses_timestamps() -> None:
     b.predict(0.01)
     np.testing.assert_allclose(a.x, b.x)
     np.testing.assert_allclose(a.P, b.P)
+
+
+def test_steady_state_shortcut_is_exact() -> None:
+    """The converged-gain shortcut gives the full recursion's result, through dt changes and
+    steps without a measurement."""
+    rng = np.random.default_rng(3)
+    R = np.diag(rng.uniform(1e-5, 1e-3, 6))
+    fast = ConstantVelocityKalmanFilter(R, 20.0)
+    slow = ConstantVelocityKalmanFilter(R, 20.0)
+    for k in range(3000):
+        dt = 0.01 if k < 1500 or k > 1600 else 0.012
+        z = rng.normal(0, 0.05, 6) + 0.1 * np.sin(0.01 * k)
+        fast.predict(dt)
+        slow.predict(dt)
+        slow._steady_dt = float("nan")  # never takes the shortcut
+        slow._skipped = False
+        if k % 700 != 0:  # now and then a step without a measurement
+            fast.update(z)
+            slow.update(z)
+            slow._steady_dt = float("nan")
+        np.testing.assert_allclose(fast.x, slow.x, atol=1e-12)
+    assert fast._gains is not None  # the shortcut was taken
+    np.testing.assert_allclose(fast.P, slow.P, rtol=1e-9)

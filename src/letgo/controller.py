@@ -446,8 +446,9 @@ class HandoverController:
         X = p.kalman.x  # a new array each step
 
         event = p.detector.is_event(change)  # line 14
-        assert p.scaled_load_window is not None
-        p.scaled_load_window.push(t, cal.force_scale @ f_B)  # load in newtons (newer half-window)
+        if cfg.count_sustained_pull:
+            assert p.scaled_load_window is not None
+            p.scaled_load_window.push(t, cal.force_scale @ f_B)  # load in newtons
         if event:
             if t - p.last_event_t >= cfg.quiet_reset_s:  # a new episode: uniform priors
                 if p.bayes is not None:
@@ -464,11 +465,14 @@ class HandoverController:
                     <= 0.0
                 )
                 p.release.update(t, RETURNING if returning else p.direction)  # lines 17-21
-                dev_N = p.scaled_load_window.mean() - p.rest_scaled_load
-                counts = p.release.direction == cfg.release_direction
-                strong = float(dev_N @ dev_N) >= cfg.min_sustained_pull_N**2
-                p.counted_dev = dev_N if counts and strong else None
+                if cfg.count_sustained_pull:
+                    assert p.scaled_load_window is not None
+                    dev_N = p.scaled_load_window.mean() - p.rest_scaled_load
+                    counts = p.release.direction == cfg.release_direction
+                    strong = float(dev_N @ dev_N) >= cfg.min_sustained_pull_N**2
+                    p.counted_dev = dev_N if counts and strong else None
         elif cfg.count_sustained_pull and p.counted_dev is not None and not p.release.released:
+            assert p.scaled_load_window is not None
             dev = p.scaled_load_window.mean() - p.rest_scaled_load
             ref = p.counted_dev
             sustained = float(dev @ dev) >= cfg.min_sustained_pull_N**2 and (

@@ -17,6 +17,9 @@ import numpy as np
 from letgo.frames import ADC_MAX_COUNTS, FINGERS, N_FINGERS, SensorFrame, check_frame_shapes
 
 
+_NONE_SAME = np.zeros(N_FINGERS, dtype=bool)
+
+
 class FaultKind(enum.Enum):
     NONFINITE = "non-finite value"
     SATURATED = "saturated channel"
@@ -56,6 +59,7 @@ class FrameValidator:
         self._last_t: float | None = None
         self._last_el: np.ndarray | None = None
         self._last_pdc: np.ndarray | None = None
+        self._last_sums = np.full(N_FINGERS, np.nan)
         self._unchanged_since = np.zeros(N_FINGERS)
 
     def check(self, frame: SensorFrame) -> Fault | None:
@@ -86,7 +90,13 @@ class FrameValidator:
                     t,
                 )
             assert self._last_el is not None and self._last_pdc is not None
-            same = (el == self._last_el).all(axis=1) & (pdc == self._last_pdc)
+            # Cheap screen: a frozen finger repeats its channel sum exactly; only then compare
+            # every channel.
+            sums = el.sum(axis=1) + pdc
+            if (sums == self._last_sums).any():
+                same = (el == self._last_el).all(axis=1) & (pdc == self._last_pdc)
+            else:
+                same = _NONE_SAME
             if same.any():  # rare: only then the per-finger bookkeeping
                 frozen = same & (t - self._unchanged_since >= self.frozen_after_s)
                 if frozen.any():
@@ -99,8 +109,10 @@ class FrameValidator:
                 self._unchanged_since[~same] = t
             else:
                 self._unchanged_since[:] = t
+            self._last_sums = sums
         else:
             self._unchanged_since[:] = t
+            self._last_sums = el.sum(axis=1) + pdc
         self._last_t = t
         self._last_el = el
         self._last_pdc = pdc

@@ -118,6 +118,11 @@ class ConstantVelocityKalmanFilter:
         self.p_aa = self.r.copy()
         self.p_ar = np.zeros(n)
         self.p_rr = np.full(n, self._initial_rate_var)
+        self._steady_dt = float("nan")  # dt at which P has converged (NaN: not converged)
+        self._gains: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None
+        self._predicted_dt = float("nan")
+        self._skipped = False
+        self._last_p_aa = np.zeros(n)
 
     @property
     def x(self) -> NDArray[np.float64]:
@@ -135,9 +140,26 @@ class ConstantVelocityKalmanFilter:
         return P
 
     def predict(self, dt_s: float) -> None:
-        """``X_{k|k-1} = F X``, ``P_{k|k-1} = F P F^T + Q`` (line 12)."""
-        q = self.q
+        """``X_{k|k-1} = F X``, ``P_{k|k-1} = F P F^T + Q`` (line 12).
+
+        With a constant ``dt`` and a measurement every step, ``P`` converges to the steady
+        state of the Riccati recursion within a few hundred steps; from then on (same ``dt``
+        within 1 us, a measurement after every prediction) the covariance recursion is skipped
+        and the converged gains are used, which is exact to rounding. Any other ``dt``, or a
+        step without a measurement, runs the full recursion again."""
+        if self._predicted_dt == self._predicted_dt:  # the last prediction got no measurement
+            if self._skipped:
+                self._propagate(self._predicted_dt)  # catch up on the skipped covariance step
+            self._steady_dt = float("nan")
         self.angle = self.angle + dt_s * self.rate
+        self._predicted_dt = dt_s
+        self._skipped = abs(dt_s - self._steady_dt) < 1e-6
+        if not self._skipped:
+            self._steady_dt = float("nan")
+            self._propagate(dt_s)
+
+    def _propagate(self, dt_s: float) -> None:
+        q = self.q
         p_ar_dt = self.p_ar + dt_s * self.p_rr
         self.p_aa = self.p_aa + dt_s * (self.p_ar + p_ar_dt) + q * (dt_s**3 / 3.0)
         self.p_ar = p_ar_dt + q * (dt_s**2 / 2.0)
@@ -149,6 +171,13 @@ class ConstantVelocityKalmanFilter:
         innovation = z - self.angle
         if angular:
             innovation = wrap_angle(innovation)
+        dt = self._predicted_dt
+        self._predicted_dt = float("nan")
+        if self._skipped and self._gains is not None:
+            k_a, k_r = self._gains
+            self.angle = self.angle + k_a * innovation
+            self.rate = self.rate + k_r * innovation
+            return
         s = self.p_aa + self.r
         k_a = self.p_aa / s
         k_r = self.p_ar / s
@@ -158,3 +187,6 @@ class ConstantVelocityKalmanFilter:
         self.p_rr = self.p_rr - k_r * self.p_ar
         self.p_ar = (1.0 - k_a) * self.p_ar
         self.p_aa = (1.0 - k_a) * self.p_aa
+        previous, self._last_p_aa = self._last_p_aa, self.p_aa
+        if dt == dt and np.abs(self.p_aa - previous).max() <= 1e-12 * self.p_aa.max():
+            self._steady_dt, self._gains = dt, (k_a, k_r)  # converged at this dt
