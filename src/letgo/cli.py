@@ -142,7 +142,7 @@ def _cmd_fig2(args: argparse.Namespace) -> int:
 
     from letgo.sim.fig2 import plot_fig2, run_fig2
 
-    result = run_fig2(args.push)
+    result = run_fig2(args.push_mm)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     plot_fig2(result, out / "fig2.png")
@@ -183,7 +183,7 @@ def build_parser() -> argparse.ArgumentParser:
     sim.set_defaults(func=_cmd_simulate)
 
     fig2 = sub.add_parser("fig2", help="the paper's Fig. 2: position vs effort control")
-    fig2.add_argument("--push", type=float, default=1.0, help="push on the finger (N)")
+    fig2.add_argument("--push-mm", type=float, default=3.0, help="push into the finger (mm)")
     fig2.add_argument("--out", default="letgo-fig2")
     fig2.add_argument("--json", action="store_true")
     fig2.set_defaults(func=_cmd_fig2)

@@ -142,7 +142,7 @@ class _VideoRecorder:
             self._renderer = mj.Renderer(sim.model, height=self.size[1], width=self.size[0])
             self._camera = mj.MjvCamera()
             self._camera.lookat[:] = sim.data.xpos[sim._obj_body]
-            self._camera.distance = 0.45
+            self._camera.distance = 0.3
             self._camera.azimuth = 150.0
             self._camera.elevation = -20.0
         renderer = self._renderer

@@ -1,12 +1,13 @@
 """The paper's Fig. 2 experiment: one small perturbation on one finger, under position control
 and under letgo's effort controller.
 
-The cube is held in its stored grasp; after settling, a force of ``push_N`` presses on the
-middle finger's middle phalanx towards the object (smooth ramp of 0.1 s, held 0.5 s), as a
-person pressing the finger would. The middle finger's contact force (simulator truth) is
-recorded. Under position control the servos hold the joint angles, so the finger transmits
-the push into the object; under the effort controller (the full core in the loop, sensing only
-through the emulated BioTACs) the finger gives way to keep its contact force.
+The cube is held in its stored grasp; after settling, a person pushes the object a few
+millimetres into the middle finger (a stiff hand, 2000 N/m, moving its target by
+``push_mm`` along the finger's pad normal with a smooth 0.1 s ramp, held 0.5 s). The middle
+finger's contact force (simulator truth) is recorded. Under position control the servos hold
+the joint angles and the finger resists the displacement; under the effort controller (the
+full core in the loop, sensing only through the emulated BioTACs) it gives way and keeps its
+contact force near the reference.
 """
 
 from __future__ import annotations
@@ -54,18 +55,24 @@ class Fig2Result:
         }
 
 
-def _push(t: float, onset: float, push_N: float) -> float:
+PUSHER_K_N_PER_M = 2000.0
+
+
+def _push(t: float, onset: float, push_m: float) -> float:
+    """Target displacement of the pusher: smooth 0.1 s ramps, held 0.5 s."""
     if t < onset or t > onset + 0.7:
         return 0.0
     s = min(1.0, (t - onset) / 0.1, (onset + 0.7 - t) / 0.1)
-    return push_N * (0.5 - 0.5 * math.cos(math.pi * s))
+    return push_m * (0.5 - 0.5 * math.cos(math.pi * s))
 
 
-def _run(actuation: str, push_N: float, seed: int) -> tuple[np.ndarray, np.ndarray]:
+def _run(actuation: str, push_mm: float, seed: int) -> tuple[np.ndarray, np.ndarray]:
     trial = parse_scenario({"seed": seed, "trials": [_TRIAL]}).trials[0]
     sim = HandoverSim(trial, seed, actuation=actuation)
     m, d = sim.model, sim.data
-    body = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "mfmiddle")
+    obj = sim._obj_body
+    mass = sim.obj.mass_kg
+    damping = min(2 * 0.7 * math.sqrt(PUSHER_K_N_PER_M * mass), 0.4 * mass / sim.dt)
     ctl = None
     period = sim.config.frame_period_s
     t = -6.0
@@ -75,6 +82,8 @@ def _run(actuation: str, push_N: float, seed: int) -> tuple[np.ndarray, np.ndarr
         ctl.tare([sim.frame(-7.0 + k * period, None) for k in range(60)])
     times, forces = [], []
     onset = 0.5
+    anchor = None
+    into_finger = np.zeros(3)
     while t < 2.0 - 1e-9:
         contacts = sim.contacts()
         frame = sim.frame(t, contacts)
@@ -89,10 +98,16 @@ def _run(actuation: str, push_N: float, seed: int) -> tuple[np.ndarray, np.ndarr
                     ctl.calibrate(calib, hold_efforts_Nm=sim.grasp_efforts_Nm)
                 sim.apply_efforts(ctl.step(frame).efforts_Nm)
         frames.append(frame)
-        # The push: towards the object along the finger's flexion (the pad's direction).
-        R = d.xmat[body].reshape(3, 3)
+        if t >= 0.0 and anchor is None:
+            anchor = d.xpos[obj].copy()
+            # Into the middle finger: against the direction its pad pushes the object.
+            site = sim.index.site_ids[2]
+            into_finger = d.site_xmat[site].reshape(3, 3)[:, 2]  # pad normal is -z_E
         for _ in range(sim.substeps):
-            d.xfrc_applied[body, :3] = _push(t, onset, push_N) * (-R[:, 1])
+            if anchor is not None:
+                target = anchor + _push(t, onset, push_mm * 1e-3) * into_finger
+                force = PUSHER_K_N_PER_M * (target - d.xpos[obj]) - damping * d.cvel[obj][3:]
+                d.xfrc_applied[obj, :3] = force if t >= onset else 0.0
             mujoco.mj_step(m, d)
         t = round(t + period, 9)
         if t >= 0.0:
@@ -101,9 +116,9 @@ def _run(actuation: str, push_N: float, seed: int) -> tuple[np.ndarray, np.ndarr
     return np.array(times), np.array(forces)
 
 
-def run_fig2(push_N: float = 1.0, seed: int = 3) -> Fig2Result:
-    t, f_pos = _run("position", push_N, seed)
-    _, f_eff = _run("effort", push_N, seed)
+def run_fig2(push_mm: float = 3.0, seed: int = 3) -> Fig2Result:
+    t, f_pos = _run("position", push_mm, seed)
+    _, f_eff = _run("effort", push_mm, seed)
     return Fig2Result(t, f_pos, f_eff)
 
 
@@ -118,7 +133,7 @@ def plot_fig2(result: Fig2Result, path: Path) -> None:
     ax.plot(result.t_s, result.effort_N, label="effort controller (letgo)")
     ax.set_xlabel("time (s)")
     ax.set_ylabel("middle finger |f| (N)")
-    ax.set_title("Fig. 2: a push on the middle finger")
+    ax.set_title("Fig. 2: the object pushed into the middle finger")
     ax.grid(alpha=0.3)
     ax.legend()
     fig.tight_layout()

@@ -1,0 +1,50 @@
+"""The command line: bench, simulate and fig2 print and write what they promise."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from letgo.cli import main
+from letgo.sim.training import train_model, training_scenario
+
+
+def test_bench_json(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["bench", "--frames", "600", "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    assert result["frames"] >= 600
+    assert 0 < result["step_us_p50"] <= result["step_us_p99"]
+
+
+def test_bench_sim_json(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["bench", "--sim", "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    assert result["sim_realtime_factor"] > 1.0
+    print(f"sim_realtime_factor {result['sim_realtime_factor']:.1f}")
+
+
+def test_simulate_writes_results_and_refuses_bad_files(tmp_path: Path) -> None:
+    model = train_model(training_scenario(seed=1, trials_per_class=2))
+    model_path = tmp_path / "model.json"
+    model.save(model_path)
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text(
+        "seed: 2\ntrials:\n  - object: {shape: cube, mass: 0.05}\n    perturbations:\n"
+        "      - {kind: torque, axis: pitch, magnitude: 0.02, onset: 0.5, duration: 1.0}\n"
+    )
+    out = tmp_path / "out"
+    assert main(["simulate", str(scenario), "--model", str(model_path), "--out", str(out)]) == 0
+    rows = [json.loads(x) for x in (out / "results.jsonl").read_text().splitlines()]
+    assert len(rows) == 1 and rows[0]["released"] is False
+    scenario.write_text(scenario.read_text().replace("magnitude", "magnitud"))
+    assert main(["simulate", str(scenario), "--model", str(model_path), "--out", str(out)]) == 2
+
+
+def test_fig2_json(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["fig2", "--json", "--out", str(tmp_path)]) == 0
+    result = json.loads(capsys.readouterr().out)
+    for key in ("position_peak_N", "effort_peak_N", "ratio"):
+        assert result[key] > 0
+    assert (tmp_path / "fig2.png").stat().st_size > 10_000
