@@ -16,7 +16,6 @@ import numpy as np
 
 from letgo.frames import ADC_MAX_COUNTS, FINGERS, N_FINGERS, SensorFrame, check_frame_shapes
 
-
 _NONE_SAME = np.zeros(N_FINGERS, dtype=bool)
 
 
