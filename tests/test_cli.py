@@ -48,3 +48,42 @@ def test_fig2_json(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     for key in ("position_peak_N", "effort_peak_N", "ratio"):
         assert result[key] > 0
     assert (tmp_path / "fig2.png").stat().st_size > 10_000
+
+
+def test_protocol_and_evaluate_write_the_report(tmp_path: Path) -> None:
+    model = train_model(training_scenario(seed=2, trials_per_class=2))
+    model.save(tmp_path / "m.json")
+    proto = tmp_path / "p.yaml"
+    assert main(["protocol", "--per-class", "1", "--shapes", "cube", "--out", str(proto)]) == 0
+    out = tmp_path / "eval"
+    assert (
+        main(
+            [
+                "evaluate",
+                "--model",
+                str(tmp_path / "m.json"),
+                "--scenarios",
+                str(proto),
+                "--out",
+                str(out),
+            ]
+        )
+        == 0
+    )
+    report = json.loads((out / "report.json").read_text())
+    for key in (
+        "n_trials",
+        "accuracy_by_tth",
+        "false_release_rate_by_tth",
+        "identification_time_mean_s_by_tth",
+        "identification_time_mean_plus_3sd_s_by_tth",
+        "confusion_by_tth",
+        "drops",
+        "sequence_trials",
+        "sequence_false_releases",
+    ):
+        assert key in report
+    assert report["n_trials"] == 7 + 20  # one per class and object, 20 ordered pairs
+    assert set(report["confusion_by_tth"]["0.25"]) >= {"back", "front", "twist", "bump"}
+    for name in ("report.md", "fig7_identification_time.png", "fig8_accuracy.png"):
+        assert (out / name).stat().st_size > 500

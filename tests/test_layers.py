@@ -10,7 +10,10 @@ CORE = {
     "frames", "biotac", "kinematics", "kinematics_mj", "window", "events", "features",
     "classifier", "release", "control", "calibration", "faults", "controller",
 }  # fmt: skip
-ABOVE_CORE = ("letgo.sim", "letgo.cli", "letgo.bench", "letgo.plots", "letgo.synthetic")
+ABOVE_CORE = (
+    "letgo.sim", "letgo.cli", "letgo.bench", "letgo.plots", "letgo.synthetic", "letgo.evaluation",
+    "letgo.report", "letgo.recording",
+)  # fmt: skip
 
 
 def imports_of(path: Path) -> set[str]:

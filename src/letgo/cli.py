@@ -156,6 +156,73 @@ def _cmd_fig2(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_protocol(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    import yaml
+
+    from letgo.sim.protocol import protocol_scenario
+
+    sc = protocol_scenario(args.seed, tuple(args.shapes), args.per_class, not args.no_sequences)
+    Path(args.out).write_text(yaml.safe_dump(sc.model_dump(exclude_none=True), sort_keys=False))
+    print(f"wrote {args.out}: {len(sc.trials)} trials")
+    return 0
+
+
+def _cmd_evaluate(args: argparse.Namespace) -> int:
+    import shlex
+    from pathlib import Path
+
+    from rich.console import Console
+
+    from letgo.classifier import GaussianDirectionClassifier
+    from letgo.controller import ControllerConfig
+    from letgo.report import build_report, write_report
+    from letgo.sim.campaign import evaluate_scenarios
+    from letgo.sim.scenario import load_scenario
+
+    console = Console()
+    config = ControllerConfig()
+    model = GaussianDirectionClassifier.load(args.model)
+    scenarios = [load_scenario(f) for f in args.scenarios]
+    n = sum(len(s.trials) for s in scenarios)
+    bar, update = _progress(f"simulating {n} trials (posterior sequences)")
+    with bar:
+        sequences, drops = evaluate_scenarios(scenarios, model, config, args.workers, update)
+    command = "letgo " + " ".join(shlex.quote(a) for a in sys.argv[1:])
+    report = build_report(sequences, config.release_direction, config.quiet_reset_s, drops, command)
+    for p in write_report(report, model.classes, Path(args.out)):
+        console.print(f"wrote {p}")
+    k = "0.25"
+    console.print(
+        f"t_th 0.25: accuracy {100 * report['accuracy_by_tth'][k]:.2f} %, false releases "
+        f"{100 * report['false_release_rate_by_tth'][k]:.2f} % "
+        f"(95% bound {100 * report['false_release_upper95_by_tth'][k]:.2f} %), "
+        f"id. time {report['identification_time_mean_s_by_tth'][k]:.3f} s, drops {drops}"
+    )
+    return 0
+
+
+def _cmd_train(args: argparse.Namespace) -> int:
+    from rich.console import Console
+
+    from letgo.controller import ControllerConfig
+    from letgo.sim.scenario import load_scenario
+    from letgo.sim.training import train_model, training_scenario
+
+    scenario = (
+        load_scenario(args.scenario)
+        if args.scenario
+        else training_scenario(args.seed, args.per_class)
+    )
+    bar, update = _progress(f"simulating {len(scenario.trials)} training trials")
+    with bar:
+        model = train_model(scenario, ControllerConfig(), workers=args.workers, progress=update)
+    model.save(args.out)
+    Console().print(f"wrote {args.out}: samples per class {model.metadata['n_samples_per_class']}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="letgo", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -187,6 +254,29 @@ def build_parser() -> argparse.ArgumentParser:
     fig2.add_argument("--out", default="letgo-fig2")
     fig2.add_argument("--json", action="store_true")
     fig2.set_defaults(func=_cmd_fig2)
+
+    train = sub.add_parser("train", help="train a direction model from simulated labelled trials")
+    train.add_argument("--scenario", help="labelled training scenario (default: the cube set)")
+    train.add_argument("--per-class", type=int, default=8)
+    train.add_argument("--seed", type=int, default=0)
+    train.add_argument("--workers", type=int, default=None)
+    train.add_argument("--out", required=True)
+    train.set_defaults(func=_cmd_train)
+
+    protocol = sub.add_parser("protocol", help="write the evaluation protocol's scenario file")
+    protocol.add_argument("--shapes", nargs="+", default=["cube", "cylinder", "octagonal_prism"])
+    protocol.add_argument("--per-class", type=int, default=100)
+    protocol.add_argument("--seed", type=int, default=1)
+    protocol.add_argument("--no-sequences", action="store_true")
+    protocol.add_argument("--out", required=True)
+    protocol.set_defaults(func=_cmd_protocol)
+
+    ev = sub.add_parser("evaluate", help="accuracy, false releases, identification time vs t_th")
+    ev.add_argument("--model", required=True)
+    ev.add_argument("--scenarios", nargs="+", required=True)
+    ev.add_argument("--out", required=True)
+    ev.add_argument("--workers", type=int, default=None)
+    ev.set_defaults(func=_cmd_evaluate)
     return parser
 
 

@@ -54,3 +54,35 @@ def write_results(results: list[TrialResult], out_dir: Path) -> Path:
         for r in results:
             fh.write(json.dumps(r.to_json()) + "\n")
     return path
+
+
+def evaluate_scenarios(
+    scenarios: list[Scenario],
+    model: GaussianDirectionClassifier,
+    controller_config: ControllerConfig,
+    workers: int | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> tuple[list, int]:
+    """Simulate every trial once with releasing disabled and return its decision sequences
+    (for the offline sweep of release rules) and the number of drops."""
+    from dataclasses import replace
+
+    from letgo.sim.protocol import decision_sequence
+
+    never = replace(controller_config, t_th_s=1e9)
+    sequences, drops = [], 0
+    trials = [(sc, t) for sc in scenarios for t in sc.trials]
+    done = 0
+    for sc in scenarios:
+        offset = done
+
+        def report(i: int, n: int, offset: int = offset) -> None:
+            if progress is not None:
+                progress(offset + i, len(trials))
+
+        results = run_scenario(sc, model, never, workers=workers, progress=report)
+        done += len(results)
+        for trial, r in zip(sc.trials, results, strict=True):
+            sequences.append(decision_sequence(trial, r, model.classes))
+            drops += r.dropped
+    return sequences, drops

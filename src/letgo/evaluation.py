@@ -1,0 +1,223 @@
+"""Offline evaluation of release rules over recorded decision sequences (paper Sect. 3.2).
+
+The classifier's posterior and MAP direction do not depend on the release rule, so each trial
+is simulated (or replayed) **once** with releasing disabled and its per-frame sequence —
+time, event flag, MAP direction, posterior — is swept under every rule afterwards. This is
+what makes a ``t_th`` sweep over a thousand trials cheap.
+
+The ``t_th`` rule replays :class:`letgo.release.ReleaseRule` exactly as the controller runs
+it (event frames only; a new episode after ``quiet_reset_s`` without an event restarts the
+clock). The *decision* of a trial at a given ``t_th`` is the first direction that stays the MAP
+class for ``t_th`` (the paper's identification; for ``h*`` it is the release), or
+``undecided``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy import stats
+
+UNDECIDED = "undecided"
+
+
+@dataclass
+class DecisionSequence:
+    """One trial's per-frame classification, with its ground truth.
+
+    Attributes:
+        label: the true class (a model class, or e.g. ``twist``/``bump`` for trials that must
+            not release and are no class of the model).
+        onset_s: when the labelled perturbation began (identification times count from here).
+        must_release: whether releasing is right in this trial.
+        t_s, event, direction: per frame; ``direction`` is the MAP class on event frames.
+        log_posterior: ``(n, n_classes)`` per frame (NaN rows where no update happened).
+        classes: the model's classes.
+    """
+
+    label: str
+    onset_s: float
+    must_release: bool
+    t_s: NDArray[np.float64]
+    event: NDArray[np.bool_]
+    direction: list[str | None]
+    log_posterior: NDArray[np.float64]
+    classes: tuple[str, ...]
+    meta: dict[str, Any] = field(default_factory=dict)
+
+
+def first_consistent(
+    seq: DecisionSequence,
+    t_th_s: float,
+    quiet_reset_s: float,
+    target: str | None = None,
+    from_s: float = -math.inf,
+) -> tuple[str, float] | None:
+    """The first (direction, time) at which one direction has been the MAP class on event
+    frames for ``t_th_s`` (restarting at each change of direction and each new episode), as
+    Algorithm 1 lines 16-21 do. With ``target`` only that direction decides (the release).
+    Frames before ``from_s`` are ignored."""
+    current: str | None = None
+    t_star = 0.0
+    last_event = -math.inf
+    for t, ev, d in zip(seq.t_s, seq.event, seq.direction, strict=True):
+        if not ev or d is None or t < from_s:
+            continue
+        if t - last_event >= quiet_reset_s:
+            current = None
+        last_event = t
+        if d != current:
+            current, t_star = d, t
+        if t - t_star >= t_th_s - 1e-9 and (target is None or d == target):
+            return d, float(t)
+    return None
+
+
+def sprt_release(
+    seq: DecisionSequence,
+    target: str,
+    alpha: float,
+    dependence_frames: float,
+    quiet_reset_s: float,
+) -> float | None:
+    """Beyond the paper: a sequential test on the likelihoods instead of a dwell time.
+
+    On event frames it accumulates ``Lambda = sum_k [log p(X_k | h*) - max_{j != h*} log
+    p(X_k | h^j)] / m`` within an episode (reset at a new episode, floored at 0 like a CUSUM)
+    and releases when ``Lambda >= log(1 / alpha)``. Consecutive frames share most of their
+    window and filter state, so they are far from independent; dividing by ``m``
+    (``dependence_frames``) counts ``m`` correlated frames as one observation. Under that
+    independence assumption Wald's bound gives a false-release probability of at most
+    ``alpha`` per episode. Returns the release time or None.
+    """
+    k = seq.classes.index(target)
+    others = [j for j in range(len(seq.classes)) if j != k]
+    threshold = math.log(1.0 / alpha)
+    lam = 0.0
+    last_event = -math.inf
+    for t, ev, lp in zip(seq.t_s, seq.event, seq.log_posterior, strict=True):
+        if not ev or not np.isfinite(lp).all():
+            continue
+        if t - last_event >= quiet_reset_s:
+            lam = 0.0
+        last_event = t
+        lam = max(0.0, lam + (lp[k] - lp[others].max()) / dependence_frames)
+        if lam >= threshold:
+            return float(t)
+    return None
+
+
+def clopper_pearson_upper(k: int, n: int, confidence: float = 0.95) -> float:
+    """One-sided upper confidence bound of a binomial rate (exact)."""
+    if n == 0:
+        return 1.0
+    if k >= n:
+        return 1.0
+    return float(stats.beta.ppf(confidence, k + 1, n - k))
+
+
+@dataclass
+class SweepResult:
+    t_th_s: float
+    accuracy: float
+    false_release_rate: float
+    false_release_upper95: float
+    identification_mean_s: float
+    identification_mean_plus_3sd_s: float
+    confusion: dict[str, dict[str, int]]
+    release_rate_on_pulls: float
+
+
+def sweep(
+    sequences: Sequence[DecisionSequence],
+    t_th_values: Sequence[float],
+    target: str,
+    quiet_reset_s: float,
+) -> list[SweepResult]:
+    """The ``t_th`` rule at every ``t_th`` over the same sequences."""
+    out = []
+    rows = sorted({s.label for s in sequences})
+    for t_th in t_th_values:
+        confusion: dict[str, dict[str, int]] = {r: {} for r in rows}
+        correct = n_scored = 0
+        false_rel = n_no = 0
+        pulls_released = n_pulls = 0
+        id_times = []
+        for s in sequences:
+            # Identification counts from the labelled perturbation's onset (as the paper's
+            # Fig. 7 does); releases count from the start of the handover.
+            first = first_consistent(s, t_th, quiet_reset_s, from_s=s.onset_s)
+            decided = first[0] if first else UNDECIDED
+            confusion[s.label][decided] = confusion[s.label].get(decided, 0) + 1
+            if s.label in s.classes:
+                n_scored += 1
+                if decided == s.label:
+                    correct += 1
+                    if first is not None and s.label != "joint_grasp":
+                        id_times.append(first[1] - s.onset_s)
+            rel = first_consistent(s, t_th, quiet_reset_s, target)
+            if s.must_release:
+                n_pulls += 1
+                # Released before the pull began (a sequence's earlier perturbation): false.
+                premature = rel is not None and rel[1] < s.onset_s
+                pulls_released += rel is not None and not premature
+                n_no += premature
+                false_rel += premature
+            else:
+                n_no += 1
+                false_rel += rel is not None
+        ids = np.array(id_times)
+        out.append(
+            SweepResult(
+                t_th_s=float(t_th),
+                accuracy=correct / max(n_scored, 1),
+                false_release_rate=false_rel / max(n_no, 1),
+                false_release_upper95=clopper_pearson_upper(false_rel, n_no),
+                identification_mean_s=float(ids.mean()) if len(ids) else math.nan,
+                identification_mean_plus_3sd_s=float(ids.mean() + 3 * ids.std())
+                if len(ids)
+                else math.nan,
+                confusion=confusion,
+                release_rate_on_pulls=pulls_released / max(n_pulls, 1),
+            )
+        )
+    return out
+
+
+def sprt_summary(
+    sequences: Sequence[DecisionSequence],
+    target: str,
+    alpha: float,
+    dependence_frames: float,
+    quiet_reset_s: float,
+) -> dict[str, float]:
+    false_rel = n_no = released = n_pulls = 0
+    times = []
+    for s in sequences:
+        t = sprt_release(s, target, alpha, dependence_frames, quiet_reset_s)
+        if s.must_release:
+            n_pulls += 1
+            if t is not None and t < s.onset_s:
+                n_no += 1
+                false_rel += 1
+            elif t is not None:
+                released += 1
+                times.append(t - s.onset_s)
+        else:
+            n_no += 1
+            false_rel += t is not None
+    tt = np.array(times)
+    return {
+        "alpha": alpha,
+        "dependence_frames": dependence_frames,
+        "release_rate_on_pulls": released / max(n_pulls, 1),
+        "false_release_rate": false_rel / max(n_no, 1),
+        "false_release_upper95": clopper_pearson_upper(false_rel, n_no),
+        "release_time_mean_s": float(tt.mean()) if len(tt) else math.nan,
+        "release_time_mean_plus_3sd_s": float(tt.mean() + 3 * tt.std()) if len(tt) else math.nan,
+    }

@@ -1,0 +1,179 @@
+"""The evaluation report: ``report.json``, ``report.md`` and figures like the paper's Fig. 7-8
+and Tables 1-2."""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+from letgo.evaluation import UNDECIDED, DecisionSequence, sprt_summary, sweep
+
+T_TH_VALUES = tuple(round(x, 2) for x in np.arange(0.0, 0.51, 0.05))
+SPRT_ALPHAS = (1e-2, 1e-3, 1e-4)
+
+
+def _key(t: float) -> str:
+    return f"{t:.2f}"
+
+
+def build_report(
+    sequences: Sequence[DecisionSequence],
+    target: str,
+    quiet_reset_s: float,
+    drops: int,
+    command: str,
+    dependence_frames: float = 5.0,
+) -> dict[str, Any]:
+    results = sweep(sequences, T_TH_VALUES, target, quiet_reset_s)
+    by = {_key(r.t_th_s): r for r in results}
+    seq = [s for s in sequences if s.label == "sequence"]
+    seq_results = sweep(seq, T_TH_VALUES, target, quiet_reset_s) if seq else []
+    per_object: dict[str, Any] = {}
+    for obj in sorted({s.meta.get("object", "?") for s in sequences}):
+        subset = [s for s in sequences if s.meta.get("object") == obj]
+        r = sweep(subset, (0.25,), target, quiet_reset_s)[0]
+        per_object[obj] = {
+            "n_trials": len(subset),
+            "accuracy": r.accuracy,
+            "false_release_rate": r.false_release_rate,
+            "identification_time_mean_s": r.identification_mean_s,
+        }
+    n_no = sum(1 for s in sequences if not s.must_release)
+    report: dict[str, Any] = {
+        "command": command,
+        "n_trials": len(sequences),
+        "n_must_not_release": n_no,
+        "release_direction": target,
+        "t_th_values": [_key(t) for t in T_TH_VALUES],
+        "accuracy_by_tth": {k: r.accuracy for k, r in by.items()},
+        "false_release_rate_by_tth": {k: r.false_release_rate for k, r in by.items()},
+        "false_release_upper95_by_tth": {k: r.false_release_upper95 for k, r in by.items()},
+        "release_rate_on_pulls_by_tth": {k: r.release_rate_on_pulls for k, r in by.items()},
+        "identification_time_mean_s_by_tth": {k: r.identification_mean_s for k, r in by.items()},
+        "identification_time_mean_plus_3sd_s_by_tth": {
+            k: r.identification_mean_plus_3sd_s for k, r in by.items()
+        },
+        "confusion_by_tth": {k: r.confusion for k, r in by.items()},
+        "drops": drops,
+        "sequence_trials": len(seq),
+        "sequence_false_releases": {
+            _key(r.t_th_s): round(r.false_release_rate * len(seq)) for r in seq_results
+        },
+        "sequence_releases_on_pull": {
+            _key(r.t_th_s): round(r.release_rate_on_pulls * len(seq)) for r in seq_results
+        },
+        "per_object_at_0.25": per_object,
+        "sprt": [
+            sprt_summary(sequences, target, a, dependence_frames, quiet_reset_s)
+            for a in SPRT_ALPHAS
+        ],
+    }
+    return report
+
+
+def _clean(x: Any) -> Any:
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    if isinstance(x, dict):
+        return {k: _clean(v) for k, v in x.items()}
+    if isinstance(x, list):
+        return [_clean(v) for v in x]
+    return x
+
+
+def _confusion_table(confusion: dict[str, dict[str, int]], columns: Sequence[str]) -> list[str]:
+    cols = [*columns, UNDECIDED]
+    lines = ["| true \\ decided | " + " | ".join(cols) + " |", "|---" * (len(cols) + 1) + "|"]
+    for row, counts in confusion.items():
+        n = max(sum(counts.values()), 1)
+        cells = [f"{100 * counts.get(c, 0) / n:.1f}" for c in cols]
+        lines.append(f"| {row} (n={n}) | " + " | ".join(cells) + " |")
+    return lines
+
+
+def write_report(report: dict[str, Any], classes: Sequence[str], out: Path) -> list[Path]:
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "report.json").write_text(json.dumps(_clean(report), indent=1))
+    t = [float(k) for k in report["t_th_values"]]
+    keys = report["t_th_values"]
+    figs = []
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    ax.plot(t, [100 * report["accuracy_by_tth"][k] for k in keys], "o-")
+    ax.set_xlabel("$t_{th}$ (s)")
+    ax.set_ylabel("accuracy (%)")
+    ax.set_title("Identification accuracy (cf. paper Fig. 8)")
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    figs.append(out / "fig8_accuracy.png")
+    fig.savefig(figs[-1], dpi=120)
+    plt.close(fig)
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    mean = [report["identification_time_mean_s_by_tth"][k] for k in keys]
+    p3 = [report["identification_time_mean_plus_3sd_s_by_tth"][k] for k in keys]
+    ax.plot(t, mean, "-", label="mean $\\mu$")
+    ax.plot(t, p3, "--", label="$\\mu + 3\\sigma$")
+    ax.plot(t, t, "r:", label="$t_{th}$ (lower bound)")
+    ax.set_xlabel("$t_{th}$ (s)")
+    ax.set_ylabel("identification time (s)")
+    ax.set_title("Identification speed (cf. paper Fig. 7)")
+    ax.legend()
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    figs.append(out / "fig7_identification_time.png")
+    fig.savefig(figs[-1], dpi=120)
+    plt.close(fig)
+    md = [
+        "# letgo evaluation report",
+        "",
+        f"Command: `{report['command']}`",
+        "",
+        f"- trials: {report['n_trials']} ({report['n_must_not_release']} must not release)",
+        f"- drops: {report['drops']}",
+        f"- Sect. 3.3 sequences: {report['sequence_trials']}",
+        "",
+        "## The t_th rule",
+        "",
+        "| t_th (s) | accuracy (%) | false releases (%) | 95% upper bound (%) | pulls released (%) "
+        "| id. time mean (s) | mean + 3 sd (s) |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for k in keys:
+        md.append(
+            f"| {k} | {100 * report['accuracy_by_tth'][k]:.2f} "
+            f"| {100 * report['false_release_rate_by_tth'][k]:.2f} "
+            f"| {100 * report['false_release_upper95_by_tth'][k]:.2f} "
+            f"| {100 * report['release_rate_on_pulls_by_tth'][k]:.1f} "
+            f"| {report['identification_time_mean_s_by_tth'][k]:.3f} "
+            f"| {report['identification_time_mean_plus_3sd_s_by_tth'][k]:.3f} |"
+        )
+    for k in ("0.15", "0.25"):
+        md += ["", f"## Confusion at t_th = {k} s (rows true, % per row)", ""]
+        md += _confusion_table(report["confusion_by_tth"][k], classes)
+    md += ["", "## Per object at t_th = 0.25 s", "", "| object | trials | accuracy (%) | "
+           "false releases (%) | id. time mean (s) |", "|---|---|---|---|---|"]  # fmt: skip
+    for obj, r in report["per_object_at_0.25"].items():
+        md.append(
+            f"| {obj} | {r['n_trials']} | {100 * r['accuracy']:.2f} "
+            f"| {100 * r['false_release_rate']:.2f} | {r['identification_time_mean_s']:.3f} |"
+        )
+    md += ["", "## Sequential test (beyond the paper)", "",
+           "| alpha | pulls released (%) | false releases (%) | 95% upper bound (%) | "
+           "release time mean (s) | mean + 3 sd (s) |", "|---|---|---|---|---|---|"]  # fmt: skip
+    for r in report["sprt"]:
+        md.append(
+            f"| {r['alpha']:g} | {100 * r['release_rate_on_pulls']:.1f} "
+            f"| {100 * r['false_release_rate']:.2f} | {100 * r['false_release_upper95']:.2f} "
+            f"| {r['release_time_mean_s']:.3f} | {r['release_time_mean_plus_3sd_s']:.3f} |"
+        )
+    md += ["", "Figures: " + ", ".join(f"`{p.name}`" for p in figs), ""]
+    (out / "report.md").write_text("\n".join(md))
+    return [out / "report.json", out / "report.md", *figs]

@@ -1,0 +1,149 @@
+"""The evaluation protocol (issue: reproduce Sect. 3.2-3.3 at scale) and decision sequences
+from simulated trials.
+
+``protocol_scenario`` varies what the paper's 48 trials could not: grasp force, pull
+magnitude (1-5 N), rise time, off-axis angle (up to 20 degrees) and sensor noise, on any
+objects; twists and bumps are included as trials that must not release, and the Sect. 3.3
+sequences (two non-release perturbations, then a backward pull) as trials that must release
+on the pull only.
+"""
+
+from __future__ import annotations
+
+import itertools
+from typing import Any
+
+import numpy as np
+
+from letgo.evaluation import DecisionSequence
+from letgo.sim.handover import TrialResult
+from letgo.sim.scenario import Scenario, Trial, parse_scenario
+
+PULL_CLASSES = ("back", "front", "up", "down")
+NON_RELEASE = ("front", "up", "down", "twist", "bump")
+
+
+def _pull(rng: np.random.Generator, direction: str, onset: float) -> dict[str, Any]:
+    rise = float(rng.uniform(0.2, 0.8))
+    return {
+        "kind": "pull",
+        "direction": direction,
+        "magnitude": float(rng.uniform(1.0, 5.0)),
+        "onset": onset,
+        "duration": rise + float(rng.uniform(0.8, 1.5)),
+        "rise": rise,
+        "off_axis_deg": float(rng.uniform(0.0, 20.0)),
+        "tremor": float(rng.uniform(0.0, 0.08)),
+    }
+
+
+def _twist(rng: np.random.Generator, onset: float) -> dict[str, Any]:
+    axis = str(rng.choice(["roll", "-roll", "pitch", "-pitch", "yaw", "-yaw"]))
+    rise = float(rng.uniform(0.2, 0.6))
+    return {
+        "kind": "torque",
+        "axis": axis,
+        "magnitude": float(rng.uniform(0.01, 0.04)),
+        "onset": onset,
+        "duration": rise + float(rng.uniform(0.6, 1.2)),
+        "rise": rise,
+    }
+
+
+def _bump(rng: np.random.Generator, onset: float) -> dict[str, Any]:
+    direction = str(rng.choice(["back", "front", "up", "down", "left", "right"]))
+    return {
+        "kind": "impulse",
+        "direction": direction,
+        "magnitude": float(rng.uniform(3.0, 10.0)),
+        "onset": onset,
+        "duration": 0.02,
+        "rise": 0.0,
+    }
+
+
+def _hold(rng: np.random.Generator, onset: float) -> dict[str, Any]:
+    return {
+        "kind": "hold",
+        "magnitude": float(rng.uniform(0.1, 0.5)),
+        "onset": onset,
+        "duration": 3.0,
+        "rise": 0.3,
+        "tremor": float(rng.uniform(0.02, 0.1)),
+    }
+
+
+def _perturbation(rng: np.random.Generator, label: str, onset: float) -> dict[str, Any]:
+    if label in PULL_CLASSES:
+        return _pull(rng, label, onset)
+    if label == "twist":
+        return _twist(rng, onset)
+    if label == "bump":
+        return _bump(rng, onset)
+    return _hold(rng, onset)
+
+
+def protocol_scenario(
+    seed: int, shapes: tuple[str, ...], per_class: int, sequences: bool = True
+) -> Scenario:
+    """``per_class`` trials of each class (the four pulls, joint grasp, twists, bumps) per
+    object, plus (with ``sequences``) every ordered pair of non-release perturbations followed
+    by a backward pull, once per object."""
+    rng = np.random.default_rng(seed)
+    trials: list[dict[str, Any]] = []
+    for shape in shapes:
+        for label in (*PULL_CLASSES, "joint_grasp", "twist", "bump"):
+            for k in range(per_class):
+                trials.append(
+                    {
+                        "name": f"{shape}-{label}-{k}",
+                        "label": label,
+                        "object": {"shape": shape, "mass": float(rng.uniform(0.04, 0.1))},
+                        "grasp_force": float(rng.uniform(1.7, 3.0)),
+                        "sensor_noise": float(rng.uniform(0.5, 2.0)),
+                        "perturbations": [_perturbation(rng, label, 0.5)],
+                    }
+                )
+        if sequences:
+            for a, b in itertools.permutations(NON_RELEASE, 2):
+                p1 = _perturbation(rng, a, 0.5)
+                p2 = _perturbation(rng, b, p1["onset"] + p1["duration"] + 0.8)
+                p3 = _pull(rng, "back", p2["onset"] + p2["duration"] + 0.8)
+                p3["magnitude"] = max(p3["magnitude"], 2.0)
+                trials.append(
+                    {
+                        "name": f"{shape}-sequence-{a}-{b}",
+                        "label": "sequence",
+                        "object": {"shape": shape, "mass": float(rng.uniform(0.04, 0.1))},
+                        "perturbations": [p1, p2, p3],
+                    }
+                )
+    return parse_scenario({"seed": seed, "trials": trials})
+
+
+def decision_sequence(
+    trial: Trial, result: TrialResult, classes: tuple[str, ...]
+) -> DecisionSequence:
+    """A trial's per-frame decisions and its ground truth."""
+    label = trial.label or "unlabelled"
+    s = result.series
+    n = len(s["t"])
+    logp = np.full((n, len(classes)), np.nan)
+    for i, p in enumerate(s["posterior"]):
+        if p is not None:
+            logp[i] = np.log(np.maximum(p, 1e-300))
+    last = trial.perturbations[-1]
+    must_release = label in ("back", "sequence")
+    onset = last.onset if label == "sequence" else trial.perturbations[0].onset
+    directions = [d if e else None for d, e in zip(s["direction"], s["event"], strict=True)]
+    return DecisionSequence(
+        label=label,
+        onset_s=onset,
+        must_release=must_release,
+        t_s=np.asarray(s["t"], dtype=np.float64),
+        event=np.asarray(s["event"], dtype=bool),
+        direction=directions,
+        log_posterior=logp,
+        classes=classes,
+        meta={"object": trial.object.shape, "name": trial.name, "dropped": result.dropped},
+    )

@@ -1,0 +1,84 @@
+"""The offline release-rule sweep against hand-made decision sequences."""
+
+import math
+
+import numpy as np
+import pytest
+
+from letgo.evaluation import (
+    UNDECIDED,
+    DecisionSequence,
+    clopper_pearson_upper,
+    first_consistent,
+    sprt_release,
+    sweep,
+)
+
+CLASSES = ("back", "front", "joint_grasp")
+
+
+def seq(label: str, directions: list[str | None], onset: float = 0.0, must=None, dt=0.01):
+    n = len(directions)
+    t = np.arange(n) * dt
+    ll = {
+        "back": [0.0, -20.0, -20.0],
+        "front": [-20.0, 0.0, -20.0],
+        "joint_grasp": [-20.0, -20.0, 0.0],
+    }
+    logp = np.array([ll[d] if d else [np.nan] * 3 for d in directions])
+    return DecisionSequence(
+        label, onset, label == "back" if must is None else must, t,
+        np.array([d is not None for d in directions]), directions, logp, CLASSES,
+    )  # fmt: skip
+
+
+def test_first_consistent_is_algorithm_1() -> None:
+    s = seq("back", ["front"] * 10 + ["back"] * 30)
+    d, t = first_consistent(s, 0.05, quiet_reset_s=0.3)
+    assert d == "front" and t == pytest.approx(0.05)
+    d, t = first_consistent(s, 0.25, quiet_reset_s=0.3, target="back")
+    assert d == "back" and t == pytest.approx(0.10 + 0.25)
+    assert first_consistent(s, 0.5, 0.3) is None
+    # A quiet spell (no event frames) longer than quiet_reset_s restarts the clock.
+    gap = seq("back", ["back"] * 20 + [None] * 40 + ["back"] * 20)
+    assert first_consistent(gap, 0.25, 0.3) is None
+    assert first_consistent(gap, 0.25, 1.0) is not None
+
+
+def test_sweep_counts_accuracy_false_releases_and_times() -> None:
+    sequences = [
+        seq("back", [None] * 10 + ["back"] * 40, onset=0.1),
+        seq("front", ["front"] * 40),
+        seq("front", ["back"] * 12 + ["front"] * 40),  # a false release at t_th <= 0.11
+        seq("joint_grasp", ["joint_grasp"] * 50),
+    ]
+    lo, hi = sweep(sequences, [0.05, 0.2], "back", quiet_reset_s=0.3)
+    assert lo.accuracy == pytest.approx(3 / 4) and hi.accuracy == 1.0
+    assert lo.false_release_rate == pytest.approx(1 / 3) and hi.false_release_rate == 0.0
+    assert hi.identification_mean_s == pytest.approx((0.2 + 0.2 + 0.32) / 3)
+    assert hi.confusion["front"] == {"front": 2}
+    assert hi.release_rate_on_pulls == 1.0
+    assert lo.false_release_upper95 > lo.false_release_rate
+
+
+def test_a_release_before_a_sequences_pull_is_false() -> None:
+    s = seq("sequence", ["back"] * 40 + [None] * 50 + ["back"] * 40, onset=0.9, must=True)
+    (r,) = sweep([s], [0.25], "back", quiet_reset_s=0.3)
+    assert r.false_release_rate == 1.0 and r.release_rate_on_pulls == 0.0
+
+
+def test_clopper_pearson() -> None:
+    assert clopper_pearson_upper(0, 100) == pytest.approx(1 - 0.05 ** (1 / 100))
+    assert clopper_pearson_upper(0, 1000) < 0.003
+    assert clopper_pearson_upper(5, 5) == 1.0
+
+
+def test_sprt_needs_evidence_in_proportion_to_alpha() -> None:
+    s = seq("back", ["back"] * 100)
+    fast = sprt_release(s, "back", alpha=1e-2, dependence_frames=5.0, quiet_reset_s=0.3)
+    slow = sprt_release(s, "back", alpha=1e-4, dependence_frames=5.0, quiet_reset_s=0.3)
+    assert fast is not None and slow is not None and slow > fast
+    # 20 nats per frame / 5 frames: log(1/alpha) = 4.6 nats needs 2 frames.
+    assert fast == pytest.approx(0.01)
+    assert sprt_release(seq("front", ["front"] * 100), "back", 1e-2, 5.0, 0.3) is None
+    assert UNDECIDED == "undecided" and math.isfinite(slow)
