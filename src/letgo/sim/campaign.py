@@ -64,7 +64,9 @@ def evaluate_scenarios(
     progress: Callable[[int, int], None] | None = None,
 ) -> tuple[list, int]:
     """Simulate every trial once with releasing disabled and return its decision sequences
-    (for the offline sweep of release rules) and the number of drops."""
+    (for the offline sweep of release rules) and the number of drops in trials that must not
+    release (with releasing disabled, a strong backward pull may take the object out of the
+    hand: that is a handover, not a drop)."""
     from dataclasses import replace
 
     from letgo.sim.protocol import decision_sequence
@@ -83,6 +85,7 @@ def evaluate_scenarios(
         results = run_scenario(sc, model, never, workers=workers, progress=report)
         done += len(results)
         for trial, r in zip(sc.trials, results, strict=True):
-            sequences.append(decision_sequence(trial, r, model.classes))
-            drops += r.dropped
+            seq = decision_sequence(trial, r, model.classes)
+            sequences.append(seq)
+            drops += r.dropped and not seq.must_release
     return sequences, drops

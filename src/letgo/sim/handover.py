@@ -43,7 +43,7 @@ from letgo.sim.biotac_emulator import (
     combine_contacts,
     contact_from_mujoco,
 )
-from letgo.sim.fingertips import HandIndex
+from letgo.sim.fingertips import HandIndex, fingertip_kinematics
 from letgo.sim.grasps import get_grasp
 from letgo.sim.hand_model import TIP_GEOM
 from letgo.sim.objects import OBJECT_BODY, OBJECT_GEOM, get_object
@@ -181,14 +181,28 @@ class HandoverSim:
         # The keyframe's torques held the object offline and include the fingers' gravity
         # compensation; the low level adds that itself, so keep the rest, scaled to the
         # trial's grasp force.
-        squeeze = self.grasp.hold.squeeze_N
         grasp_force = trial.grasp_force or self.config.default_grasp_force_N
-        scale = grasp_force / squeeze
+        scale = grasp_force / self.grasp.hold.squeeze_N
         bias = np.zeros(N_JOINTS)
         bias[self.index.finger_mask] = self.data.qfrc_bias[self.index.finger_dof_all]
         tau = np.zeros(N_JOINTS)
         tau[self._motor] = self.data.ctrl[self._motor]
-        self.grasp_efforts_Nm = (tau - bias) * scale
+        # Split off the share of the object's weight the fingers carry, so that only the
+        # squeeze scales and the weight is that of this trial's object (a 2x squeeze on the
+        # weight share too lifted round objects out of the pinch).
+        fk = fingertip_kinematics(m, self.data, self.index)
+        R_B = self.data.xmat[self.index.base_id].reshape(3, 3)
+        share = np.asarray(self.grasp.hold.weight_share)
+        g = np.asarray(m.opt.gravity)
+
+        def weight_efforts(mass_kg: float) -> NDArray[np.float64]:
+            out = np.zeros(N_JOINTS)
+            for f, joints in enumerate(self.index.finger_joint_idx):
+                out[joints] = (R_B.T @ (-share[f] * mass_kg * g)) @ fk.jacobians[f]
+            return out
+
+        squeeze = tau - bias - weight_efforts(self.grasp.object_mass_kg)
+        self.grasp_efforts_Nm = scale * squeeze + weight_efforts(self.obj.mass_kg)
         self.z0 = float(self.data.xpos[self._obj_body][2])
 
     # -- sensing -----------------------------------------------------------------------------

@@ -20,6 +20,10 @@ from letgo.sim.handover import TrialResult
 from letgo.sim.scenario import Scenario, Trial, parse_scenario
 
 PULL_CLASSES = ("back", "front", "up", "down")
+GRASP_FORCE_RANGE_N = (1.7, 2.3)
+"""Squeeze per finger varied over this range. The stored grasps of round objects are stable
+only up to about 2-2.5 N in the simulator: squeezed harder, the cylinder rolls out of the pinch
+(even with nobody touching it), so the range stops there."""
 NON_RELEASE = ("front", "up", "down", "twist", "bump")
 
 
@@ -99,7 +103,9 @@ def protocol_scenario(
                         "name": f"{shape}-{label}-{k}",
                         "label": label,
                         "object": {"shape": shape, "mass": float(rng.uniform(0.04, 0.1))},
-                        "grasp_force": float(rng.uniform(1.7, 3.0)),
+                        "grasp_force": float(
+                            rng.uniform(GRASP_FORCE_RANGE_N[0], GRASP_FORCE_RANGE_N[1])
+                        ),
                         "sensor_noise": float(rng.uniform(0.5, 2.0)),
                         "perturbations": [_perturbation(rng, label, 0.5)],
                     }
