@@ -7,9 +7,12 @@ what makes a ``t_th`` sweep over a thousand trials cheap.
 
 The ``t_th`` rule replays :class:`letgo.release.ReleaseRule` exactly as the controller runs
 it (event frames only; a new episode after ``quiet_reset_s`` without an event restarts the
-clock). The *decision* of a trial at a given ``t_th`` is the first direction that stays the MAP
-class for ``t_th`` (the paper's identification; for ``h*`` it is the release), or
-``undecided``.
+clock). The *decision* of a trial at a given ``t_th`` (the paper's identification, Tables 1-2)
+is the first **pulling direction** that stays the MAP class for ``t_th`` from the perturbation's
+onset; a trial in which no direction is ever identified is decided as the first holding state
+that was (``joint_grasp``, then ``relax``), else ``undecided``. Holding states do not end the
+identification: the paper's tables, too, count a pull as "joint grasp" when its direction was
+never identified. Releases count from the start of the handover, whatever came first.
 """
 
 from __future__ import annotations
@@ -51,17 +54,36 @@ class DecisionSequence:
     meta: dict[str, Any] = field(default_factory=dict)
 
 
+HOLDING_STATES = ("joint_grasp", "relax")
+
+
+def decide(seq: DecisionSequence, t_th_s: float, quiet_reset_s: float) -> tuple[str, float] | None:
+    """The trial's decision (module docstring): a pulling direction first, else a holding
+    state."""
+    directional = tuple(c for c in seq.classes if c not in HOLDING_STATES)
+    found = first_consistent(seq, t_th_s, quiet_reset_s, directional, from_s=seq.onset_s)
+    if found is not None:
+        return found
+    for state in HOLDING_STATES:
+        if state in seq.classes:
+            found = first_consistent(seq, t_th_s, quiet_reset_s, (state,), from_s=seq.onset_s)
+            if found is not None:
+                return found
+    return None
+
+
 def first_consistent(
     seq: DecisionSequence,
     t_th_s: float,
     quiet_reset_s: float,
-    target: str | None = None,
+    target: str | tuple[str, ...] | None = None,
     from_s: float = -math.inf,
 ) -> tuple[str, float] | None:
     """The first (direction, time) at which one direction has been the MAP class on event
     frames for ``t_th_s`` (restarting at each change of direction and each new episode), as
     Algorithm 1 lines 16-21 do. With ``target`` only that direction decides (the release).
-    Frames before ``from_s`` are ignored."""
+    ``target`` may be a tuple of classes. Frames before ``from_s`` are ignored."""
+    targets = (target,) if isinstance(target, str) else target
     current: str | None = None
     t_star = 0.0
     last_event = -math.inf
@@ -73,7 +95,7 @@ def first_consistent(
         last_event = t
         if d != current:
             current, t_star = d, t
-        if t - t_star >= t_th_s - 1e-9 and (target is None or d == target):
+        if t - t_star >= t_th_s - 1e-9 and (targets is None or d in targets):
             return d, float(t)
     return None
 
@@ -151,14 +173,14 @@ def sweep(
         for s in sequences:
             # Identification counts from the labelled perturbation's onset (as the paper's
             # Fig. 7 does); releases count from the start of the handover.
-            first = first_consistent(s, t_th, quiet_reset_s, from_s=s.onset_s)
+            first = decide(s, t_th, quiet_reset_s)
             decided = first[0] if first else UNDECIDED
             confusion[s.label][decided] = confusion[s.label].get(decided, 0) + 1
             if s.label in s.classes:
                 n_scored += 1
                 if decided == s.label:
                     correct += 1
-                    if first is not None and s.label != "joint_grasp":
+                    if first is not None and s.label not in HOLDING_STATES:
                         id_times.append(first[1] - s.onset_s)
             rel = first_consistent(s, t_th, quiet_reset_s, target)
             if s.must_release:
