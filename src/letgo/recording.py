@@ -1,0 +1,1344 @@
+"""letgo's recording format: one MCAP file per trial, ROS 2 messages in CDR.
+
+A recording holds what the core saw (the raw :class:`~letgo.frames.SensorFrame` stream, as the
+Shadow hand's driver publishes it), what it decided, and the trial's labels, in a form that
+Foxglove, ``ros2 bag``, rosbags and mcap-ros2-support open as they are, and that
+:func:`read_recording` turns back into the exact frames for replay through the core.
+``docs/recordings.md`` is the format's reference (topics, message definitions, time base,
+metadata); the essentials:
+
+* ``/rh/tactile``, ``sr_robot_msgs/msg/BiotacAll`` (slots FF, MF, RF, LF, TH; letgo fills
+  TH, FF, MF and leaves RF and LF at zero), and ``/joint_states``, ``sensor_msgs/msg/JointState``
+  (``rh_WRJ2`` ... ``rh_THJ1``): one of each per frame, with the same stamp.
+* ``/letgo/decision``, ``letgo/msg/Decision``: one per core step.
+* ``geometry_msgs/msg/WrenchStamped`` on any topic, e.g. ``/receiver/wrench`` (simulator truth)
+  and ``/letgo/contact_force/TH`` (the core's fingertip force estimates).
+* Time: ROS time = ``time_base_ns + round(timestamp_s * 1e9)`` ns, ``time_base_ns`` = 1e18
+  (1e9 s) unless chosen otherwise, so that negative trial times (tare and calibration come
+  before t = 0) are valid ROS times. Timestamps are therefore kept to the nanosecond.
+* The trial's metadata: MCAP metadata records ``letgo.format`` and ``letgo`` (written first,
+  so a file cut short still says what it is), ``letgo.final`` (written on close) and a
+  ``letgo.json`` attachment with everything, for readers without ROS support.
+* Chunks are closed every ``frames_per_chunk`` frames (25 = 0.25 s at 100 Hz) and flushed to
+  the operating system, so a writer killed mid-trial loses at most that much.
+
+The container is written and parsed with the ``mcap`` package. The messages themselves are
+encoded here (little-endian plain CDR, byte for byte what rosbags and the ROS 2 middleware
+produce) from per-type templates, and decoded by small readers that are general in string and
+sequence lengths, so that messages from other writers (a ROS 2 node with PAC samples, another
+``frame_id``, another joint order) read too. A general serialiser (rosbags, mcap-ros2-support)
+costs 3 to 10 times more per message, which matters at seven messages per 10 ms frame; the
+tests check every message type against rosbags' serialiser and mcap-ros2-support's decoder.
+
+Layer: above the core. Imports :mod:`letgo.frames` (and :mod:`letgo.controller`'s
+``StepResult`` for type checking), never the simulator.
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import math
+import struct
+import warnings
+import zlib
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from io import BytesIO
+from pathlib import Path
+from types import TracebackType
+from typing import IO, TYPE_CHECKING, Any, Final
+
+import lz4.frame
+import numpy as np
+import zstandard
+from mcap.data_stream import ReadDataStream
+from mcap.opcode import Opcode
+from mcap.records import Attachment, Channel, Chunk, Message, Metadata, Schema
+from mcap.stream_reader import StreamReader
+from mcap.writer import CompressionType, Writer
+from numpy.typing import NDArray
+
+from letgo import __version__
+from letgo.frames import (
+    FINGERS,
+    JOINT_NAMES,
+    N_ELECTRODES,
+    N_FINGERS,
+    N_JOINTS,
+    SensorFrame,
+    check_frame_shapes,
+)
+
+if TYPE_CHECKING:
+    from letgo.controller import StepResult
+
+# --------------------------------------------------------------------------------------------
+# Format constants
+# --------------------------------------------------------------------------------------------
+
+FORMAT_NAME: Final = "letgo.recording"
+FORMAT_VERSION: Final = 1
+"""Version of the layout below; :func:`read_recording` refuses newer ones."""
+
+TACTILE_TOPIC: Final = "/rh/tactile"
+JOINT_STATES_TOPIC: Final = "/joint_states"
+DECISION_TOPIC: Final = "/letgo/decision"
+RECEIVER_WRENCH_TOPIC: Final = "/receiver/wrench"
+"""The receiver's ground-truth wrench on the object (simulator truth, scoring only)."""
+CONTACT_FORCE_TOPIC_PREFIX: Final = "/letgo/contact_force/"
+"""Followed by the finger (``TH``, ``FF``, ``MF``): the core's per-finger force estimate."""
+
+BIOTAC_ALL_SLOTS: Final[tuple[str, ...]] = ("FF", "MF", "RF", "LF", "TH")
+"""Finger of each ``BiotacAll.tactiles`` slot, the Shadow driver's order."""
+SLOT_OF_FINGER: Final[tuple[int, ...]] = tuple(BIOTAC_ALL_SLOTS.index(f) for f in FINGERS)
+"""``BiotacAll`` slot of each letgo finger (TH, FF, MF): 4, 0, 1."""
+JOINT_STATE_NAMES: Final[tuple[str, ...]] = tuple(f"rh_{j}" for j in JOINT_NAMES)
+"""``JointState.name`` as the Shadow driver spells it, in :data:`letgo.frames.JOINT_NAMES` order."""
+
+TACTILE_FRAME_ID: Final = "rh_distal"
+"""``header.frame_id`` of ``/rh/tactile`` (as in the public Shadow hand recordings)."""
+FINGERTIP_FRAME_IDS: Final[tuple[str, ...]] = tuple(f"rh_{f.lower()}_biotac" for f in FINGERS)
+"""``frame_id`` of the per-finger contact forces: the BioTAC frames E_j of ``docs/frames.md``."""
+
+DEFAULT_TIME_BASE_NS: Final = 1_000_000_000 * 1_000_000_000
+"""ROS time (ns) of trial time 0: 1e9 s, 2001-09-09T01:46:40Z."""
+DEFAULT_FRAMES_PER_CHUNK: Final = 25
+"""Frames per MCAP chunk: 0.25 s at 100 Hz, the most a killed writer loses."""
+_CHUNK_SIZE_LIMIT_BYTES: Final = 4 * 1024 * 1024
+"""Byte limit of a chunk, a backstop only: chunks are closed by frame count."""
+
+METADATA_FORMAT_RECORD: Final = "letgo.format"
+METADATA_RECORD: Final = "letgo"
+METADATA_FINAL_RECORD: Final = "letgo.final"
+METADATA_ATTACHMENT: Final = "letgo.json"
+
+_OFFERED_QOS: Final = "[]"
+"""``offered_qos_profiles`` of every channel (required by the MCAP ros2 profile): none
+recorded, so ``ros2 bag play`` uses its defaults."""
+
+# --------------------------------------------------------------------------------------------
+# Message definitions (ROS 2 .msg text)
+# --------------------------------------------------------------------------------------------
+
+BIOTAC_MSG: Final = """\
+int16 pac0
+int16 pac1
+int16[] pac
+int16 pdc
+int16 tac
+int16 tdc
+int16[] electrodes
+"""
+"""``sr_robot_msgs/msg/Biotac`` as in the Shadow hand's recorded bags (ROS 1 md5 of this
+definition: ``5c3a5147c01f3b197dcc35a05634125f``)."""
+
+BIOTAC_ALL_MSG: Final = """\
+std_msgs/Header header
+sr_robot_msgs/Biotac[5] tactiles
+"""
+"""``sr_robot_msgs/msg/BiotacAll``: the ROS 2 form of the real ROS 1 type (``Header`` without
+``seq``, as ``rosbags-convert`` maps it)."""
+
+DECISION_MSG: Final = """\
+std_msgs/Header header
+string[] classes
+float64[] posterior
+string direction
+bool event
+bool released
+float64 load_change
+string fault
+"""
+"""``letgo/msg/Decision``: one core step. ``posterior`` is empty without a direction model
+(else one value per ``classes`` entry), ``direction`` and ``fault`` are empty for none,
+``load_change`` is NaN while the window fills."""
+
+_STD_MSGS: Final[dict[str, str]] = {
+    "builtin_interfaces/msg/Time": "int32 sec\nuint32 nanosec\n",
+    "std_msgs/msg/Header": "builtin_interfaces/Time stamp\nstring frame_id\n",
+    "sensor_msgs/msg/JointState": (
+        "std_msgs/Header header\nstring[] name\nfloat64[] position\nfloat64[] velocity\n"
+        "float64[] effort\n"
+    ),
+    "geometry_msgs/msg/Vector3": "float64 x\nfloat64 y\nfloat64 z\n",
+    "geometry_msgs/msg/Wrench": "geometry_msgs/Vector3 force\ngeometry_msgs/Vector3 torque\n",
+    "geometry_msgs/msg/WrenchStamped": "std_msgs/Header header\ngeometry_msgs/Wrench wrench\n",
+}
+
+MSG_DEFINITIONS: Final[dict[str, str]] = {
+    **_STD_MSGS,
+    "sr_robot_msgs/msg/Biotac": BIOTAC_MSG,
+    "sr_robot_msgs/msg/BiotacAll": BIOTAC_ALL_MSG,
+    "letgo/msg/Decision": DECISION_MSG,
+}
+"""Every type a recording uses, by full name."""
+
+BIOTAC_ALL: Final = "sr_robot_msgs/msg/BiotacAll"
+JOINT_STATE: Final = "sensor_msgs/msg/JointState"
+WRENCH_STAMPED: Final = "geometry_msgs/msg/WrenchStamped"
+DECISION: Final = "letgo/msg/Decision"
+
+_DEPENDENCIES: Final[dict[str, tuple[str, ...]]] = {
+    BIOTAC_ALL: ("std_msgs/msg/Header", "builtin_interfaces/msg/Time", "sr_robot_msgs/msg/Biotac"),
+    JOINT_STATE: ("std_msgs/msg/Header", "builtin_interfaces/msg/Time"),
+    WRENCH_STAMPED: (
+        "std_msgs/msg/Header",
+        "builtin_interfaces/msg/Time",
+        "geometry_msgs/msg/Wrench",
+        "geometry_msgs/msg/Vector3",
+    ),
+    DECISION: ("std_msgs/msg/Header", "builtin_interfaces/msg/Time"),
+}
+"""The dependency blocks of each recorded type, in the order ROS 2 tools write them."""
+
+_SEPARATOR: Final = "=" * 80 + "\n"
+
+
+def schema_text(msgtype: str) -> str:
+    """The MCAP ``ros2msg`` schema of a recorded type: its definition, then one
+    ``MSG: pkg/Type`` block per dependency (the concatenated form ROS 2 and Foxglove use)."""
+    blocks = [MSG_DEFINITIONS[msgtype]]
+    for dep in _DEPENDENCIES[msgtype]:
+        blocks.append(f"{_SEPARATOR}MSG: {dep.replace('/msg/', '/')}\n{MSG_DEFINITIONS[dep]}")
+    return "".join(blocks)
+
+
+# --------------------------------------------------------------------------------------------
+# Errors and results
+# --------------------------------------------------------------------------------------------
+
+
+class RecordingError(ValueError):
+    """A recording that cannot be written or read as asked (the message says why)."""
+
+
+class TruncatedRecordingWarning(UserWarning):
+    """The file stops before its proper end; only its complete chunks were read."""
+
+
+@dataclass(frozen=True)
+class WrenchSeries:
+    """The messages of one ``WrenchStamped`` topic, in file order.
+
+    Attributes:
+        t_s: ``(n,)`` times in the recording's time base (s).
+        force_N: ``(n, 3)`` forces.
+        torque_Nm: ``(n, 3)`` torques.
+        frame_id: the ``header.frame_id`` of the first message.
+    """
+
+    t_s: NDArray[np.float64]
+    force_N: NDArray[np.float64]
+    torque_Nm: NDArray[np.float64]
+    frame_id: str
+
+
+@dataclass(frozen=True)
+class Decision:
+    """One ``/letgo/decision`` message.
+
+    Attributes:
+        t_s: time of the step's frame (s).
+        classes: the direction model's classes (empty without a model).
+        posterior: ``p(h | X)`` per class, or None without a model.
+        direction: the MAP class of the current episode, or None.
+        event: whether the load-force change exceeded its threshold.
+        released: whether the object is (now or already) released.
+        load_change: ``Delta f_L`` of Eq. 6, NaN while the window fills.
+        fault: the core's latched fault message, or None.
+    """
+
+    t_s: float
+    classes: tuple[str, ...]
+    posterior: tuple[float, ...] | None
+    direction: str | None
+    event: bool
+    released: bool
+    load_change: float
+    fault: str | None = None
+
+
+@dataclass
+class Recording:
+    """A recording read back by :func:`read_recording`.
+
+    Attributes:
+        path: the file.
+        frames: the sensor frames, in the order written.
+        metadata: the trial's metadata (the writer's dict, updated by ``update_metadata``).
+        wrenches: every ``WrenchStamped`` topic.
+        decisions: the ``/letgo/decision`` messages, in order.
+        time_base_ns: ROS time of ``t_s = 0``.
+        truncated: the file stops before its proper end (a killed writer, a cut copy); only
+            its complete chunks were read.
+        truncation_reason: what was found where the readable data stops, if truncated.
+        aborted: the exception that closed the writer, if one did (the file itself is whole).
+        format_version: :data:`FORMAT_VERSION` of the writer.
+    """
+
+    path: Path
+    frames: list[SensorFrame]
+    metadata: dict[str, Any]
+    wrenches: dict[str, WrenchSeries] = field(default_factory=dict)
+    decisions: list[Decision] = field(default_factory=list)
+    time_base_ns: int = DEFAULT_TIME_BASE_NS
+    truncated: bool = False
+    truncation_reason: str | None = None
+    aborted: str | None = None
+    format_version: int = FORMAT_VERSION
+
+
+# --------------------------------------------------------------------------------------------
+# CDR encoding
+# --------------------------------------------------------------------------------------------
+
+_CDR_LE_HEADER: Final = b"\x00\x01\x00\x00"
+"""Encapsulation header: plain CDR, little endian (what ROS 2 middleware writes)."""
+_NS_PER_S: Final = 1_000_000_000
+_STAMP: Final = struct.Struct("<iI")
+_F64: Final = struct.Struct("<d")
+_F64X6: Final = struct.Struct("<6d")
+_BOOL2: Final = struct.Struct("<??")
+
+
+class _CdrEncoder:
+    """Appends CDR fields to a buffer. Alignment is relative to the end of the 4-byte
+    encapsulation header; a sequence with no elements is not aligned (as Fast-CDR does).
+    Used to build the message templates, not per message."""
+
+    __slots__ = ("buf",)
+
+    def __init__(self) -> None:
+        self.buf = bytearray(_CDR_LE_HEADER)
+
+    def align(self, size: int) -> None:
+        self.buf += bytes(-(len(self.buf) - 4) % size)
+
+    def pack(self, fmt: str, value: float | bool) -> int:
+        """Append one primitive (``struct`` format character); return its byte offset."""
+        size = struct.calcsize(fmt)
+        self.align(size)
+        offset = len(self.buf)
+        self.buf += struct.pack("<" + fmt, value)
+        return offset
+
+    def stamp(self) -> int:
+        """A zero ``builtin_interfaces/Time``; return its offset."""
+        self.align(4)
+        offset = len(self.buf)
+        self.buf += bytes(8)
+        return offset
+
+    def string(self, text: str) -> None:
+        data = text.encode()
+        self.pack("I", len(data) + 1)
+        self.buf += data + b"\x00"
+
+    def strings(self, texts: Sequence[str]) -> None:
+        self.pack("I", len(texts))
+        for text in texts:
+            self.string(text)
+
+    def sequence(self, n: int, itemsize: int) -> int:
+        """A sequence of ``n`` zero primitives; return the offset of its first element."""
+        self.pack("I", n)
+        if n:
+            self.align(itemsize)
+        offset = len(self.buf)
+        self.buf += bytes(n * itemsize)
+        return offset
+
+
+def _check_stamp(stamp_ns: int) -> None:
+    if not 0 <= stamp_ns // _NS_PER_S < 2**31:
+        raise RecordingError(
+            f"ROS time {stamp_ns} ns is outside builtin_interfaces/Time (0 .. 2^31 s): "
+            "choose another time_base_ns"
+        )
+
+
+class _BiotacAllTemplate:
+    """``BiotacAll`` with a fixed layout (``frame_id``, empty ``pac``, 19 electrodes per
+    slot); per frame only the stamp, PDC and electrodes change."""
+
+    def __init__(self, frame_id: str) -> None:
+        enc = _CdrEncoder()
+        self.stamp_offset = enc.stamp()
+        enc.string(frame_id)
+        pdc_offsets, el_offsets = [], []
+        for _slot in BIOTAC_ALL_SLOTS:
+            enc.pack("h", 0)  # pac0
+            enc.pack("h", 0)  # pac1
+            enc.sequence(0, 2)  # pac
+            pdc_offsets.append(enc.pack("h", 0))
+            enc.pack("h", 0)  # tac
+            enc.pack("h", 0)  # tdc
+            el_offsets.append(enc.sequence(N_ELECTRODES, 2))
+        self.template = bytes(enc.buf)
+        # Every int16 sits at an even byte offset (the header is 4 bytes): index an int16 view.
+        self.pdc_index = np.array([pdc_offsets[s] // 2 for s in SLOT_OF_FINGER])
+        self.el_index = np.array([el_offsets[s] // 2 for s in SLOT_OF_FINGER])[:, None] + np.arange(
+            N_ELECTRODES
+        )
+
+    def encode(self, stamp_ns: int, pdc: NDArray[np.int16], el: NDArray[np.int16]) -> bytes:
+        buf = bytearray(self.template)
+        _STAMP.pack_into(buf, self.stamp_offset, *divmod(stamp_ns, _NS_PER_S))
+        words = np.frombuffer(buf, dtype="<i2", count=len(buf) // 2)
+        words[self.pdc_index] = pdc
+        words[self.el_index] = el
+        del words  # release the buffer export before copying
+        return bytes(buf)
+
+
+class _JointStateTemplate:
+    """``JointState`` with :data:`JOINT_STATE_NAMES`, positions only."""
+
+    def __init__(self) -> None:
+        enc = _CdrEncoder()
+        self.stamp_offset = enc.stamp()
+        enc.string("")
+        enc.strings(JOINT_STATE_NAMES)
+        self.position_offset = enc.sequence(N_JOINTS, 8)
+        enc.sequence(0, 8)  # velocity
+        enc.sequence(0, 8)  # effort
+        self.template = bytes(enc.buf)
+
+    def encode(self, stamp_ns: int, q_rad: NDArray[np.float64]) -> bytes:
+        buf = bytearray(self.template)
+        _STAMP.pack_into(buf, self.stamp_offset, *divmod(stamp_ns, _NS_PER_S))
+        off = self.position_offset
+        buf[off : off + 8 * N_JOINTS] = np.ascontiguousarray(q_rad, dtype="<f8").tobytes()
+        return bytes(buf)
+
+
+class _WrenchTemplate:
+    """``WrenchStamped`` with a fixed ``frame_id``."""
+
+    def __init__(self, frame_id: str) -> None:
+        enc = _CdrEncoder()
+        self.stamp_offset = enc.stamp()
+        enc.string(frame_id)
+        self.wrench_offset = enc.pack("d", 0.0)
+        enc.buf += bytes(5 * 8)
+        self.template = bytes(enc.buf)
+
+    def encode(self, stamp_ns: int, values: Sequence[float]) -> bytes:
+        buf = bytearray(self.template)
+        _STAMP.pack_into(buf, self.stamp_offset, *divmod(stamp_ns, _NS_PER_S))
+        _F64X6.pack_into(buf, self.wrench_offset, *values)
+        return bytes(buf)
+
+
+class _DecisionTemplate:
+    """``letgo/msg/Decision`` for given classes, posterior length, direction and fault."""
+
+    def __init__(self, classes: Sequence[str], n_posterior: int, direction: str, fault: str):
+        enc = _CdrEncoder()
+        self.stamp_offset = enc.stamp()
+        enc.string("")
+        enc.strings(classes)
+        self.posterior_offset = enc.sequence(n_posterior, 8)
+        self.posterior = struct.Struct(f"<{n_posterior}d")
+        enc.string(direction)
+        self.flags_offset = enc.pack("?", False)
+        enc.pack("?", False)
+        self.load_change_offset = enc.pack("d", 0.0)
+        enc.string(fault)
+        self.template = bytes(enc.buf)
+
+    def encode(
+        self,
+        stamp_ns: int,
+        posterior: Sequence[float],
+        event: bool,
+        released: bool,
+        load_change: float,
+    ) -> bytes:
+        buf = bytearray(self.template)
+        _STAMP.pack_into(buf, self.stamp_offset, *divmod(stamp_ns, _NS_PER_S))
+        self.posterior.pack_into(buf, self.posterior_offset, *posterior)
+        _BOOL2.pack_into(buf, self.flags_offset, event, released)
+        _F64.pack_into(buf, self.load_change_offset, load_change)
+        return bytes(buf)
+
+
+# --------------------------------------------------------------------------------------------
+# Metadata
+# --------------------------------------------------------------------------------------------
+
+
+def _json_default(value: object) -> object:
+    """numpy scalars and arrays as plain JSON values."""
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    raise TypeError(f"{type(value).__name__} is not JSON serialisable")
+
+
+def _encode_metadata(metadata: Mapping[str, Any]) -> dict[str, str]:
+    """Each value as strict JSON text (no NaN): MCAP metadata maps strings to strings."""
+    out: dict[str, str] = {}
+    for key, value in metadata.items():
+        if not isinstance(key, str) or key.startswith("letgo."):
+            raise RecordingError(f"metadata keys must be strings not starting 'letgo.': {key!r}")
+        try:
+            out[key] = json.dumps(value, allow_nan=False, default=_json_default)
+        except (TypeError, ValueError) as exc:
+            raise RecordingError(f"metadata[{key!r}] is not JSON-able: {exc}") from exc
+    return out
+
+
+# --------------------------------------------------------------------------------------------
+# Writer
+# --------------------------------------------------------------------------------------------
+
+
+def _int16_counts(counts: NDArray[np.float64], name: str, t_s: float) -> NDArray[np.int16]:
+    """``counts`` as int16, or :class:`RecordingError` if that would change a value."""
+    with np.errstate(invalid="ignore"):
+        out = counts.astype(np.int16)
+    if out.astype(np.float64).tobytes() != counts.tobytes() and not np.array_equal(out, counts):
+        bad = counts[out != counts]
+        raise RecordingError(
+            f"frame at t = {t_s} s: {name} must be integers in -32768..32767 "
+            f"(sr_robot_msgs/Biotac stores int16), got {bad[:3].tolist()}"
+        )
+    return out
+
+
+def _three(values: Sequence[float] | NDArray[np.float64], what: str) -> tuple[float, float, float]:
+    try:
+        x, y, z = values
+        return float(x), float(y), float(z)
+    except (TypeError, ValueError) as exc:
+        raise RecordingError(f"{what} must have 3 components, got {values!r}") from exc
+
+
+_COMPRESSIONS: Final = {
+    "zstd": CompressionType.ZSTD,
+    "lz4": CompressionType.LZ4,
+    "none": CompressionType.NONE,
+}
+
+
+class RecordingWriter:
+    """Writes one trial to one MCAP file (a context manager; :meth:`close` finishes it).
+
+    Args:
+        path: the ``.mcap`` file (replaced if it exists).
+        metadata: the trial's labels and settings (JSON-able values; numpy scalars and arrays
+            become numbers and lists), written at the start of the file; :meth:`update_metadata`
+            adds what is only known at the end.
+        time_base_ns: ROS time of ``timestamp_s = 0``.
+        frames_per_chunk: frames per MCAP chunk (the most a killed writer loses).
+        compression: ``"zstd"``, ``"lz4"`` or ``"none"``, per chunk.
+
+    BioTAC counts are stored as ``int16`` as on the real hand: a frame whose counts are not
+    integers in ``-32768 .. 32767`` (NaN included) is refused with :class:`RecordingError`
+    rather than rounded. Timestamps are kept to the nanosecond. Leaving the ``with`` block by
+    an exception still finishes the file, and records the exception (``Recording.aborted``).
+    """
+
+    def __init__(
+        self,
+        path: str | Path,
+        metadata: Mapping[str, Any] | None = None,
+        *,
+        time_base_ns: int = DEFAULT_TIME_BASE_NS,
+        frames_per_chunk: int = DEFAULT_FRAMES_PER_CHUNK,
+        compression: str = "zstd",
+    ) -> None:
+        if compression not in _COMPRESSIONS:
+            raise RecordingError(f"compression must be one of {sorted(_COMPRESSIONS)}")
+        if frames_per_chunk < 1:
+            raise RecordingError("frames_per_chunk must be at least 1")
+        _check_stamp(time_base_ns)
+        initial = _encode_metadata(metadata or {})
+        self.path = Path(path)
+        self.time_base_ns = int(time_base_ns)
+        self.frames_per_chunk = int(frames_per_chunk)
+        self._metadata: dict[str, Any] = {k: json.loads(v) for k, v in initial.items()}
+        self._final: dict[str, str] = {}
+        self._frames = 0
+        self._last_stamp_ns = self.time_base_ns
+        self._closed = False
+        self._aborted: str | None = None
+        self._tactile = _BiotacAllTemplate(TACTILE_FRAME_ID)
+        self._joints = _JointStateTemplate()
+        self._wrench_templates: dict[str, _WrenchTemplate] = {}
+        self._decision_templates: dict[tuple[Any, ...], _DecisionTemplate] = {}
+        self._schemas: dict[str, int] = {}
+        self._channels: dict[str, tuple[int, str]] = {}
+        self._sequence: dict[int, int] = {}
+
+        self._file: IO[bytes] = self.path.open("wb")
+        self._mcap = Writer(
+            self._file, chunk_size=_CHUNK_SIZE_LIMIT_BYTES, compression=_COMPRESSIONS[compression]
+        )
+        self._mcap.start(profile="ros2", library=f"letgo {__version__} (letgo.recording)")
+        # Identity and labels first, outside any chunk: a file cut short still carries them.
+        self._mcap.add_metadata(
+            METADATA_FORMAT_RECORD,
+            {
+                "format": FORMAT_NAME,
+                "format_version": str(FORMAT_VERSION),
+                "time_base_ns": str(self.time_base_ns),
+                "writer": f"letgo {__version__}",
+            },
+        )
+        self._mcap.add_metadata(METADATA_RECORD, initial)
+        self._file.flush()
+        self._tactile_channel = self._channel(TACTILE_TOPIC, BIOTAC_ALL)
+        self._joint_channel = self._channel(JOINT_STATES_TOPIC, JOINT_STATE)
+        self._decision_channel = self._channel(DECISION_TOPIC, DECISION)
+
+    # -- bookkeeping -------------------------------------------------------------------------
+    def _channel(self, topic: str, msgtype: str) -> int:
+        """The channel of ``topic``, registered on first use; a topic keeps its type."""
+        known = self._channels.get(topic)
+        if known is not None:
+            if known[1] != msgtype:
+                raise RecordingError(f"{topic} already carries {known[1]}, not {msgtype}")
+            return known[0]
+        if msgtype not in self._schemas:
+            self._schemas[msgtype] = self._mcap.register_schema(
+                msgtype, "ros2msg", schema_text(msgtype).encode()
+            )
+        cid = self._mcap.register_channel(
+            topic, "cdr", self._schemas[msgtype], {"offered_qos_profiles": _OFFERED_QOS}
+        )
+        self._channels[topic] = (cid, msgtype)
+        self._sequence[cid] = 0
+        return cid
+
+    def _stamp_ns(self, t_s: float) -> int:
+        if not math.isfinite(t_s):
+            raise RecordingError(f"time {t_s!r} s cannot be recorded")
+        stamp_ns = self.time_base_ns + round(t_s * 1e9)
+        _check_stamp(stamp_ns)
+        return stamp_ns
+
+    def _add(self, cid: int, stamp_ns: int, data: bytes) -> None:
+        seq = self._sequence[cid]
+        self._sequence[cid] = seq + 1
+        self._mcap.add_message(cid, stamp_ns, data, stamp_ns, seq)
+        if stamp_ns > self._last_stamp_ns:
+            self._last_stamp_ns = stamp_ns
+
+    def _check_open(self) -> None:
+        if self._closed:
+            raise RecordingError(f"{self.path} is closed")
+
+    @property
+    def frames_written(self) -> int:
+        """Frames written so far."""
+        return self._frames
+
+    # -- writing -----------------------------------------------------------------------------
+    def write_frame(self, frame: SensorFrame) -> None:
+        """``/rh/tactile`` and ``/joint_states`` for one frame, both stamped with its time."""
+        self._check_open()
+        check_frame_shapes(frame)
+        t_s = frame.timestamp_s
+        pdc = _int16_counts(frame.pdc_counts, "pdc_counts", t_s)
+        el = _int16_counts(frame.electrodes_counts, "electrodes_counts", t_s)
+        stamp_ns = self._stamp_ns(t_s)
+        if self._frames and self._frames % self.frames_per_chunk == 0:
+            self._mcap.flush()  # close the chunk and hand it to the operating system
+        self._add(self._tactile_channel, stamp_ns, self._tactile.encode(stamp_ns, pdc, el))
+        q = self._joints.encode(stamp_ns, frame.joint_positions_rad)
+        self._add(self._joint_channel, stamp_ns, q)
+        self._frames += 1
+
+    def write_wrench(
+        self,
+        topic: str,
+        t_s: float,
+        force_N: Sequence[float] | NDArray[np.float64],
+        torque_Nm: Sequence[float] | NDArray[np.float64],
+        frame_id: str,
+    ) -> None:
+        """A ``geometry_msgs/msg/WrenchStamped`` on ``topic`` (e.g. :data:`RECEIVER_WRENCH_TOPIC`
+        or :func:`contact_force_topic`); ``force_N`` and ``torque_Nm`` have 3 components."""
+        self._check_open()
+        values = (*_three(force_N, "force_N"), *_three(torque_Nm, "torque_Nm"))
+        template = self._wrench_templates.get(frame_id)
+        if template is None:
+            template = self._wrench_templates[frame_id] = _WrenchTemplate(frame_id)
+        cid = self._channel(topic, WRENCH_STAMPED)
+        stamp_ns = self._stamp_ns(t_s)
+        self._add(cid, stamp_ns, template.encode(stamp_ns, values))
+
+    def write_decision(
+        self,
+        t_s: float,
+        posterior: Sequence[float] | NDArray[np.float64] | None,
+        classes: Sequence[str],
+        direction: str | None,
+        event: bool,
+        released: bool,
+        load_change: float,
+        fault: str | None = None,
+    ) -> None:
+        """A ``letgo/msg/Decision`` on :data:`DECISION_TOPIC`. ``posterior`` (None without a
+        model) has one value per class."""
+        self._check_open()
+        post: Sequence[float] = () if posterior is None else [float(p) for p in posterior]
+        if posterior is not None and len(post) != len(classes):
+            raise RecordingError(f"posterior has {len(post)} values for {len(classes)} classes")
+        key = (tuple(classes), len(post), direction or "", fault or "")
+        template = self._decision_templates.get(key)
+        if template is None:
+            if len(self._decision_templates) > 256:
+                self._decision_templates.clear()
+            template = self._decision_templates[key] = _DecisionTemplate(*key)
+        stamp_ns = self._stamp_ns(t_s)
+        data = template.encode(stamp_ns, post, bool(event), bool(released), float(load_change))
+        self._add(self._decision_channel, stamp_ns, data)
+
+    def write_step(self, result: StepResult, classes: Sequence[str]) -> None:
+        """One core step: its decision, and each finger's estimated force (in its fingertip
+        frame, ``StepResult.tip_force_E_N``) on ``/letgo/contact_force/<finger>``."""
+        self.write_decision(
+            result.timestamp_s,
+            result.posterior,
+            classes if result.posterior is not None else (),
+            result.direction,
+            result.event,
+            result.released,
+            result.load_change,
+            None if result.fault is None else result.fault.message,
+        )
+        for j, finger in enumerate(FINGERS):
+            self.write_wrench(
+                contact_force_topic(finger),
+                result.timestamp_s,
+                result.tip_force_E_N[j],
+                (0.0, 0.0, 0.0),
+                FINGERTIP_FRAME_IDS[j],
+            )
+
+    def update_metadata(self, metadata: Mapping[str, Any]) -> None:
+        """Add or replace metadata entries (e.g. the trial's outcome); written on close."""
+        self._check_open()
+        encoded = _encode_metadata(metadata)
+        self._final.update(encoded)
+        self._metadata.update({k: json.loads(v) for k, v in encoded.items()})
+
+    # -- closing -----------------------------------------------------------------------------
+    def close(self) -> None:
+        """Finish the file: the last chunk, ``letgo.final``, ``letgo.json``, the summary."""
+        if self._closed:
+            return
+        self._closed = True
+        try:
+            self._mcap.flush()
+            final = dict(self._final)
+            final["letgo.frames"] = str(self._frames)
+            if self._aborted is not None:
+                final["letgo.aborted"] = self._aborted
+            self._mcap.add_metadata(METADATA_FINAL_RECORD, final)
+            summary = {
+                "format": FORMAT_NAME,
+                "format_version": FORMAT_VERSION,
+                "time_base_ns": self.time_base_ns,
+                "frames": self._frames,
+                "aborted": self._aborted,
+                "metadata": self._metadata,
+            }
+            self._mcap.add_attachment(
+                create_time=0,
+                log_time=self._last_stamp_ns,
+                name=METADATA_ATTACHMENT,
+                media_type="application/json",
+                data=json.dumps(summary, indent=1, sort_keys=True).encode(),
+            )
+            self._mcap.finish()
+        finally:
+            self._file.close()
+
+    def __enter__(self) -> RecordingWriter:
+        return self
+
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
+    ) -> None:
+        if exc is not None:
+            self._aborted = f"{type(exc).__name__}: {exc}"
+        self.close()
+
+
+def contact_force_topic(finger: str) -> str:
+    """The topic of one finger's estimated contact force, e.g. ``/letgo/contact_force/TH``."""
+    if finger not in FINGERS:
+        raise ValueError(f"finger must be one of {FINGERS}, got {finger!r}")
+    return CONTACT_FORCE_TOPIC_PREFIX + finger
+
+
+# --------------------------------------------------------------------------------------------
+# Message definitions: parsing (to check a file's layouts)
+# --------------------------------------------------------------------------------------------
+
+_PRIMITIVES: Final = frozenset(
+    [
+        "bool",
+        "byte",
+        "char",
+        "int8",
+        "uint8",
+        "int16",
+        "uint16",
+        "int32",
+        "uint32",
+        "int64",
+        "uint64",
+        "float32",
+        "float64",
+        "string",
+        "wstring",
+        "time",
+        "duration",
+    ]
+)
+
+
+def _normalise_type(token: str, package: str) -> str:
+    """A field type as ``pkg/msg/Type`` (or a primitive), array suffix kept."""
+    base, bracket, suffix = token.partition("[")
+    if base in _PRIMITIVES or base.startswith(("string<=", "wstring<=")):
+        pass
+    elif "/" in base:
+        pkg, _, name = base.rpartition("/")
+        base = f"{pkg.removesuffix('/msg')}/msg/{name}"
+    elif base == "Header":  # ROS 1 shorthand
+        base = "std_msgs/msg/Header"
+    else:
+        base = f"{package}/msg/{base}"
+    return base + bracket + suffix
+
+
+def _parse_fields(text: str, package: str) -> list[tuple[str, str]]:
+    """``(name, type)`` of each field of one ``.msg`` definition (constants are skipped)."""
+    fields = []
+    for raw in text.splitlines():
+        line = raw.split("#", 1)[0].strip()
+        tokens = line.split()
+        if len(tokens) < 2:
+            continue
+        if "=" in tokens[1] or (len(tokens) > 2 and tokens[2].startswith("=")):
+            continue  # a constant: not on the wire
+        fields.append((tokens[1], _normalise_type(tokens[0], package)))
+    return fields
+
+
+def _parse_schema(text: str, msgtype: str) -> dict[str, list[tuple[str, str]]]:
+    """The fields of each type of a concatenated ``ros2msg`` schema, by ``pkg/msg/Type``."""
+    blocks = _split_schema(text)
+    out = {msgtype: _parse_fields(blocks[0], msgtype.split("/", 1)[0])}
+    for block in blocks[1:]:
+        head, _, body = block.partition("\n")
+        name = head.strip().removeprefix("MSG:").strip()
+        full = _normalise_type(name, "")
+        out[full] = _parse_fields(body, full.split("/", 1)[0])
+    return out
+
+
+def _split_schema(text: str) -> list[str]:
+    """The blocks of a concatenated definition, split at lines of ``=`` only."""
+    blocks: list[str] = []
+    block: list[str] = []
+    for line in text.splitlines(keepends=True):
+        stripped = line.strip()
+        if stripped and set(stripped) == {"="}:
+            blocks.append("".join(block))
+            block = []
+        else:
+            block.append(line)
+    blocks.append("".join(block))
+    return blocks
+
+
+@functools.cache
+def _expected_fields() -> dict[str, list[tuple[str, str]]]:
+    return {
+        name: _parse_fields(text, name.split("/", 1)[0]) for name, text in MSG_DEFINITIONS.items()
+    }
+
+
+def _describe(fields: list[tuple[str, str]]) -> str:
+    return ", ".join(f"{typ} {name}" for name, typ in fields)
+
+
+def _layout_problem(
+    topic: str, channel: Channel, schema: Schema | None, msgtype: str
+) -> str | None:
+    """Why ``channel`` does not carry ``msgtype`` as recorded here, or None."""
+    if schema is None:
+        return f"{topic} has no schema (expected {msgtype})"
+    if schema.name != msgtype or schema.encoding != "ros2msg":
+        return (
+            f"unknown {topic} schema {schema.name!r} ({schema.encoding or 'no encoding'}); "
+            f"expected {msgtype} (ros2msg)"
+        )
+    if channel.message_encoding != "cdr":
+        return f"{topic} is encoded as {channel.message_encoding!r}, expected 'cdr'"
+    try:
+        found = _parse_schema(schema.data.decode(), msgtype)
+    except (UnicodeDecodeError, ValueError) as exc:
+        return f"the {msgtype} definition of {topic} does not parse: {exc}"
+    expected = _expected_fields()
+    for name in (msgtype, *_DEPENDENCIES[msgtype]):
+        got = found.get(name)
+        if got is None:
+            return f"unknown {topic} layout: its definition lacks {name}"
+        if got != expected[name]:
+            return (
+                f"unknown {topic} layout: {name} is ({_describe(got)}), "
+                f"expected ({_describe(expected[name])})"
+            )
+    return None
+
+
+# --------------------------------------------------------------------------------------------
+# CDR decoding
+# --------------------------------------------------------------------------------------------
+# Straight-line readers of the recorded types (general in string and sequence lengths, so
+# messages from other writers decode too). Offsets are absolute; CDR aligns relative to the end
+# of the 4-byte encapsulation header, which for 2- and 4-byte fields is the same as absolute
+# alignment and for 8-byte fields is ``(4 - pos) % 8``. Out-of-range reads raise
+# ``struct.error`` or ``ValueError``, which :func:`read_recording` reports.
+
+_U32: Final = struct.Struct("<I")
+_I16: Final = struct.Struct("<h")
+
+
+def _check_cdr(data: bytes) -> None:
+    if data[:2] != b"\x00\x01":
+        raise RecordingError(f"unsupported CDR encapsulation {data[:4].hex()} (need CDR_LE)")
+
+
+def _string_at(data: bytes, pos: int) -> tuple[str, int]:
+    """The CDR string at ``pos`` (4-aligned), and the offset after it."""
+    pos += -pos % 4
+    (n,) = _U32.unpack_from(data, pos)
+    pos += 4
+    if n < 1 or pos + n > len(data):
+        raise RecordingError(f"bad CDR string length {n}")
+    return data[pos : pos + n - 1].decode(), pos + n
+
+
+def _strings_at(data: bytes, pos: int) -> tuple[list[str], int]:
+    pos += -pos % 4
+    (n,) = _U32.unpack_from(data, pos)
+    pos += 4
+    out = []
+    for _ in range(n):
+        text, pos = _string_at(data, pos)
+        out.append(text)
+    return out, pos
+
+
+def _f64_array_at(data: bytes, pos: int) -> tuple[NDArray[np.float64], int]:
+    pos += -pos % 4
+    (n,) = _U32.unpack_from(data, pos)
+    pos += 4
+    if n:
+        pos += (4 - pos) % 8
+    return np.frombuffer(data, dtype="<f8", count=n, offset=pos), pos + 8 * n
+
+
+def _header_at(data: bytes) -> tuple[int, str, int]:
+    """Stamp (ns) and frame_id of a message's ``std_msgs/Header``, and the offset after it."""
+    _check_cdr(data)
+    sec, nanosec = _STAMP.unpack_from(data, 4)
+    frame_id, pos = _string_at(data, 12)
+    return sec * _NS_PER_S + nanosec, frame_id, pos
+
+
+def _decode_biotac_all(data: bytes) -> tuple[int, list[tuple[int, NDArray[np.int16]]]]:
+    """Stamp and ``(pdc, electrodes)`` of the five slots."""
+    stamp, _, pos = _header_at(data)
+    slots = []
+    for _ in BIOTAC_ALL_SLOTS:
+        pos += pos & 1
+        pos += 4  # pac0, pac1
+        pos += -pos % 4
+        (n_pac,) = _U32.unpack_from(data, pos)
+        pos += 4 + 2 * n_pac
+        (pdc,) = _I16.unpack_from(data, pos)
+        pos += 6  # pdc, tac, tdc
+        pos += -pos % 4
+        (n_el,) = _U32.unpack_from(data, pos)
+        pos += 4
+        slots.append((pdc, np.frombuffer(data, dtype="<i2", count=n_el, offset=pos)))
+        pos += 2 * n_el
+    return stamp, slots
+
+
+class _NamesCache:
+    """The last ``JointState.name`` block and its parse: the names rarely change."""
+
+    __slots__ = ("blob", "names")
+
+    def __init__(self) -> None:
+        self.blob = b""
+        self.names: list[str] = []
+
+
+def _decode_joint_state(
+    data: bytes, cache: _NamesCache
+) -> tuple[int, list[str], NDArray[np.float64]]:
+    stamp, _, pos = _header_at(data)
+    pos += -pos % 4
+    if cache.blob and data.startswith(cache.blob, pos):
+        names = cache.names
+        pos += len(cache.blob)
+    else:
+        start = pos
+        names, pos = _strings_at(data, pos)
+        cache.blob, cache.names = data[start:pos], names
+    position, _ = _f64_array_at(data, pos)
+    return stamp, names, position
+
+
+def _decode_wrench(data: bytes) -> tuple[int, str, tuple[float, ...]]:
+    stamp, frame_id, pos = _header_at(data)
+    pos += (4 - pos) % 8
+    return stamp, frame_id, _F64X6.unpack_from(data, pos)
+
+
+def _decode_decision(data: bytes, seconds: Callable[[int], float]) -> Decision:
+    stamp, _, pos = _header_at(data)
+    classes, pos = _strings_at(data, pos)
+    posterior, pos = _f64_array_at(data, pos)
+    direction, pos = _string_at(data, pos)
+    event, released = _BOOL2.unpack_from(data, pos)
+    pos += 2
+    pos += (4 - pos) % 8
+    (load_change,) = _F64.unpack_from(data, pos)
+    fault, _ = _string_at(data, pos + 8)
+    return Decision(
+        t_s=seconds(stamp),
+        classes=tuple(classes),
+        posterior=tuple(posterior.tolist()) or None,
+        direction=direction or None,
+        event=bool(event),
+        released=bool(released),
+        load_change=float(load_change),
+        fault=fault or None,
+    )
+
+
+# --------------------------------------------------------------------------------------------
+# Reader
+# --------------------------------------------------------------------------------------------
+
+_MCAP_MAGIC: Final = b"\x89MCAP0\r\n"
+_RECORD_HEAD: Final = struct.Struct("<BQ")
+_MESSAGE_HEAD: Final = struct.Struct("<HIQQ")
+
+
+@dataclass
+class _Scan:
+    """The container-level content of an MCAP file, in file order."""
+
+    schemas: dict[int, Schema] = field(default_factory=dict)
+    channels: dict[int, Channel] = field(default_factory=dict)
+    messages: list[tuple[int, bytes]] = field(default_factory=list)
+    metadata: list[Metadata] = field(default_factory=list)
+    attachments: list[Attachment] = field(default_factory=list)
+    truncated: bool = False
+    reason: str | None = None
+
+
+def _decompress(chunk: Chunk) -> bytes:
+    """A chunk's records, checked against its CRC."""
+    if chunk.compression == "zstd":
+        data = zstandard.decompress(chunk.data, max_output_size=chunk.uncompressed_size)
+    elif chunk.compression == "lz4":
+        data = lz4.frame.decompress(chunk.data)
+    elif chunk.compression == "":
+        data = chunk.data
+    else:
+        raise RecordingError(f"unsupported chunk compression {chunk.compression!r}")
+    if len(data) != chunk.uncompressed_size:
+        raise RecordingError(
+            f"chunk decompresses to {len(data)} bytes, not {chunk.uncompressed_size}"
+        )
+    if chunk.uncompressed_crc and zlib.crc32(data) != chunk.uncompressed_crc:
+        raise RecordingError("chunk CRC mismatch")
+    return data
+
+
+def _split_chunk(data: bytes, scan: _Scan) -> None:
+    """Add the schema, channel and message records of one decompressed chunk to ``scan``,
+    all or nothing."""
+    messages: list[tuple[int, bytes]] = []
+    schemas: list[Schema] = []
+    channels: list[Channel] = []
+    pos, end = 0, len(data)
+    while pos < end:
+        opcode, length = _RECORD_HEAD.unpack_from(data, pos)
+        pos += 9
+        if pos + length > end:
+            raise RecordingError("a chunk record overruns its chunk")
+        if opcode == Opcode.MESSAGE:
+            channel_id = _MESSAGE_HEAD.unpack_from(data, pos)[0]
+            messages.append((channel_id, data[pos + _MESSAGE_HEAD.size : pos + length]))
+        elif opcode == Opcode.SCHEMA:
+            schemas.append(Schema.read(ReadDataStream(BytesIO(data[pos : pos + length]))))
+        elif opcode == Opcode.CHANNEL:
+            channels.append(Channel.read(ReadDataStream(BytesIO(data[pos : pos + length]))))
+        pos += length
+    scan.messages.extend(messages)
+    scan.schemas.update((s.id, s) for s in schemas)
+    scan.channels.update((c.id, c) for c in channels)
+
+
+def _scan(path: Path) -> _Scan:
+    """Read every record up to the footer, or up to where the file stops making sense.
+
+    A chunk's messages are taken only once the whole chunk has been read, decompressed and
+    its CRC checked, so a cut file gives exactly its complete chunks."""
+    scan = _Scan()
+    size = path.stat().st_size
+    with path.open("rb") as f:
+        magic = f.read(len(_MCAP_MAGIC))
+        if magic != _MCAP_MAGIC:
+            raise RecordingError(f"{path} is not an MCAP file (it starts with {magic!r})")
+        f.seek(0)
+        records = StreamReader(f, emit_chunks=True).records
+        good_until = len(_MCAP_MAGIC)
+        while True:
+            try:
+                record = next(records)
+                if isinstance(record, Chunk):
+                    _split_chunk(_decompress(record), scan)
+            except StopIteration:
+                break
+            except Exception as exc:
+                # Cut or damaged bytes can fail anywhere in the record parser or a
+                # decompressor; everything before ``good_until`` was whole.
+                scan.truncated = True
+                where = "ends" if f.tell() >= size else "is damaged"
+                scan.reason = (
+                    f"the file {where} after byte {good_until} of {size} "
+                    f"({type(exc).__name__}: {exc})"
+                )
+                break
+            if isinstance(record, Message):
+                scan.messages.append((record.channel_id, record.data))
+            elif isinstance(record, Schema):
+                scan.schemas[record.id] = record
+            elif isinstance(record, Channel):
+                scan.channels[record.id] = record
+            elif isinstance(record, Metadata):
+                scan.metadata.append(record)
+            elif isinstance(record, Attachment):
+                scan.attachments.append(record)
+            good_until = min(f.tell(), size)
+    return scan
+
+
+def _schema_name(scan: _Scan, channel: Channel) -> str:
+    schema = scan.schemas.get(channel.schema_id)
+    return "no schema" if schema is None else schema.name
+
+
+def _decode_metadata(record: Metadata, out: dict[str, Any]) -> None:
+    for key, text in record.metadata.items():
+        if key.startswith("letgo."):
+            continue
+        try:
+            out[key] = json.loads(text)
+        except json.JSONDecodeError as exc:
+            raise RecordingError(f"metadata {record.name}[{key!r}] is not JSON: {exc}") from exc
+
+
+def _joint_index(names: tuple[str, ...]) -> NDArray[np.intp] | None:
+    """Positions of :data:`JOINT_STATE_NAMES` in ``names`` (None when they are in order)."""
+    if names == JOINT_STATE_NAMES:
+        return None
+    missing = [n for n in JOINT_STATE_NAMES if n not in names]
+    if missing:
+        raise RecordingError(f"{JOINT_STATES_TOPIC} lacks the joints {missing}")
+    return np.array([names.index(n) for n in JOINT_STATE_NAMES], dtype=np.intp)
+
+
+def read_recording(path: str | Path) -> Recording:
+    """Read a letgo recording back (see the module docstring).
+
+    A file that stops early (a killed writer, a cut copy) is read up to its last complete
+    chunk, with ``truncated`` set and a :class:`TruncatedRecordingWarning`. A file that is not
+    a letgo recording (no ``letgo.format`` record, no ``/rh/tactile`` channel, another tactile
+    type or layout, no ``/joint_states``) raises :class:`RecordingError` naming each problem.
+    """
+    path = Path(path)
+    scan = _scan(path)
+    try:
+        return _interpret(path, scan)
+    except (struct.error, UnicodeDecodeError, ValueError) as exc:
+        if isinstance(exc, RecordingError):
+            raise
+        raise RecordingError(f"{path}: a message does not decode ({exc})") from exc
+
+
+def _interpret(path: Path, scan: _Scan) -> Recording:
+    problems: list[str] = []
+    fmt = next((m.metadata for m in scan.metadata if m.name == METADATA_FORMAT_RECORD), None)
+    version = FORMAT_VERSION
+    time_base_ns = DEFAULT_TIME_BASE_NS
+    if fmt is None or fmt.get("format") != FORMAT_NAME:
+        problems.append(f"no {METADATA_FORMAT_RECORD!r} metadata record naming {FORMAT_NAME!r}")
+    else:
+        try:
+            version = int(fmt["format_version"])
+            time_base_ns = int(fmt["time_base_ns"])
+        except (KeyError, ValueError) as exc:
+            problems.append(f"bad {METADATA_FORMAT_RECORD!r} record ({exc!r})")
+        if version > FORMAT_VERSION:
+            problems.append(f"format version {version} is newer than this reader's")
+
+    by_topic: dict[str, list[int]] = {}
+    for cid, ch in scan.channels.items():
+        by_topic.setdefault(ch.topic, []).append(cid)
+
+    def channel_for(topic: str, msgtype: str, required: bool) -> int | None:
+        ids = by_topic.get(topic, [])
+        if not ids:
+            if required:
+                listing = ", ".join(
+                    f"{ch.topic} [{_schema_name(scan, ch)}]" for ch in scan.channels.values()
+                )
+                problems.append(f"no {topic} channel (channels: {listing or 'none'})")
+            return None
+        if len(ids) > 1:
+            problems.append(f"{len(ids)} channels on {topic}")
+            return None
+        ch = scan.channels[ids[0]]
+        problem = _layout_problem(topic, ch, scan.schemas.get(ch.schema_id), msgtype)
+        if problem:
+            problems.append(problem)
+            return None
+        return ids[0]
+
+    # A letgo file cut before its first chunk holds no channel: empty, not foreign.
+    cut_early = scan.truncated and not scan.channels and not problems
+    tactile_id = channel_for(TACTILE_TOPIC, BIOTAC_ALL, required=not cut_early)
+    joint_id = channel_for(JOINT_STATES_TOPIC, JOINT_STATE, required=not cut_early)
+    decision_id = channel_for(DECISION_TOPIC, DECISION, required=False)
+    wrench_topics: dict[int, str] = {}
+    for topic, ids in by_topic.items():
+        if _schema_name(scan, scan.channels[ids[0]]) == WRENCH_STAMPED:
+            wrench_id = channel_for(topic, WRENCH_STAMPED, required=False)
+            if wrench_id is not None:
+                wrench_topics[wrench_id] = topic
+    if problems:
+        if scan.truncated:
+            problems.append(f"and it is truncated: {scan.reason}")
+        raise RecordingError(f"{path} is not a readable letgo recording: " + "; ".join(problems))
+
+    metadata: dict[str, Any] = {}
+    aborted: str | None = None
+    for record in scan.metadata:
+        if record.name in (METADATA_RECORD, METADATA_FINAL_RECORD):
+            _decode_metadata(record, metadata)
+        if record.name == METADATA_FINAL_RECORD:
+            aborted = record.metadata.get("letgo.aborted", aborted)
+
+    def seconds(stamp_ns: int) -> float:
+        return (stamp_ns - time_base_ns) / 1e9
+
+    frames: list[SensorFrame] = []
+    decisions: list[Decision] = []
+    wrench_rows: dict[int, list[tuple[int, str, tuple[float, ...]]]] = {
+        c: [] for c in wrench_topics
+    }
+    pending: tuple[int, NDArray[np.float64], NDArray[np.float64]] | None = None
+    names_cache = _NamesCache()
+    names_seen: tuple[str, ...] | None = None
+    index: NDArray[np.intp] | None = None
+    for cid, data in scan.messages:
+        if cid == tactile_id:
+            if pending is not None:
+                raise RecordingError(
+                    f"{path}: two {TACTILE_TOPIC} messages without a {JOINT_STATES_TOPIC} "
+                    f"message between them (at {seconds(pending[0])} s)"
+                )
+            stamp, slots = _decode_biotac_all(data)
+            el = np.empty((N_FINGERS, N_ELECTRODES))
+            pdc = np.empty(N_FINGERS)
+            for j, s in enumerate(SLOT_OF_FINGER):
+                if len(slots[s][1]) != N_ELECTRODES:
+                    raise RecordingError(
+                        f"{path}: {TACTILE_TOPIC} slot {BIOTAC_ALL_SLOTS[s]} has "
+                        f"{len(slots[s][1])} electrodes at {seconds(stamp)} s, expected 19"
+                    )
+                pdc[j] = slots[s][0]
+                el[j] = slots[s][1]
+            pending = (stamp, pdc, el)
+        elif cid == joint_id:
+            stamp, names, position = _decode_joint_state(data, names_cache)
+            if pending is None or pending[0] != stamp:
+                raise RecordingError(
+                    f"{path}: the {JOINT_STATES_TOPIC} message at {seconds(stamp)} s does not "
+                    f"follow a {TACTILE_TOPIC} message with the same stamp"
+                )
+            if len(position) != len(names):
+                raise RecordingError(
+                    f"{path}: {JOINT_STATES_TOPIC} at {seconds(stamp)} s has {len(names)} "
+                    f"names and {len(position)} positions"
+                )
+            key = tuple(names)
+            if key != names_seen:
+                names_seen, index = key, _joint_index(key)
+            q = position.astype(np.float64) if index is None else position[index]
+            frames.append(SensorFrame(seconds(stamp), pending[1], pending[2], q))
+            pending = None
+        elif cid == decision_id:
+            decisions.append(_decode_decision(data, seconds))
+        elif cid in wrench_rows:
+            wrench_rows[cid].append(_decode_wrench(data))
+
+    reason = scan.reason
+    if pending is not None:
+        if not scan.truncated:
+            raise RecordingError(
+                f"{path}: the last {TACTILE_TOPIC} message has no {JOINT_STATES_TOPIC} message"
+            )
+        reason = f"{reason}; dropped a last frame without its joint state"
+
+    wrenches: dict[str, WrenchSeries] = {}
+    for cid, rows in wrench_rows.items():
+        values = np.array([r[2] for r in rows], dtype=np.float64).reshape(-1, 6)
+        wrenches[wrench_topics[cid]] = WrenchSeries(
+            t_s=np.array([seconds(r[0]) for r in rows], dtype=np.float64),
+            force_N=values[:, :3].copy(),
+            torque_Nm=values[:, 3:].copy(),
+            frame_id=rows[0][1] if rows else "",
+        )
+
+    if scan.truncated:
+        warnings.warn(
+            f"{path} is truncated: {reason}; read {len(frames)} frames from its complete chunks",
+            TruncatedRecordingWarning,
+            stacklevel=3,
+        )
+    return Recording(
+        path=path,
+        frames=frames,
+        metadata=metadata,
+        wrenches=wrenches,
+        decisions=decisions,
+        time_base_ns=time_base_ns,
+        truncated=scan.truncated,
+        truncation_reason=reason,
+        aborted=aborted,
+        format_version=version,
+    )
