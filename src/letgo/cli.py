@@ -203,13 +203,44 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_collect(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from rich.console import Console
+
+    from letgo.sim.scenario import load_scenario
+    from letgo.sim.training import collect_dataset, training_scenario
+
+    scenario = (
+        load_scenario(args.scenario)
+        if args.scenario
+        else training_scenario(args.seed, args.per_class)
+    )
+    bar, update = _progress(f"recording {len(scenario.trials)} trials")
+    with bar:
+        index = collect_dataset(scenario, Path(args.out), workers=args.workers, progress=update)
+    Console().print(f"wrote {len(scenario.trials)} recordings and {index}")
+    return 0
+
+
 def _cmd_train(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
     from rich.console import Console
 
     from letgo.controller import ControllerConfig
     from letgo.sim.scenario import load_scenario
-    from letgo.sim.training import train_model, training_scenario
+    from letgo.sim.training import train_from_dataset, train_model, training_scenario
 
+    if args.dataset:
+        bar, update = _progress(f"replaying the recordings of {args.dataset}")
+        with bar:
+            model = train_from_dataset(Path(args.dataset), ControllerConfig(), args.workers, update)
+        model.save(args.out)
+        Console().print(
+            f"wrote {args.out}: samples per class {model.metadata['n_samples_per_class']}"
+        )
+        return 0
     scenario = (
         load_scenario(args.scenario)
         if args.scenario
@@ -255,7 +286,18 @@ def build_parser() -> argparse.ArgumentParser:
     fig2.add_argument("--json", action="store_true")
     fig2.set_defaults(func=_cmd_fig2)
 
-    train = sub.add_parser("train", help="train a direction model from simulated labelled trials")
+    collect = sub.add_parser("collect", help="record labelled simulated trials (one MCAP each)")
+    collect.add_argument("--scenario", help="labelled scenario (default: the cube training set)")
+    collect.add_argument("--per-class", type=int, default=8)
+    collect.add_argument("--seed", type=int, default=0)
+    collect.add_argument("--workers", type=int, default=None)
+    collect.add_argument("--out", required=True, help="dataset folder")
+    collect.set_defaults(func=_cmd_collect)
+
+    train = sub.add_parser(
+        "train", help="train a direction model (from a dataset or by simulating)"
+    )
+    train.add_argument("dataset", nargs="?", help="a folder written by letgo collect")
     train.add_argument("--scenario", help="labelled training scenario (default: the cube set)")
     train.add_argument("--per-class", type=int, default=8)
     train.add_argument("--seed", type=int, default=0)

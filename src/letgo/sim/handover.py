@@ -36,6 +36,7 @@ from numpy.typing import NDArray
 from letgo.classifier import GaussianDirectionClassifier
 from letgo.controller import ControllerConfig, HandoverController, StepResult
 from letgo.frames import FINGERS, N_JOINTS, SensorFrame
+from letgo.recording import RECEIVER_WRENCH_TOPIC, RecordingWriter
 from letgo.sim.biotac_emulator import (
     BiotacEmulator,
     BiotacEmulatorParams,
@@ -287,8 +288,14 @@ def run_trial(
     sim_config: SimConfig | None = None,
     on_frame: Callable[[StepResult], None] | None = None,
     frame_hook: Callable[[HandoverSim, float], None] | None = None,
+    recorder: RecordingWriter | None = None,
 ) -> TrialResult:
-    """Simulate one handover with the core in the loop (see the module docstring)."""
+    """Simulate one handover with the core in the loop (see the module docstring).
+
+    With ``recorder`` every raw frame (tare, calibration, handover), the receiver's
+    ground-truth wrench and every core decision are recorded, with the trial, its seed, the
+    phase times and the grasp's hold efforts as metadata, so the recording can be replayed
+    through the core exactly as it ran."""
     sim = HandoverSim(trial, seed, sim_config)
     cfg = sim.config
     ctl = HandoverController(model=model, config=controller_config)
@@ -296,18 +303,37 @@ def run_trial(
     # 1. Tare: nothing touches the fingertips.
     t_cal_end = cfg.tare_s + cfg.settle_s + cfg.calibration_s
     n_tare = round(cfg.tare_s / period)
-    ctl.tare([sim.frame(k * period - t_cal_end, None) for k in range(n_tare)])
+    tare = [sim.frame(k * period - t_cal_end, None) for k in range(n_tare)]
+    ctl.tare(tare)
+    if recorder is not None:
+        recorder.update_metadata(
+            {
+                "trial": trial.model_dump(exclude_none=True),
+                "trial_index": index,
+                "seed": seed,
+                "label": trial.label,
+                "tare_end_s": cfg.tare_s - t_cal_end,
+                "calibration_start_s": -cfg.calibration_s - 1e-9,
+                "hold_efforts_Nm": sim.grasp_efforts_Nm.tolist(),
+                "sim_config": dataclasses.asdict(cfg),
+            }
+        )
+        for f in tare:
+            recorder.write_frame(f)
     # 2. Grasp (open-loop keyframe torques) and 5 s of calibration frames.
     calib: list[SensorFrame] = []
     n_hold = round((cfg.settle_s + cfg.calibration_s) / period)
-    n_settle = round(cfg.settle_s / period)
     t = cfg.tare_s - t_cal_end
     for k in range(n_hold):
         sim.apply_efforts(sim.grasp_efforts_Nm)
         sim.physics(t, False, sim.substeps)
-        t = cfg.tare_s + (k + 1) * period - t_cal_end
+        t = round(cfg.tare_s + (k + 1) * period - t_cal_end, 9)
+        if t >= -1e-9:
+            break  # the frame at t = 0 is the handover's first
         frame = sim.frame(t, sim.contacts())
-        if k >= n_settle:
+        if recorder is not None:
+            recorder.write_frame(frame)
+        if t >= -cfg.calibration_s - 1e-9:
             calib.append(frame)
     ctl.calibrate(calib, hold_efforts_Nm=sim.grasp_efforts_Nm)
     # 3. Handover.
@@ -326,6 +352,11 @@ def run_trial(
         contacts = sim.contacts()
         frame = sim.frame(t, contacts)
         r = ctl.step(frame)
+        if recorder is not None:
+            recorder.write_frame(frame)
+            recorder.write_step(r, ctl.model.classes if ctl.model is not None else ())
+            applied = sim.data.xfrc_applied[sim._obj_body]
+            recorder.write_wrench(RECEIVER_WRENCH_TOPIC, t, applied[:3], applied[3:], "world")
         steps.append(r)
         if on_frame is not None:
             on_frame(r)
@@ -358,6 +389,10 @@ def run_trial(
         max_drop = max(max_drop, sim.object_height_drop_m())
     released = release_t is not None
     taken = sim.receiver.taken
+    if recorder is not None:
+        recorder.update_metadata(
+            {"released": released, "release_time_s": release_t, "taken": taken}
+        )
     dropped = (not taken) and max_drop >= cfg.drop_height_m
     return TrialResult(
         trial=index,

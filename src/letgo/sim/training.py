@@ -21,7 +21,7 @@ from numpy.typing import NDArray
 
 import letgo
 from letgo.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
-from letgo.controller import ControllerConfig
+from letgo.controller import ControllerConfig, HandoverController, StepResult
 from letgo.sim.handover import SimConfig, TrialResult, run_trial
 from letgo.sim.scenario import Scenario, Trial, parse_scenario
 
@@ -65,7 +65,9 @@ RELAX_TAIL_S = 0.3
 """After a pull's ramp-down ends, the grasp keeps settling for about this long."""
 
 
-def training_samples(trial: Trial, result: TrialResult) -> tuple[NDArray[np.float64], list[str]]:
+def training_samples(
+    trial: Trial, result: TrialResult | Sequence[StepResult]
+) -> tuple[NDArray[np.float64], list[str]]:
     """Feature vectors of one training trial and their labels (see the module docstring).
 
     A pull's frames count from its onset until its ramp-down begins: while the receiver lets
@@ -75,9 +77,10 @@ def training_samples(trial: Trial, result: TrialResult) -> tuple[NDArray[np.floa
     label = trial.label
     if label is None:
         raise ValueError(f"training trial {trial.name!r} has no label")
+    steps = result.steps if isinstance(result, TrialResult) else result
     X, y = [], []
     for p in trial.perturbations:
-        for r in result.steps:
+        for r in steps:
             t = r.timestamp_s
             if label == "joint_grasp":
                 if p.onset + p.rise <= t < p.end - p.rise:
@@ -171,3 +174,91 @@ def default_model_path(trials_per_class: int, seed: int, ccfg: ControllerConfig)
     )
     digest = hashlib.sha256(key.encode()).hexdigest()[:12]
     return cache_dir() / f"default-model-{digest}.json"
+
+
+# -- datasets of recordings ------------------------------------------------------------------
+DATASET_INDEX = "dataset.json"
+
+
+def _collect_one(args: tuple[Trial, int, int, str, ControllerConfig, SimConfig]) -> dict[str, Any]:
+    from letgo.recording import RecordingWriter
+
+    trial, index, seed, path, ccfg, scfg = args
+    with RecordingWriter(path, {"dataset": "letgo collect"}) as rec:
+        result = run_trial(trial, index, seed, None, ccfg, scfg, recorder=rec)
+    return {"file": Path(path).name, "trial": index, "name": trial.name, "label": trial.label,
+            "object": trial.object.shape, "dropped": result.dropped}  # fmt: skip
+
+
+def collect_dataset(
+    scenario: Scenario,
+    out_dir: Path,
+    controller_config: ControllerConfig | None = None,
+    sim_config: SimConfig | None = None,
+    workers: int | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> Path:
+    """Simulate every trial with the core in the loop and no model (as the paper collected
+    training data: effort controller on, no classifier) and record each to one MCAP file;
+    ``dataset.json`` indexes them with their labels."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    ccfg = controller_config or ControllerConfig()
+    scfg = sim_config or SimConfig()
+    seeds = np.random.SeedSequence(scenario.seed).generate_state(len(scenario.trials))
+    jobs = [
+        (t, i, int(s), str(out_dir / f"trial-{i:05d}.mcap"), ccfg, scfg)
+        for i, (t, s) in enumerate(zip(scenario.trials, seeds, strict=True))
+    ]
+    rows = map_trials(_collect_one, jobs, workers, progress)
+    index = out_dir / DATASET_INDEX
+    index.write_text(json.dumps({"seed": scenario.seed, "trials": rows}, indent=1))
+    return index
+
+
+def replay_steps(
+    path: Path, controller_config: ControllerConfig | None = None
+) -> tuple[Trial, list[StepResult]]:
+    """Replay a recording through the core as it ran: tare on its tare frames, calibrate on
+    its calibration frames with the recorded hold efforts, then step on every handover frame
+    (no model)."""
+    from letgo.recording import read_recording
+
+    rec = read_recording(path)
+    meta = rec.metadata
+    trial = Trial.model_validate(meta["trial"])
+    ctl = HandoverController(config=controller_config)
+    tare = [f for f in rec.frames if f.timestamp_s < meta["tare_end_s"]]
+    calib = [f for f in rec.frames if meta["calibration_start_s"] <= f.timestamp_s < 0.0]
+    ctl.tare(tare)
+    ctl.calibrate(calib, hold_efforts_Nm=np.asarray(meta["hold_efforts_Nm"]))
+    return trial, [ctl.step(f) for f in rec.frames if f.timestamp_s >= 0.0]
+
+
+def _samples_from(args: tuple[Path, ControllerConfig]) -> tuple[NDArray, list[str]]:
+    trial, steps = replay_steps(*args)
+    return training_samples(trial, steps)
+
+
+def train_from_dataset(
+    dataset: Path,
+    controller_config: ControllerConfig | None = None,
+    workers: int | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> GaussianDirectionClassifier:
+    """Fit the model from a collected dataset (replaying each recording through the core)."""
+    ccfg = controller_config or ControllerConfig()
+    index = json.loads((dataset / DATASET_INDEX).read_text())
+    files = [dataset / row["file"] for row in index["trials"]]
+    parts = map_trials(_samples_from, [(f, ccfg) for f in files], workers, progress)
+    X = np.concatenate([p[0] for p in parts])
+    y = [label for p in parts for label in p[1]]
+    model = GaussianDirectionClassifier(TRAINING_CLASSES).fit(X, y)
+    model.metadata = {
+        "letgo_version": letgo.__version__,
+        "dataset": str(dataset),
+        "trained_on": sorted({row["object"] for row in index["trials"]}),
+        "n_trials": len(files),
+        "n_samples_per_class": dict(zip(model.classes, model.n_samples_.tolist(), strict=True)),  # type: ignore[union-attr]
+        "controller_config": asdict(ccfg),
+    }
+    return model
