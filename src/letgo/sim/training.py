@@ -26,6 +26,8 @@ from letgo.sim.handover import SimConfig, TrialResult, run_trial
 from letgo.sim.scenario import Scenario, Trial, parse_scenario
 
 DIRECTIONAL = ("back", "front", "up", "down")
+TRAINING_SET_VERSION = 2
+"""Bumped whenever :func:`training_scenario` or the labelling changes (the cache key)."""
 RELAX = "relax"
 """Beyond the paper's five events: the receiver letting go of a pull. While the forces swing
 back towards rest they pass through the opposite direction (the end of a forward push looks
@@ -34,13 +36,15 @@ TRAINING_CLASSES = (*DEFAULT_CLASSES, RELAX)
 
 
 def training_scenario(seed: int = 0, trials_per_class: int = 8, shape: str = "cube") -> Scenario:
-    """Labelled training trials: pulls of 1.5-4 N in each direction with varied rise, length
-    and off-axis angle, and steady joint grasps with small random forces."""
+    """Labelled training trials: pulls of 1-5 N in each direction with varied rise, length
+    and off-axis angle (up to 20 degrees), and steady joint grasps with small random forces,
+    each with its own grasp force (1.7-2.3 N) and sensor noise (0.5-2x): the paper's grasps,
+    too, "had slightly different configurations of grasp forces" (Sect. 3)."""
     rng = np.random.default_rng(seed)
     trials: list[dict[str, Any]] = []
     for k in range(trials_per_class):
         for cls in DEFAULT_CLASSES:
-            obj = {"shape": shape, "mass": float(rng.uniform(0.04, 0.08))}
+            obj = {"shape": shape, "mass": float(rng.uniform(0.04, 0.1))}
             if cls == "joint_grasp":
                 p = {
                     "kind": "hold",
@@ -51,12 +55,14 @@ def training_scenario(seed: int = 0, trials_per_class: int = 8, shape: str = "cu
                     "tremor": float(rng.uniform(0.02, 0.08)),
                 }
             else:
-                rise = float(rng.uniform(0.2, 0.6))
-                p = {"kind": "pull", "direction": cls, "magnitude": float(rng.uniform(1.5, 4.0)),
-                     "onset": 0.5, "duration": rise + float(rng.uniform(0.6, 1.2)), "rise": rise,
-                     "off_axis_deg": float(rng.uniform(0.0, 10.0)),
-                     "tremor": float(rng.uniform(0.0, 0.05))}  # fmt: skip
+                rise = float(rng.uniform(0.2, 0.8))
+                p = {"kind": "pull", "direction": cls, "magnitude": float(rng.uniform(1.0, 5.0)),
+                     "onset": 0.5, "duration": rise + float(rng.uniform(0.8, 1.5)), "rise": rise,
+                     "off_axis_deg": float(rng.uniform(0.0, 20.0)),
+                     "tremor": float(rng.uniform(0.0, 0.08))}  # fmt: skip
             trials.append({"name": f"train-{cls}-{k}", "label": cls, "object": obj,
+                           "grasp_force": float(rng.uniform(1.7, 2.3)),
+                           "sensor_noise": float(rng.uniform(0.5, 2.0)),
                            "perturbations": [p]})  # fmt: skip
     return parse_scenario({"seed": seed, "trials": trials})
 
@@ -169,7 +175,13 @@ def cache_dir() -> Path:
 def default_model_path(trials_per_class: int, seed: int, ccfg: ControllerConfig) -> Path:
     """Cache path keyed by everything the model depends on."""
     key = json.dumps(
-        {"v": letgo.__version__, "n": trials_per_class, "seed": seed, "cfg": asdict(ccfg)},
+        {
+            "v": letgo.__version__,
+            "set": TRAINING_SET_VERSION,
+            "n": trials_per_class,
+            "seed": seed,
+            "cfg": asdict(ccfg),
+        },
         sort_keys=True,
     )
     digest = hashlib.sha256(key.encode()).hexdigest()[:12]
