@@ -25,6 +25,7 @@ from letgo.sim.scenario import parse_scenario
 
 _TRIAL = {
     "object": {"shape": "cube", "mass": 0.05},
+    "grasp_force": 1.5,  # the stored grasp's squeeze, which the position servos also hold
     "perturbations": [{"kind": "hold", "magnitude": 0.0, "onset": 100.0, "duration": 1.0}],
 }
 
