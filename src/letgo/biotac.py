@@ -27,6 +27,8 @@ exactly ``(0, 0, 0)``, never NaN.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -163,3 +165,27 @@ def _estimate_force(
     norm = np.sqrt((direction * direction).sum(axis=-1))
     magnitude = np.maximum(pdc - rest_pdc, 0.0) * ad[..., 0]  # |f| = P a
     return direction * (magnitude / (norm + 1e-12))[..., None]
+
+
+def _estimate_frame_force(
+    electrodes: NDArray[np.float64],
+    pdc: NDArray[np.float64],
+    rest_electrodes: NDArray[np.float64],
+    rest_pdc: NDArray[np.float64],
+    inv_drop: float,
+) -> NDArray[np.float64]:
+    """:func:`_estimate_force` for one frame, ``(n, 19)`` electrodes and ``(n,)`` PDC, with
+    the same operations in the same order (so the same result).
+
+    Eq. 4 and the ``lambda`` products stay in numpy (57 weights); the per-finger tail (a norm,
+    a magnitude and a scale of three 3-vectors) is done on Python floats, which is several times
+    cheaper than the dozen numpy calls it replaces at this size.
+    """
+    lam = np.minimum(np.maximum((rest_electrodes - electrodes) * inv_drop, 0.0), 1.0)
+    rows = []
+    for (area, dx, dy, dz), p, p0 in zip(
+        (lam @ _AREA_DIRECTION_MATRIX).tolist(), pdc.tolist(), rest_pdc.tolist(), strict=True
+    ):
+        s = (max(p - p0, 0.0) * area) / (math.sqrt(dx * dx + dy * dy + dz * dz) + 1e-12)
+        rows.append((dx * s, dy * s, dz * s))
+    return np.array(rows)

@@ -129,9 +129,9 @@ class GaussianDirectionClassifier:
         if self.means_ is None:
             raise RuntimeError("classifier is not fitted")
         X = np.asarray(X, dtype=np.float64)
-        if X.ndim == 1:  # the streaming case: one feature vector, fewer numpy calls
-            z1 = (self._L_inv @ (X - self.means_)[:, :, None])[:, :, 0]
-            return self._log_norm - 0.5 * (z1 * z1).sum(axis=1)
+        if X.ndim == 1:  # the streaming case: one feature vector, fewest numpy calls
+            z1 = np.matvec(self._L_inv, X - self.means_)
+            return self._log_norm - 0.5 * np.vecdot(z1, z1)
         diff = X[..., None, :] - self.means_  # (..., c, d)
         z = np.einsum("cij,...cj->...ci", self._L_inv, diff)
         return self._log_norm - 0.5 * np.einsum("...ci,...ci->...c", z, z)
@@ -257,26 +257,45 @@ class RecursiveBayes:
         self.n_classes = n_classes
         self.forgetting = forgetting
         self.floor = floor
-        self.log_posterior = np.full(n_classes, -math.log(n_classes))
+        self.reset()
 
     def reset(self) -> None:
         """Uniform priors, ``p(h^j) = 1/n``."""
-        self.log_posterior = np.full(self.n_classes, -math.log(self.n_classes))
+        self._log_posterior = [-math.log(self.n_classes)] * self.n_classes
+
+    @property
+    def log_posterior(self) -> NDArray[np.float64]:
+        """``log p(h | X)``, ``(n_classes,)``."""
+        return np.array(self._log_posterior)
+
+    @log_posterior.setter
+    def log_posterior(self, value: ArrayLike) -> None:
+        self._log_posterior = np.asarray(value, dtype=np.float64).tolist()
 
     @property
     def posterior(self) -> NDArray[np.float64]:
-        return np.exp(self.log_posterior)
+        return np.exp(self._log_posterior)
 
     def update(self, log_likelihood: NDArray[np.float64]) -> NDArray[np.float64]:
-        """One step of Eq. 7 with the normaliser of Eq. 8; returns the posterior."""
-        a = log_likelihood + self.forgetting * self.log_posterior
-        a = a - a.max()  # shifted: no overflow; the normalisation cancels the shift
+        """One step of Eq. 7 with the normaliser of Eq. 8; returns the posterior.
+
+        On Python floats: for a handful of classes each numpy call would cost more than the
+        float operations it does (the state is a list; :attr:`log_posterior` is an array)."""
+        alpha = self.forgetting
+        lls = np.asarray(log_likelihood, dtype=np.float64).tolist()
+        a = [ll + alpha * lp for ll, lp in zip(lls, self._log_posterior, strict=True)]
+        top = max(a)  # shifted by the largest: no overflow; the normalisation cancels the shift
         if self.floor == 0.0:  # the plain recursion, exactly in log space
-            self.log_posterior = a - math.log(np.exp(a).sum())
-            return np.exp(self.log_posterior)
-        p = np.exp(a)
-        p *= 1.0 / p.sum()
-        p = np.maximum(p, self.floor)  # every class keeps >= p_min, so its log is finite
-        p *= 1.0 / p.sum()
-        self.log_posterior = np.log(p)
-        return p
+            log_norm = math.log(sum([math.exp(v - top) for v in a]))
+            self._log_posterior = [v - top - log_norm for v in a]
+            return np.exp(self._log_posterior)
+        p = [math.exp(v - top) for v in a]
+        inv = 1.0 / sum(p)
+        floor = self.floor
+        p = [v * inv for v in p]
+        # Every class keeps >= p_min, so its log is finite (np.maximum: a NaN would stay NaN).
+        p = [floor if v < floor else v for v in p]
+        inv = 1.0 / sum(p)
+        p = [v * inv for v in p]
+        self._log_posterior = list(map(math.log, p))
+        return np.array(p)

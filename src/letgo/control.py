@@ -82,6 +82,10 @@ class EffortController:
             slice(j[0], j[-1] + 1) if list(j) == list(range(j[0], j[-1] + 1)) else np.asarray(j)
             for j in finger_joints
         ]
+        self._finger_index = [
+            list(range(N_JOINTS))[j] if isinstance(j, slice) else j.tolist()
+            for j in self.finger_joints
+        ]
         gains = np.broadcast_to(
             np.asarray(force_gain, dtype=np.float64), (len(self.finger_joints),)
         )
@@ -89,7 +93,6 @@ class EffortController:
         self.limits_Nm = effort_limits_vector() if limits_Nm is None else np.asarray(limits_Nm)
         if self.limits_Nm.shape != (N_JOINTS,):
             raise ValueError(f"limits must have shape ({N_JOINTS},)")
-        self._neg_limits_Nm = -self.limits_Nm
         if joint_gain is not None:
             for K, j in zip(joint_gain, finger_joints, strict=True):
                 if np.shape(K) != (len(j), len(j)):
@@ -114,6 +117,15 @@ class EffortController:
         the feed-forward hold only (used in a fault, when the sensors cannot be trusted).
         ``joint_feedforward_Nm`` (15,) is added in joint space before the limits.
         """
+        if self.joint_gain is None:
+            return self._efforts_scalar_gain(
+                jacobians,
+                reference_force_B_N,
+                force_B_N,
+                measured_reference_B_N,
+                measured_scale,
+                joint_feedforward_Nm,
+            )
         tau = np.zeros(N_JOINTS)
         error = None
         if force_B_N is not None:
@@ -123,15 +135,60 @@ class EffortController:
             error = m_ref - force_B_N
             if measured_scale is not None:
                 error = error * measured_scale[:, None]
-        if error is None or self.joint_gain is not None:
-            wrench = reference_force_B_N
-        else:
-            wrench = reference_force_B_N + self.force_gain[:, None] * error
         for f, (J, idx) in enumerate(zip(jacobians, self.finger_joints, strict=True)):
-            tau[idx] = wrench[f] @ J  # J^T w
-            if error is not None and self.joint_gain is not None:
+            tau[idx] = reference_force_B_N[f] @ J  # J^T f_ref
+            if error is not None:
                 tau[idx] += self.joint_gain[f] @ (error[f] @ J)
         if joint_feedforward_Nm is not None:
             tau += joint_feedforward_Nm
         # Never beyond the limits (np.minimum/np.maximum: cheaper than np.clip per call).
-        return np.maximum(np.minimum(tau, self.limits_Nm), self._neg_limits_Nm)
+        return np.maximum(np.minimum(tau, self.limits_Nm), -self.limits_Nm)
+
+    def _efforts_scalar_gain(
+        self,
+        jacobians: Sequence[NDArray[np.float64]],
+        reference_force_B_N: NDArray[np.float64],
+        force_B_N: NDArray[np.float64] | None,
+        measured_reference_B_N: NDArray[np.float64] | None,
+        measured_scale: NDArray[np.float64] | None,
+        joint_feedforward_Nm: NDArray[np.float64] | None,
+    ) -> NDArray[np.float64]:
+        """:meth:`efforts` without ``joint_gain``, on Python floats: the same operations, but
+        for three 3-vectors and 3x4 Jacobians numpy's per-call cost is several times the
+        arithmetic (the 1 kHz loop)."""
+        ref = np.asarray(reference_force_B_N).tolist()
+        wrench = ref
+        if force_B_N is not None:
+            m_ref = (
+                ref
+                if measured_reference_B_N is None
+                else np.asarray(measured_reference_B_N).tolist()
+            )
+            # A scale of exactly 1.0 leaves the error bit-identical: no separate branch needed.
+            scale = (
+                [1.0] * len(ref) if measured_scale is None else np.asarray(measured_scale).tolist()
+            )
+            wrench = []
+            for (r0, r1, r2), (m0, m1, m2), (x0, x1, x2), k, s in zip(
+                ref, m_ref, np.asarray(force_B_N).tolist(), self.force_gain.tolist(), scale,
+                strict=True,
+            ):  # fmt: skip
+                # f_ref + K s (m_ref - f)
+                wrench.append(
+                    (r0 + k * ((m0 - x0) * s), r1 + k * ((m1 - x1) * s), r2 + k * ((m2 - x2) * s))
+                )
+        tau = [0.0] * N_JOINTS
+        for (w0, w1, w2), J, idx in zip(wrench, jacobians, self._finger_index, strict=True):
+            a, b, c = np.asarray(J).tolist()
+            for i, a_i, b_i, c_i in zip(idx, a, b, c, strict=True):
+                tau[i] = w0 * a_i + w1 * b_i + w2 * c_i  # (J^T w)_i
+        if joint_feedforward_Nm is not None:
+            ff = np.asarray(joint_feedforward_Nm).tolist()
+            tau = [t + f_i for t, f_i in zip(tau, ff, strict=True)]
+        # Never beyond the limits (a NaN, impossible here, passes through as with numpy).
+        return np.array(
+            [
+                hi if t > hi else (-hi if t < -hi else t)
+                for t, hi in zip(tau, self.limits_Nm.tolist(), strict=True)
+            ]
+        )

@@ -45,6 +45,7 @@ from letgo.faults import Fault, FrameValidator
 from letgo.features import (
     FEATURE_NAMES,
     ConstantVelocityKalmanFilter,
+    _angle_deviation,
     angle_deviation,
     spherical_angles,
 )
@@ -257,7 +258,7 @@ class HandoverController:
     def _forces(self, frame: SensorFrame) -> tuple[NDArray[np.float64], NDArray[np.float64], tuple]:
         rest = self.sensor_rest
         assert rest is not None
-        f_E = biotac._estimate_force(
+        f_E = biotac._estimate_frame_force(
             frame.electrodes_counts,
             frame.pdc_counts,
             rest.electrodes_counts,
@@ -265,7 +266,7 @@ class HandoverController:
             1.0 / self.config.saturation_drop_counts,
         )
         kin = self.kinematics.fingertips(frame.joint_positions_rad)
-        f_B = (kin.base_R_tip @ f_E[:, :, None])[:, :, 0]
+        f_B = np.matvec(kin.base_R_tip, f_E)  # ^B f_j = ^B R_E f_j, all fingers in one call
         return f_E, f_B, kin.jacobians
 
     def calibrate(
@@ -437,11 +438,19 @@ class HandoverController:
         change = p.detector.update(t, load)  # lines 4-5
 
         p.feature_window.push(t, f_E)  # line 3
-        mean_E = p.feature_window.mean()
+        # Per-finger quantities on Python floats from here: for 3 fingers and 6 angles, math
+        # is several times cheaper than numpy's per-call cost.
+        mean_E = p.feature_window.mean().tolist()
         if p.last_t is not None:
             p.kalman.predict(t - p.last_t)  # line 12
-        if (mean_E * mean_E).sum(axis=1).min() >= cfg.min_contact_force_N**2:
-            p.kalman.update(angle_deviation(mean_E, cal.rest_angles_rad))  # lines 6-11, 13
+        min_sq, in_contact = cfg.min_contact_force_N**2, True
+        for fx, fy, fz in mean_E:  # a loop: a third of the cost of all() over a generator
+            if not fx * fx + fy * fy + fz * fz >= min_sq:  # "not >=": a NaN is no contact
+                in_contact = False
+                break
+        if in_contact:
+            theta = _angle_deviation(mean_E, cal.rest_angles_rad.tolist())  # lines 6-11
+            p.kalman.update(theta)  # line 13
         p.last_t = t
         X = p.kalman.x  # a new array each step
 
@@ -457,7 +466,8 @@ class HandoverController:
             p.last_event_t = t
             if p.bayes is not None and self.model is not None:
                 p.posterior = p.bayes.update(self.model.log_likelihood(X))  # line 15, Eq. 7-8
-                p.direction = self.model.classes[int(np.argmax(p.posterior))]  # line 16
+                post = p.posterior.tolist()
+                p.direction = self.model.classes[post.index(max(post))]  # line 16 (argmax)
                 det = p.detector
                 returning = (
                     cfg.release_only_outward

@@ -81,8 +81,19 @@ class LoadForceChangeDetector:
         self.precision = np.linalg.inv(cov)
         self.threshold = float(threshold)
         self.window = TimeWindow(window_s, (3,))
-        self.older_mean = np.zeros(3)
-        self.newer_mean = np.zeros(3)
+        self._half_span_s = 0.5 * self.window.duration_s
+        self._older_sum = self._newer_sum = [0.0, 0.0, 0.0]
+        self._half_size = 1
+
+    @property
+    def older_mean(self) -> NDArray[np.float64]:
+        """``<W^1>`` at the last update that gave a change (zeros before)."""
+        return np.array(self._older_sum) * (1.0 / self._half_size)
+
+    @property
+    def newer_mean(self) -> NDArray[np.float64]:
+        """``<W^2>`` at the last update that gave a change (zeros before)."""
+        return np.array(self._newer_sum) * (1.0 / self._half_size)
 
     def reset(self) -> None:
         self.window.clear()
@@ -90,13 +101,23 @@ class LoadForceChangeDetector:
     def update(self, t_s: float, load_force_B_N: NDArray[np.float64]) -> float:
         """Push one load-force sample; return ``Delta f_L``, or NaN until the window holds
         two samples spanning at least half of ``Delta t``."""
-        self.window.push(t_s, load_force_B_N)
-        if len(self.window) < 2 or self.window.span_s() < 0.5 * self.window.duration_s:
+        window = self.window
+        window.push(t_s, load_force_B_N)
+        if len(window) < 2 or window.span_s() < self._half_span_s:
             return float("nan")
-        w1, w2 = self.window.half_means()
-        self.older_mean, self.newer_mean = w1, w2
-        d = w1 - w2
-        return float(d @ self.precision @ d)
+        older, newer, h = window.half_sums()
+        # The rest on Python floats: for 3-vectors each numpy call costs more than the dozen
+        # float operations it would do. The same operations as ``d @ precision @ d`` with
+        # ``d = older * (1/h) - newer * (1/h)``.
+        self._older_sum, self._newer_sum, self._half_size = older.tolist(), newer.tolist(), h
+        (o0, o1, o2), (n0, n1, n2), inv = self._older_sum, self._newer_sum, 1.0 / h
+        d0, d1, d2 = o0 * inv - n0 * inv, o1 * inv - n1 * inv, o2 * inv - n2 * inv
+        (p00, p01, p02), (p10, p11, p12), (p20, p21, p22) = self.precision.tolist()
+        return (
+            (d0 * p00 + d1 * p10 + d2 * p20) * d0
+            + (d0 * p01 + d1 * p11 + d2 * p21) * d1
+            + (d0 * p02 + d1 * p12 + d2 * p22) * d2
+        )
 
     def is_event(self, change: float) -> bool:
         """Algorithm 1, line 14 (NaN, a window not yet full, is never an event)."""

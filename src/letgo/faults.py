@@ -16,7 +16,10 @@ import numpy as np
 
 from letgo.frames import ADC_MAX_COUNTS, FINGERS, N_FINGERS, SensorFrame, check_frame_shapes
 
-_NONE_SAME = np.zeros(N_FINGERS, dtype=bool)
+_NONE_SAME = (False,) * N_FINGERS
+
+_add = np.add.reduce
+"""``x.sum(axis)`` without its Python wrapper (the per-frame checks)."""
 
 
 class FaultKind(enum.Enum):
@@ -58,24 +61,34 @@ class FrameValidator:
         self._last_t: float | None = None
         self._last_el: np.ndarray | None = None
         self._last_pdc: np.ndarray | None = None
-        self._last_sums = np.full(N_FINGERS, np.nan)
-        self._unchanged_since = np.zeros(N_FINGERS)
+        # Per finger, as Python floats (three of them: cheaper than numpy at this size): the
+        # channel sum of the last frame and the time since which its channels are unchanged.
+        self._last_sums = [math.nan] * N_FINGERS
+        self._unchanged_since = [0.0] * N_FINGERS
 
     def check(self, frame: SensorFrame) -> Fault | None:
         check_frame_shapes(frame)
         t = frame.timestamp_s
         el, pdc, q = frame.electrodes_counts, frame.pdc_counts, frame.joint_positions_rad
-        # Fast path: numpy's min/max propagate NaN, and any comparison with NaN is false.
+        p0, p1, p2 = pdc.tolist()
+        # Fast path. One sort of a copy gives the smallest and the largest electrode count
+        # (cheaper than min and max); it puts NaN last, and any comparison with NaN is false
+        # (so are the chained comparisons of the three PDC values with a NaN or an inf).
         # (Python's builtin min/max must not be used here: they may skip a NaN.)
+        el_sorted = el.flatten()  # a copy: the frame's own array is never reordered
+        el_sorted.sort()
         if not (
-            el.min() > 0.0
-            and pdc.min() > 0.0
-            and el.max() < ADC_MAX_COUNTS
-            and pdc.max() < ADC_MAX_COUNTS
+            el_sorted[0] > 0.0
+            and el_sorted[-1] < ADC_MAX_COUNTS
+            and 0.0 < p0 < ADC_MAX_COUNTS
+            and 0.0 < p1 < ADC_MAX_COUNTS
+            and 0.0 < p2 < ADC_MAX_COUNTS
             and math.isfinite(t)
-            and math.isfinite(q.sum())
+            and math.isfinite(_add(q))
         ):
             return self._classify_bad(frame)
+        e0, e1, e2 = _add(el, 1).tolist()
+        sums = [e0 + p0, e1 + p1, e2 + p2]  # per finger, for the frozen-channel screen below
         if self._last_t is not None:
             dt = t - self._last_t
             if dt <= 0:
@@ -91,27 +104,29 @@ class FrameValidator:
             assert self._last_el is not None and self._last_pdc is not None
             # Cheap screen: a frozen finger repeats its channel sum exactly; only then compare
             # every channel.
-            sums = el.sum(axis=1) + pdc
-            if (sums == self._last_sums).any():
-                same = (el == self._last_el).all(axis=1) & (pdc == self._last_pdc)
+            last = self._last_sums
+            if sums[0] == last[0] or sums[1] == last[1] or sums[2] == last[2]:
+                same = ((el == self._last_el).all(axis=1) & (pdc == self._last_pdc)).tolist()
             else:
                 same = _NONE_SAME
-            if same.any():  # rare: only then the per-finger bookkeeping
-                frozen = same & (t - self._unchanged_since >= self.frozen_after_s)
-                if frozen.any():
-                    names = [FINGERS[j] for j in np.flatnonzero(frozen)]
+            if True in same:  # rare: only then the per-finger bookkeeping
+                since = self._unchanged_since
+                frozen = [
+                    j for j in range(N_FINGERS) if same[j] and t - since[j] >= self.frozen_after_s
+                ]
+                if frozen:
+                    names = [FINGERS[j] for j in frozen]
                     return Fault(
                         FaultKind.FROZEN,
                         f"BioTAC(s) {names} unchanged for {self.frozen_after_s * 1e3:.0f} ms",
                         t,
                     )
-                self._unchanged_since[~same] = t
+                self._unchanged_since = [since[j] if same[j] else t for j in range(N_FINGERS)]
             else:
-                self._unchanged_since[:] = t
-            self._last_sums = sums
+                self._unchanged_since = [t] * N_FINGERS
         else:
-            self._unchanged_since[:] = t
-            self._last_sums = el.sum(axis=1) + pdc
+            self._unchanged_since = [t] * N_FINGERS
+        self._last_sums = sums
         self._last_t = t
         self._last_el = el
         self._last_pdc = pdc

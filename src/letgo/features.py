@@ -23,6 +23,9 @@ zero; a lateral tilt shows as azimuth and a tilt along the finger as elevation.
 
 from __future__ import annotations
 
+import math
+from collections.abc import Sequence
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -58,12 +61,26 @@ def angle_deviation(
     """Algorithm 1, lines 8-10: ``vartheta`` (6,) from the ``(3, 3)`` window-mean fingertip
     forces and the ``(3, 2)`` resting angles. Both differences are wrapped, so a force
     crossing the azimuth branch cut does not jump by ``2 pi``."""
-    x, y, z = -tip_force_N[:, 2], tip_force_N[:, 1], tip_force_N[:, 0]
-    out = np.empty((3, 2))
-    out[:, 0] = np.arctan2(y, x)
-    out[:, 1] = np.arctan2(z, np.hypot(x, y))
-    out -= rest_angles_rad
-    return wrap_angle(out).reshape(N_ANGLES)
+    return np.array(
+        _angle_deviation(np.asarray(tip_force_N).tolist(), np.asarray(rest_angles_rad).tolist())
+    )
+
+
+_TWO_PI = 2.0 * math.pi
+
+
+def _angle_deviation(
+    tip_force_N: Sequence[Sequence[float]], rest_angles_rad: Sequence[Sequence[float]]
+) -> list[float]:
+    """:func:`angle_deviation` on Python floats (rows ``(f_x, f_y, f_z)`` and
+    ``(azimuth, elevation)``): six angles are far cheaper with :mod:`math` than with a dozen
+    numpy calls. Same operations as :func:`spherical_angles` and :func:`wrap_angle`."""
+    out = []
+    for (fx, fy, fz), (az0, el0) in zip(tip_force_N, rest_angles_rad, strict=True):
+        x, y, z = -fz, fy, fx  # the feature frame S
+        out.append((math.atan2(y, x) - az0 + math.pi) % _TWO_PI - math.pi)
+        out.append((math.atan2(z, math.hypot(x, y)) - el0 + math.pi) % _TWO_PI - math.pi)
+    return out
 
 
 class ConstantVelocityKalmanFilter:
@@ -81,12 +98,14 @@ class ConstantVelocityKalmanFilter:
     an irregular stream is filtered correctly.
 
     Choice: ``F``, ``Q`` and ``H`` act on each angle separately, so with the diagonal of ``R``
-    the filter splits exactly into ``n`` independent two-state filters, computed here together
-    as arrays (``P`` is block-diagonal: per angle ``[[p_aa, p_ar], [p_ar, p_rr]]``). The
-    off-diagonal terms of the calibration covariance (a common-mode wobble of the grasp) are
-    left out of the filter; the classifier's full-covariance Gaussians see them in the
-    filtered features. This costs a dozen vector operations a step instead of 12x12 products
-    and a 6x6 solve, which the 1 kHz budget needs.
+    the filter splits exactly into ``n`` independent two-state filters (``P`` is
+    block-diagonal: per angle ``[[p_aa, p_ar], [p_ar, p_rr]]``). The off-diagonal terms of the
+    calibration covariance (a common-mode wobble of the grasp) are left out of the filter; the
+    classifier's full-covariance Gaussians see them in the filtered features. This costs a few
+    float operations per angle and step instead of 12x12 products and a 6x6 solve, which the
+    1 kHz budget needs. The per-angle state is kept in Python lists of floats (``angle``,
+    ``rate``, ``p_aa``, ``p_ar``, ``p_rr``): for six angles each numpy call would cost more
+    than the six float operations it does.
 
     Args:
         measurement_cov: ``(n, n)`` ``R`` (rad^2); its diagonal is used.
@@ -113,21 +132,23 @@ class ConstantVelocityKalmanFilter:
     def reset(self, angles: NDArray[np.float64] | None = None) -> None:
         """Start at ``angles`` (default zero, the resting direction) with zero rate."""
         n = self.n
-        self.angle = np.zeros(n) if angles is None else np.array(angles, dtype=np.float64)
-        self.rate = np.zeros(n)
-        self.p_aa = self.r.copy()
-        self.p_ar = np.zeros(n)
-        self.p_rr = np.full(n, self._initial_rate_var)
+        self.angle: list[float] = (
+            [0.0] * n if angles is None else np.asarray(angles, dtype=np.float64).tolist()
+        )
+        self.rate: list[float] = [0.0] * n
+        self.p_aa: list[float] = self.r.tolist()
+        self.p_ar: list[float] = [0.0] * n
+        self.p_rr: list[float] = [self._initial_rate_var] * n
         self._steady_dt = float("nan")  # dt at which P has converged (NaN: not converged)
-        self._gains: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None
+        self._gains: tuple[list[float], list[float]] | None = None
         self._predicted_dt = float("nan")
         self._skipped = False
-        self._last_p_aa = np.zeros(n)
+        self._last_p_aa = [0.0] * n
 
     @property
     def x(self) -> NDArray[np.float64]:
-        """The state ``X = (vartheta, d vartheta/dt)``, ``(2n,)``."""
-        return np.concatenate((self.angle, self.rate))
+        """The state ``X = (vartheta, d vartheta/dt)``, ``(2n,)`` (a new array)."""
+        return np.array(self.angle + self.rate)
 
     @property
     def P(self) -> NDArray[np.float64]:
@@ -151,7 +172,7 @@ class ConstantVelocityKalmanFilter:
             if self._skipped:
                 self._propagate(self._predicted_dt)  # catch up on the skipped covariance step
             self._steady_dt = float("nan")
-        self.angle = self.angle + dt_s * self.rate
+        self.angle = [a + dt_s * r for a, r in zip(self.angle, self.rate, strict=True)]
         self._predicted_dt = dt_s
         self._skipped = abs(dt_s - self._steady_dt) < 1e-6
         if not self._skipped:
@@ -159,34 +180,50 @@ class ConstantVelocityKalmanFilter:
             self._propagate(dt_s)
 
     def _propagate(self, dt_s: float) -> None:
-        q = self.q
-        p_ar_dt = self.p_ar + dt_s * self.p_rr
-        self.p_aa = self.p_aa + dt_s * (self.p_ar + p_ar_dt) + q * (dt_s**3 / 3.0)
-        self.p_ar = p_ar_dt + q * (dt_s**2 / 2.0)
-        self.p_rr = self.p_rr + q * dt_s
+        q3, q2 = dt_s**3 / 3.0, dt_s**2 / 2.0
+        p_aa, p_ar, p_rr = [], [], []
+        for aa, ar, rr, q in zip(self.p_aa, self.p_ar, self.p_rr, self.q.tolist(), strict=True):
+            ar_dt = ar + dt_s * rr
+            p_aa.append(aa + dt_s * (ar + ar_dt) + q * q3)
+            p_ar.append(ar_dt + q * q2)
+            p_rr.append(rr + q * dt_s)
+        self.p_aa, self.p_ar, self.p_rr = p_aa, p_ar, p_rr
 
-    def update(self, z: NDArray[np.float64], angular: bool = True) -> None:
+    def update(self, z: NDArray[np.float64] | Sequence[float], angular: bool = True) -> None:
         """Measurement update with ``z`` (line 13). With ``angular`` the innovation is
         wrapped to ``[-pi, pi)``."""
-        innovation = z - self.angle
-        if angular:
-            innovation = wrap_angle(innovation)
+        zs = z.tolist() if isinstance(z, np.ndarray) else z
         dt = self._predicted_dt
         self._predicted_dt = float("nan")
         if self._skipped and self._gains is not None:
             k_a, k_r = self._gains
-            self.angle = self.angle + k_a * innovation
-            self.rate = self.rate + k_r * innovation
-            return
-        s = self.p_aa + self.r
-        k_a = self.p_aa / s
-        k_r = self.p_ar / s
-        self.angle = self.angle + k_a * innovation
-        self.rate = self.rate + k_r * innovation
-        # P <- (I - K H) P, per angle.
-        self.p_rr = self.p_rr - k_r * self.p_ar
-        self.p_ar = (1.0 - k_a) * self.p_ar
-        self.p_aa = (1.0 - k_a) * self.p_aa
-        previous, self._last_p_aa = self._last_p_aa, self.p_aa
-        if dt == dt and np.abs(self.p_aa - previous).max() <= 1e-12 * self.p_aa.max():
-            self._steady_dt, self._gains = dt, (k_a, k_r)  # converged at this dt
+        else:
+            k_a, k_r = self._update_covariance(dt)
+        angle: list[float] = []
+        rate: list[float] = []
+        for a, r, z_i, ka, kr in zip(self.angle, self.rate, zs, k_a, k_r, strict=True):
+            v = z_i - a  # the innovation
+            if angular:
+                v = (v + math.pi) % _TWO_PI - math.pi
+            angle.append(a + ka * v)
+            rate.append(r + kr * v)
+        self.angle, self.rate = angle, rate
+
+    def _update_covariance(self, dt_s: float) -> tuple[list[float], list[float]]:
+        """The gains ``K = P H^T (H P H^T + R)^{-1}`` and ``P <- (I - K H) P``, per angle; notes
+        convergence at this ``dt`` (NaN: the prediction's ``dt`` is unknown)."""
+        k_a, k_r, p_aa, p_ar, p_rr = [], [], [], [], []
+        for aa, ar, rr, r in zip(self.p_aa, self.p_ar, self.p_rr, self.r.tolist(), strict=True):
+            s = aa + r
+            ka, kr = aa / s, ar / s
+            k_a.append(ka)
+            k_r.append(kr)
+            p_rr.append(rr - kr * ar)
+            p_ar.append((1.0 - ka) * ar)
+            p_aa.append((1.0 - ka) * aa)
+        self.p_aa, self.p_ar, self.p_rr = p_aa, p_ar, p_rr
+        previous, self._last_p_aa = self._last_p_aa, p_aa
+        change = max([abs(a - b) for a, b in zip(p_aa, previous, strict=True)])
+        if dt_s == dt_s and change <= 1e-12 * max(p_aa):
+            self._steady_dt, self._gains = dt_s, (k_a, k_r)  # converged at this dt
+        return k_a, k_r

@@ -80,7 +80,8 @@ class MujocoHandKinematics:
         if any(j != tuple(range(j[0], j[-1] + 1)) for j in joints):
             raise ValueError("each finger's joints must be contiguous")
         self._sites = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, f"{f}_tip") for f in FINGERS]
-        self._jacp = np.zeros((3, m.nv))
+        self._site_index = np.array(self._sites)  # for ``take``: one gathering copy per output
+        self._jac_shape = (len(self._sites), 3, m.nv)  # (m.nv is a slow binding lookup)
         self.joint_ranges_rad = m.jnt_range.copy()
 
     def fingertips(self, joint_positions_rad: NDArray[np.float64]) -> FingertipKinematics:
@@ -92,13 +93,17 @@ class MujocoHandKinematics:
         d.qpos[:] = joint_positions_rad
         mujoco.mj_kinematics(m, d)
         mujoco.mj_comPos(m, d)  # mj_jacSite needs the com-based motion frames
-        R = np.empty((3, 9))
-        p = np.empty((3, 3))
-        xmat, xpos, jacp = d.site_xmat, d.site_xpos, self._jacp
-        jacs = []
-        for f, (site, dofs) in enumerate(zip(self._sites, self._dof_slices, strict=True)):
-            R[f] = xmat[site]
-            p[f] = xpos[site]
-            mujoco.mj_jacSite(m, d, jacp, None, site)
-            jacs.append(jacp[:, dofs].copy())
-        return FingertipKinematics(R.reshape(3, 3, 3), p, tuple(jacs))
+        # A fresh buffer per call, written in place by MuJoCo: the returned Jacobians are views
+        # of it (no per-finger copies) and never alias the engine's memory or another call's.
+        jac = np.empty(self._jac_shape)
+        s0, s1, s2 = self._sites
+        mujoco.mj_jacSite(m, d, jac[0], None, s0)
+        mujoco.mj_jacSite(m, d, jac[1], None, s1)
+        mujoco.mj_jacSite(m, d, jac[2], None, s2)
+        d0, d1, d2 = self._dof_slices
+        # ``take`` copies, at a third of the cost of the equivalent fancy indexing.
+        return FingertipKinematics(
+            d.site_xmat.take(self._site_index, 0).reshape(3, 3, 3),
+            d.site_xpos.take(self._site_index, 0),
+            (jac[0, :, d0], jac[1, :, d1], jac[2, :, d2]),
+        )

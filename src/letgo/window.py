@@ -12,6 +12,9 @@ from numpy.typing import NDArray
 
 _EPS_S = 1e-9
 
+_add = np.add.reduce
+"""``x.sum(axis=0)`` is ``np.add.reduce(x, 0)`` behind a Python wrapper; in the loop, directly."""
+
 
 class TimeWindow:
     """Samples ``x(t_i)`` with ``t_now - t_i < duration_s``, oldest first.
@@ -25,7 +28,9 @@ class TimeWindow:
         if duration_s <= 0:
             raise ValueError("window duration must be positive")
         self.duration_s = float(duration_s)
-        self._t = np.empty(2 * capacity)
+        # Timestamps in a Python list: they are only ever read one at a time, where a list is
+        # several times cheaper than numpy scalar indexing.
+        self._t = [0.0] * capacity
         self._x = np.empty((2 * capacity, *shape))
         self._cap = capacity
         self._start = 0  # index of the oldest sample, in [0, capacity)
@@ -40,17 +45,18 @@ class TimeWindow:
 
     def push(self, t_s: float, x: NDArray[np.float64]) -> None:
         """Append a sample and drop those older than ``duration_s`` before ``t_s``."""
-        if self._n == self._cap:  # full: overwrite the oldest (only for absurd rates)
-            self._start = (self._start + 1) % self._cap
+        cap = self._cap
+        if self._n == cap:  # full: overwrite the oldest (only for absurd rates)
+            self._start = (self._start + 1) % cap
             self._n -= 1
-        end = (self._start + self._n) % self._cap
-        self._t[end] = self._t[end + self._cap] = t_s
-        self._x[end] = self._x[end + self._cap] = x
+        end = (self._start + self._n) % cap
+        self._t[end] = t_s
+        self._x[end] = self._x[end + cap] = x
         self._n += 1
         horizon = t_s - self.duration_s + _EPS_S
         t = self._t
         while self._n and t[self._start] < horizon:
-            self._start = (self._start + 1) % self._cap
+            self._start = (self._start + 1) % cap
             self._n -= 1
 
     def values(self) -> NDArray[np.float64]:
@@ -61,10 +67,18 @@ class TimeWindow:
         """Time between the oldest and newest sample."""
         if self._n == 0:
             return 0.0
-        return float(self._t[self._start + self._n - 1] - self._t[self._start])
+        return float(self._t[(self._start + self._n - 1) % self._cap] - self._t[self._start])
 
     def mean(self) -> NDArray[np.float64]:
-        return self.values().sum(axis=0) * (1.0 / self._n)
+        return _add(self._x[self._start : self._start + self._n], 0) * (1.0 / self._n)
+
+    def half_sums(self) -> tuple[NDArray[np.float64], NDArray[np.float64], int]:
+        """Sums of the older and the newer half (see :meth:`half_means`) and their size."""
+        h = self._n // 2
+        if h == 0:
+            raise ValueError("a window needs at least two samples to split")
+        s, n, x = self._start, self._n, self._x
+        return _add(x[s : s + h], 0), _add(x[s + n - h : s + n], 0), h
 
     def half_means(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """Means of the older and the newer half (``W^1``, ``W^2`` of Sect. 2.3).
@@ -72,9 +86,6 @@ class TimeWindow:
         The halves are equal in size: ``floor(n/2)`` samples each; with ``n`` odd the middle
         sample belongs to neither. Needs ``n >= 2``.
         """
-        h = self._n // 2
-        if h == 0:
-            raise ValueError("a window needs at least two samples to split")
-        s, n, x = self._start, self._n, self._x
+        older, newer, h = self.half_sums()
         inv = 1.0 / h
-        return x[s : s + h].sum(axis=0) * inv, x[s + n - h : s + n].sum(axis=0) * inv
+        return older * inv, newer * inv
