@@ -211,3 +211,28 @@ def test_wrong_shapes_raise() -> None:
 def test_model_must_match_config(model: GaussianDirectionClassifier) -> None:
     with pytest.raises(ValueError, match="release direction"):
         HandoverController(model=model, config=ControllerConfig(release_direction="sideways"))
+
+
+def test_non_finite_posterior_faults_instead_of_deciding(
+    model: GaussianDirectionClassifier,
+) -> None:
+    """A NaN posterior would make the argmax pick class 0 (``back``): it must hold instead."""
+    import copy
+
+    broken = copy.deepcopy(model)
+    broken.means_ = broken.means_ * np.nan
+    broken._prepare()
+    ctl = calibrated(broken)
+    results = run(ctl, perturbation(6.0 + DT, "back", np.random.default_rng(30)))
+    assert any(r.fault is not None for r in results)
+    assert not any(r.released for r in results)
+
+
+@pytest.mark.filterwarnings("ignore:overflow encountered:RuntimeWarning")
+def test_huge_joint_values_fault_with_a_clear_message() -> None:
+    ctl = calibrated()
+    good = make_frame(6.0 + DT, GRASP_FORCE_E)
+    q = good.joint_positions_rad.copy()
+    q[:] = 1e308
+    r = ctl.step(SensorFrame(good.timestamp_s, good.pdc_counts, good.electrodes_counts, q))
+    assert r.fault is not None and "joint" in r.fault.message

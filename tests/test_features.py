@@ -58,7 +58,8 @@ def test_kalman_filters_noise_and_uses_timestamps() -> None:
     # Irregular steps: predicting 0.02 s at once equals two steps of 0.01 s without data.
     a = ConstantVelocityKalmanFilter(R, 1.0)
     b = ConstantVelocityKalmanFilter(R, 1.0)
-    a.x[6:] = b.x[6:] = 1.0
+    a.rate = [1.0] * 6  # a moving state, so the comparison of x says something
+    b.rate = [1.0] * 6
     a.predict(0.02)
     b.predict(0.01)
     b.predict(0.01)

@@ -41,7 +41,7 @@ from letgo.events import (
     half_window_differences,
     steady_state_covariance,
 )
-from letgo.faults import Fault, FrameValidator
+from letgo.faults import Fault, FaultKind, FrameValidator
 from letgo.features import (
     FEATURE_NAMES,
     ConstantVelocityKalmanFilter,
@@ -465,8 +465,16 @@ class HandoverController:
                 p.release.new_episode()
             p.last_event_t = t
             if p.bayes is not None and self.model is not None:
-                p.posterior = p.bayes.update(self.model.log_likelihood(X))  # line 15, Eq. 7-8
-                post = p.posterior.tolist()
+                posterior = p.bayes.update(self.model.log_likelihood(X))  # line 15, Eq. 7-8
+                post = posterior.tolist()
+                if not math.isfinite(math.fsum(post)):
+                    # A NaN posterior would make the argmax pick class 0 (by default the
+                    # release direction): never decide on it, hold instead.
+                    self.fault = Fault(
+                        FaultKind.NONFINITE, "non-finite posterior (features or model)", t
+                    )
+                    return self._hold_result(frame)
+                p.posterior = posterior
                 p.direction = self.model.classes[post.index(max(post))]  # line 16 (argmax)
                 det = p.detector
                 returning = (

@@ -143,6 +143,8 @@ class FrameValidator:
         ]
         if bad:
             return Fault(FaultKind.NONFINITE, f"non-finite values in {', '.join(bad)}", t)
+        if not math.isfinite(float(np.abs(q).sum())):  # finite but huge: the sum overflowed
+            return Fault(FaultKind.NONFINITE, "joint angles out of any range (overflow)", t)
         rails = (el <= 0).any(axis=1) | (el >= ADC_MAX_COUNTS).any(axis=1)
         rails |= (pdc <= 0) | (pdc >= ADC_MAX_COUNTS)
         names = [FINGERS[j] for j in np.flatnonzero(rails)]
