@@ -81,6 +81,8 @@ class Calibration:
         feature_noise_cov_rad2: ``(6, 6)`` covariance of ``vartheta`` at rest: ``R``.
         duration_s: length of the calibration data.
         n_frames: number of frames used.
+        scaled_to_newtons: whether ``force_scale`` came from known hold efforts (Eq. 1), so
+            that scaled estimates are in newtons.
     """
 
     sensor_rest: SensorRest
@@ -95,6 +97,7 @@ class Calibration:
     feature_noise_cov_rad2: NDArray[np.float64]
     duration_s: float
     n_frames: int
+    scaled_to_newtons: bool = False
 
     def to_dict(self) -> dict[str, Any]:
         out: dict[str, Any] = {"sensor_rest": self.sensor_rest.to_dict()}
@@ -112,6 +115,7 @@ class Calibration:
             out[k] = np.asarray(getattr(self, k)).tolist()
         out["duration_s"] = self.duration_s
         out["n_frames"] = self.n_frames
+        out["scaled_to_newtons"] = self.scaled_to_newtons
         return out
 
     @classmethod
@@ -130,6 +134,7 @@ class Calibration:
                 feature_noise_cov_rad2=np.asarray(d["feature_noise_cov_rad2"], float).reshape(6, 6),
                 duration_s=float(d["duration_s"]),
                 n_frames=int(d["n_frames"]),
+                scaled_to_newtons=bool(d.get("scaled_to_newtons", False)),
             )
         except (KeyError, ValueError, TypeError) as exc:
             raise CalibrationError(f"malformed calibration record: {exc}") from exc

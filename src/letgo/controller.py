@@ -106,6 +106,14 @@ class ControllerConfig:
             estimated load 0.8 N away from rest, enough to count as a sustained pull (a false
             release); estimates of the absolute load are not trustworthy, only its changes.
         min_sustained_pull_N: see ``count_sustained_pull``.
+        min_pull_N: beyond the paper, a frame counts towards ``t_th`` of ``h*`` only once the
+            load force has changed by at least this much since its episode began (newtons:
+            each finger's estimate scaled by ``Calibration.force_scale``; 0 disables). The
+            small random forces of a joint grasp were classified ``back`` for longer than
+            ``t_th`` in 11 % of simulated holds; a receiver who means it pulls harder. The
+            change is measured from the frame before the episode's first event, so the slow
+            offsets a grasp takes after earlier perturbations do not count. Needs a
+            calibration with hold efforts (estimates in newtons); without them it is off.
     """
 
     window_s: float = DEFAULT_WINDOW_S
@@ -129,6 +137,7 @@ class ControllerConfig:
     frozen_after_s: float = 0.2
     release_only_outward: bool = False
     count_sustained_pull: bool = False
+    min_pull_N: float = 0.5
     min_sustained_pull_N: float = 0.5
 
 
@@ -148,6 +157,7 @@ class StepResult:
         direction: the MAP class of the current episode, or None.
         efforts_Nm: ``(15,)`` joint efforts to command.
         released: whether the object is (now or already) released.
+        pull_N: how far the load force (newtons) has moved since the episode began.
         release_time_s: timestamp of the release, or None.
         fault: the latched fault, or None.
     """
@@ -165,6 +175,7 @@ class StepResult:
     released: bool
     release_time_s: float | None
     fault: Fault | None
+    pull_N: float = 0.0
 
 
 @dataclass
@@ -185,6 +196,10 @@ class _Pipeline:
     scaled_load_window: TimeWindow | None = None  # newtons: sum_j s_j f_j
     rest_scaled_load: NDArray[np.float64] = field(default_factory=lambda: np.zeros(3))
     counted_dev: NDArray[np.float64] | None = None  # load deviation at the last counted event
+    load_N: NDArray[np.float64] | None = None  # load force in newtons, this frame
+    prev_load_N: NDArray[np.float64] | None = None
+    episode_load_N: NDArray[np.float64] | None = None  # load just before the episode began
+    pull_N: float = 0.0
 
 
 class HandoverController:
@@ -346,6 +361,7 @@ class HandoverController:
             feature_noise_cov_rad2=R,
             duration_s=float(t[-1] - t[0]),
             n_frames=len(frames),
+            scaled_to_newtons=hold_efforts_Nm is not None,
         )
         self._hold_jacobians = forces[-1][2]
         self.reset()
@@ -455,6 +471,9 @@ class HandoverController:
         X = p.kalman.x  # a new array each step
 
         event = p.detector.is_event(change)  # line 14
+        gate = cfg.min_pull_N > 0.0 and cal.scaled_to_newtons
+        if gate:
+            p.load_N = cal.force_scale @ f_B  # load force in newtons (per-finger scaled)
         if cfg.count_sustained_pull:
             assert p.scaled_load_window is not None
             p.scaled_load_window.push(t, cal.force_scale @ f_B)  # load in newtons
@@ -463,6 +482,7 @@ class HandoverController:
                 if p.bayes is not None:
                     p.bayes.reset()
                 p.release.new_episode()
+                p.episode_load_N = p.prev_load_N if p.prev_load_N is not None else p.load_N
             p.last_event_t = t
             if p.bayes is not None and self.model is not None:
                 posterior = p.bayes.update(self.model.log_likelihood(X))  # line 15, Eq. 7-8
@@ -482,7 +502,13 @@ class HandoverController:
                     and float((det.newer_mean - p.rest_load) @ (det.newer_mean - det.older_mean))
                     <= 0.0
                 )
-                p.release.update(t, RETURNING if returning else p.direction)  # lines 17-21
+                weak = False
+                if gate and p.direction == cfg.release_direction:
+                    base = p.episode_load_N if p.episode_load_N is not None else p.load_N
+                    d = p.load_N - base  # type: ignore[operator]
+                    p.pull_N = math.sqrt(float(d @ d))
+                    weak = p.pull_N < cfg.min_pull_N
+                p.release.update(t, RETURNING if returning or weak else p.direction)  # l. 17-21
                 if cfg.count_sustained_pull:
                     assert p.scaled_load_window is not None
                     dev_N = p.scaled_load_window.mean() - p.rest_scaled_load
@@ -511,7 +537,8 @@ class HandoverController:
                 jacobians, cal.reference_force_B_N, f_B
             )  # line 23
         p.hold_jacobians = jacobians
+        p.prev_load_N = p.load_N
         return StepResult(
             t, f_E, f_B, load, change, event, X, p.posterior, p.direction, efforts,
-            p.release.released, p.release.release_time_s, None,
+            p.release.released, p.release.release_time_s, None, p.pull_N,
         )  # fmt: skip

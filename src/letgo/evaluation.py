@@ -52,6 +52,9 @@ class DecisionSequence:
     log_posterior: NDArray[np.float64]
     classes: tuple[str, ...]
     meta: dict[str, Any] = field(default_factory=dict)
+    release_direction: list[str | None] | None = None
+    """What the release rule sees per frame, where the controller gates ``h*`` (e.g. a pull
+    too weak for ``ControllerConfig.min_pull_N``); default: ``direction``."""
 
 
 HOLDING_STATES = ("joint_grasp", "relax")
@@ -78,16 +81,20 @@ def first_consistent(
     quiet_reset_s: float,
     target: str | tuple[str, ...] | None = None,
     from_s: float = -math.inf,
+    release: bool = False,
 ) -> tuple[str, float] | None:
     """The first (direction, time) at which one direction has been the MAP class on event
     frames for ``t_th_s`` (restarting at each change of direction and each new episode), as
     Algorithm 1 lines 16-21 do. With ``target`` only that direction decides (the release).
-    ``target`` may be a tuple of classes. Frames before ``from_s`` are ignored."""
+    ``target`` may be a tuple of classes. Frames before ``from_s`` are ignored. With
+    ``release`` the sequence's ``release_direction`` is used."""
     targets = (target,) if isinstance(target, str) else target
+    # For the release itself, what the controller's release rule saw (its gates applied).
+    directions = seq.release_direction if release and seq.release_direction else seq.direction
     current: str | None = None
     t_star = 0.0
     last_event = -math.inf
-    for t, ev, d in zip(seq.t_s, seq.event, seq.direction, strict=True):
+    for t, ev, d in zip(seq.t_s, seq.event, directions, strict=True):
         if not ev or d is None or t < from_s:
             continue
         if t - last_event >= quiet_reset_s:
@@ -182,7 +189,7 @@ def sweep(
                     correct += 1
                     if first is not None and s.label not in HOLDING_STATES:
                         id_times.append(first[1] - s.onset_s)
-            rel = first_consistent(s, t_th, quiet_reset_s, target)
+            rel = first_consistent(s, t_th, quiet_reset_s, target, release=True)
             if s.must_release:
                 n_pulls += 1
                 # Released before the pull began (a sequence's earlier perturbation): false.

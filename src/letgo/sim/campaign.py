@@ -85,7 +85,9 @@ def evaluate_scenarios(
         results = run_scenario(sc, model, never, workers=workers, progress=report)
         done += len(results)
         for trial, r in zip(sc.trials, results, strict=True):
-            seq = decision_sequence(trial, r, model.classes)
+            seq = decision_sequence(
+                trial, r, model.classes, never.release_direction, never.min_pull_N
+            )
             sequences.append(seq)
             drops += r.dropped and not seq.must_release
     return sequences, drops

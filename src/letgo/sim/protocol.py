@@ -128,7 +128,11 @@ def protocol_scenario(
 
 
 def decision_sequence(
-    trial: Trial, result: TrialResult, classes: tuple[str, ...]
+    trial: Trial,
+    result: TrialResult,
+    classes: tuple[str, ...],
+    release_direction: str = "back",
+    min_pull_N: float = 0.0,
 ) -> DecisionSequence:
     """A trial's per-frame decisions and its ground truth."""
     label = trial.label or "unlabelled"
@@ -142,6 +146,11 @@ def decision_sequence(
     must_release = label in ("back", "sequence")
     onset = last.onset if label == "sequence" else trial.perturbations[0].onset
     directions = [d if e else None for d, e in zip(s["direction"], s["event"], strict=True)]
+    # The controller's pull gate (ControllerConfig.min_pull_N) as its release rule saw it.
+    gated = [
+        "<weak>" if d == release_direction and pull < min_pull_N else d
+        for d, pull in zip(directions, s["pull_N"], strict=True)
+    ]
     return DecisionSequence(
         label=label,
         onset_s=onset,
@@ -152,4 +161,5 @@ def decision_sequence(
         log_posterior=logp,
         classes=classes,
         meta={"object": trial.object.shape, "name": trial.name, "dropped": result.dropped},
+        release_direction=gated,
     )
