@@ -81,3 +81,18 @@ def test_pad_press_points_out_of_the_pad() -> None:
     e[[16, 17, 18]] -= 250
     f = estimate_force(e, REST_PDC + 200, REST_E, REST_PDC)
     assert f[2] < 0 and abs(f[0]) < 1e-12 and abs(f[1]) < 1e-12
+
+
+def test_the_loops_per_frame_estimate_equals_the_public_one() -> None:
+    """The controller's per-frame twin of Eq. 3-5 (Python floats for speed) must not drift."""
+    rng = np.random.default_rng(7)
+    for _ in range(50):
+        e = np.tile(REST_E, (3, 1)) - rng.uniform(-80, 900, (3, 19))
+        pdc = REST_PDC + rng.uniform(-20, 600, 3)
+        rest_e, rest_pdc = np.tile(REST_E, (3, 1)), np.full(3, REST_PDC)
+        np.testing.assert_allclose(
+            biotac._estimate_frame_force(e, pdc, rest_e, rest_pdc, 1 / 400),
+            estimate_force(e, pdc, rest_e, rest_pdc),
+            rtol=1e-12,
+            atol=1e-15,
+        )
