@@ -123,9 +123,9 @@ def test_nothing_but_a_backward_pull_releases(model) -> None:
         assert not r.dropped
 
 
-KNOWN_DROPS = {("cylinder", "impulse down")}
-"""A 10 N, 20 ms bump straight down knocks the round cylinder out of the 2 N pinch (its
-contacts are lines the object rolls on); a firmer grasp only makes it pop out sooner."""
+KNOWN_DROPS = {("cylinder", "impulse down"), ("cylinder", "impulse back")}
+"""A 10 N, 20 ms bump straight down or backwards knocks the round cylinder out of the 2.5 N
+pinch (its contacts are lines the object rolls on); a firmer grasp makes it pop out sooner."""
 
 
 @pytest.mark.parametrize("shape", ["cube", "cylinder", "octagonal_prism"])

@@ -254,6 +254,34 @@ def _cmd_train(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_replay(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from letgo.replay import ReplayError, replay_bag, replay_recording
+
+    path = Path(args.recording)
+    try:
+        if path.suffix == ".bag":
+            if args.model:
+                print("--model is ignored for ROS 1 bags (estimator only)", file=sys.stderr)
+            summary = replay_bag(path, Path(args.out))
+        elif path.suffix == ".mcap":
+            model = None
+            if args.model:
+                from letgo.classifier import GaussianDirectionClassifier
+
+                model = GaussianDirectionClassifier.load(args.model)
+            summary = replay_recording(path, model, Path(args.out))
+        else:
+            print(f"{path}: expected a .mcap recording or a .bag", file=sys.stderr)
+            return 2
+    except (ReplayError, ValueError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    print(json.dumps(summary, indent=1))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="letgo", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -319,6 +347,14 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--out", required=True)
     ev.add_argument("--workers", type=int, default=None)
     ev.set_defaults(func=_cmd_evaluate)
+
+    replay = sub.add_parser(
+        "replay", help="replay a letgo .mcap through the core, or a ROS 1 .bag's BioTAC forces"
+    )
+    replay.add_argument("recording", help="a letgo .mcap recording or a ROS 1 .bag")
+    replay.add_argument("--model", help="a direction model (.mcap only)")
+    replay.add_argument("--out", required=True, help="output folder")
+    replay.set_defaults(func=_cmd_replay)
     return parser
 
 

@@ -13,9 +13,11 @@ The paper's Eq. 2 is the feedback term ``K_j J_j^T (\bar f - f)`` alone. Choice 
 it commands zero effort, so the squeeze that holds the object must come from somewhere. The
 feed-forward ``J^T \bar f`` is that squeeze (a static finger exerts ``f`` on the object when its
 joints apply ``J^T f``); the feedback then restores the reference forces after a perturbation
-as in the paper. Feedback gains above about 1 were found to eject objects in simulation, so the
-default is 0.5. ``K_j`` here is a scalar gain on the force error; a matrix acting in joint space
-as in Eq. 2 can be given instead (``joint_gain``).
+as in the paper. Feedback gains above about 1 were found to eject objects in simulation, and
+with 0.5 the fingers yielded so readily that bumps knocked objects out: the controller's
+default is 0.1 (``letgo.controller.ControllerConfig.force_gain``). ``K_j`` here is a scalar
+gain on the force error; a matrix acting in joint space as in Eq. 2 can be given instead
+(``joint_gain``).
 
 Efforts are in newton-metres, one per entry of the 15-joint vector (wrist entries zero: the
 arm and wrist are held by their own position controllers, as in the paper). Every entry is

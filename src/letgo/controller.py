@@ -81,7 +81,9 @@ class ControllerConfig:
         load_change_min_std_N: floor on the standard deviation of the Eq. 6 covariance.
         posterior_forgetting: ``alpha`` of :class:`letgo.classifier.RecursiveBayes`.
         posterior_floor: ``p_min`` of :class:`letgo.classifier.RecursiveBayes`.
-        force_gain: ``K`` of Eq. 2 (scalar on the force error).
+        force_gain: ``K`` of Eq. 2 (scalar on the force error, in newtons). 0.1: with 0.5 the
+            fingers gave way so readily that 10 N, 20 ms bumps knocked objects out; the
+            feed-forward holds the grasp, the feedback only restores it slowly.
         effort_limits_Nm: per-joint limits (names of ``letgo.frames.JOINT_NAMES``), or None for
             :data:`letgo.control.SHADOW_EFFORT_LIMITS_NM`.
         release_opening_scale: on release, efforts ``-s J^T f_ref`` pull the tips off the object.
@@ -127,7 +129,7 @@ class ControllerConfig:
     load_change_min_std_N: float = 0.0005
     posterior_forgetting: float = 0.9
     posterior_floor: float = 1e-3
-    force_gain: float = 0.5
+    force_gain: float = 0.1
     effort_limits_Nm: dict[str, float] | None = None
     release_opening_scale: float = 0.5
     min_tare_s: float = 0.5
@@ -533,9 +535,14 @@ class HandoverController:
                 jacobians, cal.reference_force_B_N, None, joint_feedforward_Nm=cal.hold_residual_Nm
             )
         else:
-            efforts = self.effort_controller.efforts(
-                jacobians, cal.reference_force_B_N, f_B
-            )  # line 23
+            efforts = self.effort_controller.efforts(  # line 23
+                jacobians,
+                cal.reference_force_B_N,
+                f_B,
+                cal.estimated_force_B_N,
+                cal.force_scale,
+                cal.hold_residual_Nm,
+            )
         p.hold_jacobians = jacobians
         p.prev_load_N = p.load_N
         return StepResult(

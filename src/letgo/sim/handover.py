@@ -74,8 +74,9 @@ class SimConfig:
         posture_kp_Nm_per_rad, damping_Nms_per_rad: the low level's posture spring and damping.
         drop_height_m: the object counts as dropped once this far below its grasp height.
         default_grasp_force_N: squeeze per finger when a trial gives no ``grasp_force``. The
-            stored grasps were found at 1.5 N; at that squeeze a 10 N, 20 ms bump backwards or
-            downwards knocked a 60 g object out of the fingers, at 2 N none did.
+            stored grasps were found at 1.5 N; at 2 N a 10 N, 20 ms bump backwards or
+            downwards still knocked a 60 g object out of the fingers, at 2.5 N only the
+            cylinder's.
     """
 
     frame_period_s: float = 0.01
@@ -87,7 +88,7 @@ class SimConfig:
     posture_kp_Nm_per_rad: float = 0.3
     damping_Nms_per_rad: float = 0.01
     drop_height_m: float = 0.05
-    default_grasp_force_N: float = 2.0
+    default_grasp_force_N: float = 2.5
 
 
 @dataclass

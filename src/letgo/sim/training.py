@@ -26,7 +26,7 @@ from letgo.sim.handover import SimConfig, TrialResult, run_trial
 from letgo.sim.scenario import Scenario, Trial, parse_scenario
 
 DIRECTIONAL = ("back", "front", "up", "down")
-TRAINING_SET_VERSION = 2
+TRAINING_SET_VERSION = 3
 """Bumped whenever :func:`training_scenario` or the labelling changes (the cache key)."""
 RELAX = "relax"
 """Beyond the paper's five events: the receiver letting go of a pull. While the forces swing

@@ -1,0 +1,139 @@
+"""Offline replay: real Shadow hand bags through the estimator, letgo recordings through the
+core. Tests on real bags skip when ``../shared/data/real/shadow_biotac_bags`` is absent."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from letgo.replay import ReplayError, read_tactile_bag, replay_bag, replay_recording
+
+SHADOW_BAGS = (
+    Path(__file__).resolve().parents[1].parent / "shared" / "data" / "real" / "shadow_biotac_bags"
+)
+
+
+def _bags() -> list[Path]:
+    if not SHADOW_BAGS.is_dir():
+        pytest.skip(f"Shadow hand bags not found at {SHADOW_BAGS}")
+    bags = sorted(SHADOW_BAGS.glob("*.bag"))
+    if not bags:
+        pytest.skip(f"no .bag files in {SHADOW_BAGS}")
+    return bags
+
+
+def _topic_count(bag: Path, topic: str) -> int:
+    from rosbags.rosbag1 import Reader
+
+    with Reader(bag) as reader:
+        return sum(c.msgcount for c in reader.connections if c.topic == topic)
+
+
+def test_every_shadow_bag_reads_and_sees_contact(tmp_path: Path) -> None:
+    strong_total, zero_total = 0, 0
+    for bag in _bags():
+        log = read_tactile_bag(bag)
+        assert log.topic == "obs_tactile"
+        assert not log.truncated
+        assert len(log) == _topic_count(bag, "obs_tactile") > 0
+        assert log.pdc.shape == (len(log), 5) and log.electrodes.shape == (len(log), 5, 19)
+        assert log.finger_pdc.shape == (len(log), 3)
+        np.testing.assert_array_equal(log.finger_pdc[:, 0], log.pdc[:, 4])  # TH is slot 4
+        summary = replay_bag(bag, tmp_path / bag.stem)
+        assert summary["messages"] == len(log)
+        rows = [json.loads(x) for x in (tmp_path / bag.stem / "forces.jsonl").open()]
+        assert len(rows) == len(log)
+        forces = np.array([[r["force_E_N"][s] for s in log.slots] for r in rows])
+        rises = np.array([[r["pdc_rise"][s] for s in log.slots] for r in rows])
+        assert np.isfinite(forces).all()
+        strong = rises > 100
+        strong_total += int(strong.sum())
+        zero_total += int((np.linalg.norm(forces, axis=-1)[strong] == 0).sum())
+        assert summary["contact_messages"] == int((rises > 30).any(axis=1).sum())
+    # Eq. 4 weighs only electrodes that drop below rest: in a few snapshots (2 of ~420 with
+    # the lowest-PDC message as rest) every electrode of the pressed sensor reads above that
+    # rest, and the estimate is, correctly for Eq. 3-5, zero. Contact is seen in the rest.
+    assert strong_total > 300
+    assert zero_total <= 0.02 * strong_total, (zero_total, strong_total)
+
+
+def test_bag_without_tactile_topic_is_refused(tmp_path: Path) -> None:
+    from rosbags.rosbag1 import Writer
+    from rosbags.typesys import Stores, get_typestore
+
+    store = get_typestore(Stores.ROS1_NOETIC)
+    String = store.types["std_msgs/msg/String"]
+    bag = tmp_path / "chatter.bag"
+    with Writer(bag) as writer:
+        conn = writer.add_connection("/chatter", String.__msgtype__, typestore=store)
+        for k in range(3):
+            writer.write(
+                conn,
+                1_000_000_000 * (k + 1),
+                store.serialize_ros1(String("hi"), String.__msgtype__),
+            )
+    with pytest.raises(ReplayError, match=r"no sr_robot_msgs/msg/BiotacAll topic.*/chatter"):
+        read_tactile_bag(bag)
+    with pytest.raises(ReplayError, match="no topic 'obs_tactile'"):
+        read_tactile_bag(bag, topic="obs_tactile")
+
+
+def test_truncated_bag_reads_partially(tmp_path: Path) -> None:
+    bag = _bags()[0]
+    full = read_tactile_bag(bag)
+    data = bag.read_bytes()
+    cut = tmp_path / "cut.bag"
+    cut.write_bytes(data[: len(data) // 2])
+    log = read_tactile_bag(cut)
+    assert log.truncated and log.truncation_reason
+    assert 0 < len(log) < len(full)
+    np.testing.assert_array_equal(log.pdc, full.pdc[: len(log)])
+    np.testing.assert_array_equal(log.electrodes, full.electrodes[: len(log)])
+    assert replay_bag(cut, tmp_path / "out")["truncated"] is True
+    # Cut before any tactile message: refused, saying so.
+    early = tmp_path / "early.bag"
+    early.write_bytes(data[:5000])
+    with pytest.raises(ReplayError, match="before the cut"):
+        read_tactile_bag(early)
+
+
+def test_replay_of_a_letgo_recording(tmp_path: Path) -> None:
+    from letgo.recording import RecordingWriter
+    from letgo.sim.handover import run_trial
+    from letgo.sim.scenario import parse_scenario
+
+    scenario = parse_scenario(
+        {
+            "seed": 1,
+            "trials": [
+                {
+                    "object": {"shape": "cube", "mass": 0.05},
+                    "perturbations": [
+                        {"kind": "pull", "direction": "front", "magnitude": 2.0,
+                         "onset": 0.3, "duration": 0.8, "rise": 0.3}
+                    ],
+                }
+            ],
+        }
+    )  # fmt: skip
+    path = tmp_path / "trial.mcap"
+    with RecordingWriter(path) as writer:
+        run_trial(scenario.trials[0], 0, 1, None, recorder=writer)
+    from letgo.recording import read_recording
+
+    n_handover = sum(f.timestamp_s >= 0.0 for f in read_recording(path).frames)
+    out = tmp_path / "out"
+    summary = replay_recording(path, None, out)
+    rows = [json.loads(x) for x in (out / "decisions.jsonl").open()]
+    assert summary["frames"] == len(rows) == n_handover > 0
+    assert set(rows[0]) == {
+        "t", "forces_E_N", "load_change", "event", "posterior", "direction", "released"
+    }  # fmt: skip
+    assert set(rows[0]["forces_E_N"]) == {"TH", "FF", "MF"}
+    assert summary["events"] == sum(r["event"] for r in rows)
+    assert (out / "forces.png").stat().st_size > 0
+    assert (out / "posteriors.png").stat().st_size > 0
+    assert summary["truncated"] is False
