@@ -93,7 +93,8 @@ def plot_posteriors(
     ax.set_xlabel("time (s)")
     ax.set_ylabel("posterior")
     ax.grid(alpha=0.3)
-    ax.legend(loc="center left", bbox_to_anchor=(1.0, 0.5), fontsize=8)
+    if ax.get_legend_handles_labels()[0]:  # nothing to label without a model or a release
+        ax.legend(loc="center left", bbox_to_anchor=(1.0, 0.5), fontsize=8)
     ax.set_title("Recursive Bayes posterior on load-force change frames (gaps: no change)")
     fig.tight_layout()
     fig.savefig(path, dpi=120)
