@@ -9,12 +9,12 @@ from __future__ import annotations
 
 import re
 import time
-from pathlib import Path
 
 import numpy as np
 import pytest
 from numpy.typing import NDArray
 
+from conftest import REAL_DATA
 from letgo.biotac import ELECTRODE_NORMALS, ELECTRODE_POSITIONS_M, estimate_force
 from letgo.sim.biotac_emulator import (
     CORE_RADIUS_M,
@@ -26,7 +26,6 @@ from letgo.sim.biotac_emulator import (
     project_onto_core,
 )
 
-REAL_DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "real"
 ROBOTIC_FINGER = REAL_DATA / "robotic_finger"
 SHADOW_BAGS = REAL_DATA / "shadow_biotac_bags"
 

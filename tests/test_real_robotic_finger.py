@@ -22,12 +22,11 @@ import pytest
 from numpy.typing import NDArray
 from scipy.spatial.transform import Rotation
 
+from conftest import REAL_DATA
 from letgo.biotac import estimate_force
 from real_data import FingerLog, load_log, parse_text
 
-DATA_DIR = (
-    Path(__file__).resolve().parents[1].parent / "shared" / "data" / "real" / "robotic_finger"
-)
+DATA_DIR = REAL_DATA / "robotic_finger"
 
 # Resting levels drift: PDC goes 2412 -> 2436 over file A and 2437 -> 2460 over file B
 # (temperature), electrodes by up to ~45 counts, as much as a light press. So tare locally:

@@ -19,7 +19,7 @@ import pytest
 from mcap.reader import make_reader
 from mcap.writer import Writer
 
-from conftest import grasp_frames, perturbation_frames, rest_frames
+from conftest import REAL_DATA, grasp_frames, perturbation_frames, rest_frames
 from letgo import recording as rec
 from letgo.frames import SensorFrame
 from letgo.recording import (
@@ -29,8 +29,7 @@ from letgo.recording import (
     read_recording,
 )
 
-REAL_BAGS = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "real"
-SHADOW_BAGS = REAL_BAGS / "shadow_biotac_bags"
+SHADOW_BAGS = REAL_DATA / "shadow_biotac_bags"
 CLASSES = ("back", "front", "up", "down", "joint_grasp")
 
 BIOTAC_ROS1_MD5 = "5c3a5147c01f3b197dcc35a05634125f"

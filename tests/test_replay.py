@@ -9,11 +9,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from conftest import REAL_DATA
 from letgo.replay import ReplayError, read_tactile_bag, replay_bag, replay_recording
 
-SHADOW_BAGS = (
-    Path(__file__).resolve().parents[1].parent / "shared" / "data" / "real" / "shadow_biotac_bags"
-)
+SHADOW_BAGS = REAL_DATA / "shadow_biotac_bags"
 
 
 def _bags() -> list[Path]:

@@ -203,19 +203,24 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _labelled_scenario(args: argparse.Namespace):
+    """The ``--scenario`` file, or the cube training set of ``--seed`` and ``--per-class``."""
+    from letgo.sim.scenario import load_scenario
+    from letgo.sim.training import training_scenario
+
+    if args.scenario:
+        return load_scenario(args.scenario)
+    return training_scenario(args.seed, args.per_class)
+
+
 def _cmd_collect(args: argparse.Namespace) -> int:
     from pathlib import Path
 
     from rich.console import Console
 
-    from letgo.sim.scenario import load_scenario
-    from letgo.sim.training import collect_dataset, training_scenario
+    from letgo.sim.training import collect_dataset
 
-    scenario = (
-        load_scenario(args.scenario)
-        if args.scenario
-        else training_scenario(args.seed, args.per_class)
-    )
+    scenario = _labelled_scenario(args)
     bar, update = _progress(f"recording {len(scenario.trials)} trials")
     with bar:
         index = collect_dataset(scenario, Path(args.out), workers=args.workers, progress=update)
@@ -229,8 +234,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
     from rich.console import Console
 
     from letgo.controller import ControllerConfig
-    from letgo.sim.scenario import load_scenario
-    from letgo.sim.training import train_from_dataset, train_model, training_scenario
+    from letgo.sim.training import train_from_dataset, train_model
 
     if args.dataset:
         bar, update = _progress(f"replaying the recordings of {args.dataset}")
@@ -241,11 +245,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
             f"wrote {args.out}: samples per class {model.metadata['n_samples_per_class']}"
         )
         return 0
-    scenario = (
-        load_scenario(args.scenario)
-        if args.scenario
-        else training_scenario(args.seed, args.per_class)
-    )
+    scenario = _labelled_scenario(args)
     bar, update = _progress(f"simulating {len(scenario.trials)} training trials")
     with bar:
         model = train_model(scenario, ControllerConfig(), workers=args.workers, progress=update)

@@ -474,11 +474,11 @@ class HandoverController:
 
         event = p.detector.is_event(change)  # line 14
         gate = cfg.min_pull_N > 0.0 and cal.scaled_to_newtons
-        if gate:
+        if gate or cfg.count_sustained_pull:
             p.load_N = cal.force_scale @ f_B  # load force in newtons (per-finger scaled)
         if cfg.count_sustained_pull:
             assert p.scaled_load_window is not None
-            p.scaled_load_window.push(t, cal.force_scale @ f_B)  # load in newtons
+            p.scaled_load_window.push(t, p.load_N)
         if event:
             if t - p.last_event_t >= cfg.quiet_reset_s:  # a new episode: uniform priors
                 if p.bayes is not None:
