@@ -6,6 +6,14 @@ cd "$(dirname "$0")/.."
 PYTHON=${PYTHON:-python3}
 [ -x .venv/bin/python ] || "$PYTHON" -m venv .venv
 .venv/bin/python -m pip install -q --disable-pip-version-check -e '.[test]'
+# ROS 1 for the node's tests (Debian packages, .venv-ros); LETGO_NO_ROS=1 skips them. In CI
+# a failure here fails the run: a silently skipped ROS test would hide a broken install.
+if [ "${LETGO_NO_ROS:-0}" != 1 ]; then
+    if ! bash scripts/setup-ros1.sh; then
+        [ "${CI:-}" = true ] && exit 1
+        echo "warning: no ROS 1 here, its tests will skip" >&2
+    fi
+fi
 .venv/bin/ruff check src tests tools
 .venv/bin/ruff format --check src tests tools
 .venv/bin/python -m pytest -q "$@"

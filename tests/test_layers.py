@@ -12,8 +12,9 @@ CORE = {
 }  # fmt: skip
 ABOVE_CORE = (
     "letgo.sim", "letgo.cli", "letgo.bench", "letgo.plots", "letgo.synthetic", "letgo.evaluation",
-    "letgo.report", "letgo.recording", "letgo.replay",
+    "letgo.report", "letgo.recording", "letgo.replay", "letgo.ros1",
 )  # fmt: skip
+MIDDLEWARE = ("rospy", "genpy", "actionlib", "std_msgs", "sensor_msgs", "std_srvs")
 
 
 def imports_of(path: Path) -> set[str]:
@@ -28,7 +29,7 @@ def imports_of(path: Path) -> set[str]:
 
 def test_core_modules_import_only_the_core() -> None:
     for name in sorted(CORE):
-        bad = {m for m in imports_of(PKG / f"{name}.py") if m.startswith(ABOVE_CORE)}
+        bad = {m for m in imports_of(PKG / f"{name}.py") if m.startswith(ABOVE_CORE + MIDDLEWARE)}
         assert not bad, f"letgo.{name} imports {bad}"
 
 

@@ -282,6 +282,25 @@ def _cmd_replay(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_ros1(args: argparse.Namespace) -> int:
+    try:
+        import rospy  # noqa: F401
+    except ImportError:
+        print(
+            "error: rospy not found. ROS 1 comes from Debian: run scripts/setup-ros1.sh, then "
+            "use .venv-ros/bin/letgo (README: On a real Shadow hand)",
+            file=sys.stderr,
+        )
+        return 2
+    if args.what == "node":
+        from letgo.ros1.node import main as node_main
+
+        return node_main(args.rest)
+    from letgo.ros1.player import main as play_main
+
+    return play_main(args.rest)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="letgo", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -355,6 +374,16 @@ def build_parser() -> argparse.ArgumentParser:
     replay.add_argument("--model", help="a direction model (.mcap only)")
     replay.add_argument("--out", required=True, help="output folder")
     replay.set_defaults(func=_cmd_replay)
+
+    ros1 = sub.add_parser(
+        "ros1",
+        help="the ROS 1 node for a Shadow hand (node), or play a recording into it (play)",
+        description="letgo ros1 node [--model M] [--record DIR] | letgo ros1 play RECORDING "
+        "[--speed S] [--out JSON]; ROS remappings and _param:=value pass through",
+    )
+    ros1.add_argument("what", choices=["node", "play"])
+    ros1.add_argument("rest", nargs=argparse.REMAINDER, help="arguments of node or play")
+    ros1.set_defaults(func=_cmd_ros1)
     return parser
 
 

@@ -422,7 +422,18 @@ class HandoverController:
     def released(self) -> bool:
         return self._p is not None and self._p.release.released
 
-    def _hold_result(self, frame: SensorFrame) -> StepResult:
+    def latch_fault(self, fault: Fault) -> StepResult:
+        """Latch a fault seen outside the frames (a driver whose sensor stream stopped, say)
+        and return the holding step at ``fault.timestamp_s``: the feed-forward at the last
+        trusted configuration, never a release. Cleared by :meth:`clear_fault` like any other.
+        """
+        if self._p is None or self.calibration is None:
+            raise NotCalibratedError("tare() and calibrate() before latch_fault()")
+        if self.fault is None:
+            self.fault = fault
+        return self._hold_result(fault.timestamp_s)
+
+    def _hold_result(self, t_s: float) -> StepResult:
         p, cal = self._p, self.calibration
         assert p is not None and cal is not None
         z3 = np.zeros((3, 3))
@@ -435,7 +446,7 @@ class HandoverController:
         if p.release.released:  # stays open: a fault after the release does not re-grasp
             eff = -self.config.release_opening_scale * eff
         return StepResult(
-            frame.timestamp_s, z3, z3, np.zeros(3), math.nan, False, p.kalman.x.copy(),
+            t_s, z3, z3, np.zeros(3), math.nan, False, p.kalman.x.copy(),
             p.posterior, p.direction, eff, p.release.released, p.release.release_time_s, self.fault,
         )  # fmt: skip
 
@@ -448,7 +459,7 @@ class HandoverController:
         if fault is not None and self.fault is None:
             self.fault = fault
         if p.release.released or self.fault is not None:
-            return self._hold_result(frame)
+            return self._hold_result(frame.timestamp_s)
 
         t = frame.timestamp_s
         f_E, f_B, jacobians = self._forces(frame)  # Eq. 3-5, line 2
@@ -495,7 +506,7 @@ class HandoverController:
                     self.fault = Fault(
                         FaultKind.NONFINITE, "non-finite posterior (features or model)", t
                     )
-                    return self._hold_result(frame)
+                    return self._hold_result(frame.timestamp_s)
                 p.posterior = posterior
                 p.direction = self.model.classes[post.index(max(post))]  # line 16 (argmax)
                 det = p.detector

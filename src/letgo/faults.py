@@ -28,6 +28,7 @@ class FaultKind(enum.Enum):
     FROZEN = "frozen sensor"
     TIME_NOT_INCREASING = "timestamp did not increase"
     GAP = "gap in time"
+    SENSOR_LOST = "sensor stream lost"  # raised by a driver (the ROS node), not by the validator
 
 
 @dataclass(frozen=True, slots=True)

@@ -1,0 +1,235 @@
+"""The ROS 1 node for real: a roscore on loopback, the node and a player in subprocesses.
+
+The player publishes a simulated trial's recording as the hand would (``BiotacAll``,
+``JointState``), calls the node's services, sends the handover goal and records what the node
+publishes. Needs Debian's ROS 1 (``scripts/setup-ros1.sh`` makes ``.venv-ros``); skips with
+the reason otherwise. Every process started here is stopped by its PID.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import signal
+import socket
+import subprocess
+import time
+import xmlrpc.client
+from collections.abc import Iterator
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from letgo.classifier import GaussianDirectionClassifier
+from letgo.recording import RecordingWriter, read_recording
+from letgo.replay import replay_recording
+
+REPO = Path(__file__).resolve().parents[1]
+MODEL = REPO / "docs" / "results" / "model.json"
+PULL_ONSET_S = 0.5
+
+
+def _ros_python() -> str | None:
+    py = os.environ.get("LETGO_ROS_PYTHON") or str(REPO / ".venv-ros" / "bin" / "python")
+    if not Path(py).exists() or shutil.which("roscore") is None:
+        return None
+    probe = "import rospy, actionlib, std_srvs.srv, genpy, letgo.ros1.node"
+    ok = subprocess.run([py, "-c", probe], capture_output=True, timeout=60).returncode == 0
+    return py if ok else None
+
+
+ROS_PY = _ros_python()
+pytestmark = pytest.mark.skipif(
+    ROS_PY is None and os.environ.get("CI") != "true",  # in CI a missing ROS fails the tests
+    reason="no ROS 1: run scripts/setup-ros1.sh (Debian's ros-core, rospy, actionlib) first",
+)
+
+
+def _stop(proc: subprocess.Popen, sig: int = signal.SIGINT) -> None:
+    """Stop a process started in a session of its own, by its PID (its group)."""
+    if proc.poll() is None:
+        os.killpg(proc.pid, sig)
+        try:
+            proc.wait(10)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait(5)
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def ros_env(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, str]]:
+    port = _free_port()
+    home = tmp_path_factory.mktemp("ros_home")
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("ROS_", "PYTHON"))}
+    env |= {"ROS_MASTER_URI": f"http://127.0.0.1:{port}", "ROS_IP": "127.0.0.1"}
+    env |= {"ROS_HOME": str(home), "ROS_LOG_DIR": str(home / "log")}
+    log = (home / "roscore.log").open("w")
+    core = subprocess.Popen(
+        ["roscore", "-p", str(port)], env=env, stdout=log, stderr=subprocess.STDOUT,
+        start_new_session=True,
+    )  # fmt: skip
+    master = xmlrpc.client.ServerProxy(env["ROS_MASTER_URI"])
+    deadline = time.monotonic() + 30
+    try:
+        while True:
+            try:
+                _, _, state = master.getSystemState("/test")
+                if any("/rosout" in nodes for _, nodes in state[0]):  # rosout is up
+                    break
+            except OSError:
+                pass
+            if core.poll() is not None or time.monotonic() > deadline:
+                text = (home / "roscore.log").read_text()
+                raise RuntimeError(f"roscore did not come up:\n{text}")
+            time.sleep(0.1)
+        yield env
+    finally:
+        _stop(core)
+        log.close()
+
+
+@pytest.fixture(scope="module")
+def recording(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A simulated 4 N backward pull on the cube, recorded as ``letgo collect`` does."""
+    from letgo.sim.handover import run_trial
+    from letgo.sim.scenario import parse_scenario
+
+    scenario = parse_scenario(
+        {
+            "seed": 1,
+            "trials": [
+                {
+                    "object": {"shape": "cube", "mass": 0.05},
+                    "perturbations": [
+                        {"kind": "pull", "direction": "back", "magnitude": 4.0,
+                         "onset": PULL_ONSET_S, "duration": 1.5, "rise": 0.3}
+                    ],
+                }
+            ],
+        }
+    )  # fmt: skip
+    path = tmp_path_factory.mktemp("stream") / "back_pull.mcap"
+    with RecordingWriter(path) as writer:
+        run_trial(scenario.trials[0], 0, 1, None, recorder=writer)
+    return path
+
+
+def _handover(
+    env: dict[str, str], recording: Path, out: Path, *player_args: str
+) -> tuple[dict, Path]:
+    """Start the node, play the recording into it, stop the node; the player's summary and the
+    node's recording folder."""
+    assert ROS_PY is not None
+    out.mkdir()
+    record = out / "node-recording"
+    node_log = (out / "node.log").open("w")
+    node = subprocess.Popen(
+        [ROS_PY, "-m", "letgo", "ros1", "node", "--model", str(MODEL), "--record", str(record),
+         "_sensor_timeout_s:=0.1"],
+        env=env, stdout=node_log, stderr=subprocess.STDOUT, start_new_session=True,
+    )  # fmt: skip
+    summary_path = out / "summary.json"
+    try:
+        player = subprocess.run(
+            [ROS_PY, "-m", "letgo", "ros1", "play", str(recording), "--speed", "2",
+             "--out", str(summary_path), *player_args],
+            env=env, capture_output=True, text=True, timeout=120, start_new_session=True,
+        )  # fmt: skip
+    finally:
+        _stop(node)
+        node_log.close()
+    log = (out / "node.log").read_text()
+    assert player.returncode == 0, f"player failed:\n{player.stderr}\nnode:\n{log}"
+    assert node.returncode == 0, f"node exited {node.returncode}:\n{log}"
+    return json.loads(summary_path.read_text()), record
+
+
+def _offline_release(path: Path) -> float | None:
+    model = GaussianDirectionClassifier.load(MODEL)
+    return replay_recording(path, model, path.parent / "replay")["release_time"]
+
+
+def test_biotac_all_md5_is_the_real_packages() -> None:
+    assert ROS_PY is not None
+    code = (
+        "from letgo.ros1.messages import sr_robot_msgs, letgo_msgs;"
+        "print(sr_robot_msgs()['BiotacAll']._md5sum);"
+        "print(sorted(letgo_msgs()))"
+    )
+    out = subprocess.run([ROS_PY, "-c", code], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    md5, types = out.stdout.splitlines()
+    assert md5 == "e27dd065f854b80a2d092dd322ddfd40"
+    assert "HandoverAction" in types and "HandoverActionGoal" in types and "Decision" in types
+
+
+def test_handover_through_real_ros_topics_and_the_action(
+    ros_env: dict[str, str], recording: Path, tmp_path: Path
+) -> None:
+    summary, record = _handover(ros_env, recording, tmp_path / "run")
+    states = [s for _, s in summary["states"]]
+    want = ["idle", "taring", "tared", "calibrating", "holding", "handover", "released"]
+    assert [s for s in states if s in want][: len(want)] == want, states
+
+    # The action's result, the release topic, and the core run offline on the same file agree.
+    action = summary["action"]
+    assert action["status"] == "succeeded" and action["released"] is True
+    offline = _offline_release(recording)
+    assert offline is not None
+    assert action["release_time_s"] == pytest.approx(summary["release_s"], abs=1e-6)
+    assert action["release_time_s"] == pytest.approx(offline, abs=0.021)
+    assert PULL_ONSET_S < action["release_time_s"] < PULL_ONSET_S + 1.0
+
+    # Every handover frame was stepped: forces, decisions and efforts came back for each.
+    n_handover = sum(f.timestamp_s >= 0.0 for f in read_recording(recording).frames)
+    for finger, f in summary["forces"].items():
+        assert f["n"] >= n_handover - 1 and f["finite"], finger
+    decisions = summary["decisions"]
+    assert len(decisions) >= n_handover - 1
+    posts = [d["posterior"] for d in decisions if d["posterior"]]
+    assert posts and np.allclose(np.sum(posts, axis=1), 1.0)
+    assert not any(d["released"] for d in decisions if d["t"] < PULL_ONSET_S)
+    for name, e in summary["efforts"].items():
+        assert e["n"] >= n_handover - 1 and e["finite"] and e["max_abs"] <= 2.0, name
+    # Flexing FFJ3 holds; after the release it is driven the other way: the hand opens.
+    ffj3 = np.array(summary["efforts"]["ffj3"]["values"])
+    released_at = next(i for i, d in enumerate(decisions) if d["released"])
+    assert np.all(ffj3[: released_at - 1] > 0) and np.all(ffj3[released_at + 1 :] < 0)
+
+    # The node recorded what it saw and decided; offline replay of that file agrees exactly.
+    files = sorted(record.glob("*.mcap"))
+    assert len(files) == 1
+    rec = read_recording(files[0])
+    assert not rec.truncated and rec.metadata["released"] is True
+    assert len(rec.decisions) == len(decisions)
+    replayed = _offline_release(files[0])
+    assert replayed == pytest.approx(action["release_time_s"], abs=1e-6)
+
+
+def test_sensor_loss_mid_pull_holds_and_never_releases(
+    ros_env: dict[str, str], recording: Path, tmp_path: Path
+) -> None:
+    offline = _offline_release(recording)
+    assert offline is not None and offline > 0.7  # the cut below is before the release
+    stop_at = PULL_ONSET_S + 0.15
+    summary, _ = _handover(ros_env, recording, tmp_path / "run", "--stop-after", str(stop_at))
+    states = [s for _, s in summary["states"]]
+    assert "handover" in states and states[-1] == "fault", states
+    assert "released" not in states and summary["release_s"] is None
+    assert summary["faults"] and summary["faults"][0].startswith("sensor stream lost")
+    action = summary["action"]
+    assert action["status"] == "aborted" and action["released"] is False
+    assert "no tactile data" in action["message"]
+    # Still holding: the watchdog keeps commanding the (flexing) holding efforts.
+    ffj3 = summary["efforts"]["ffj3"]
+    assert ffj3["n_after_last_frame"] >= 5
+    assert all(v > 0 for v in ffj3["values"])
+    assert not any(d["released"] for d in summary["decisions"])
