@@ -249,3 +249,27 @@ def test_optional_gates_only_ever_hold_back(model: GaussianDirectionClassifier) 
         ctl = calibrated(model, **cfg)
         results = run(ctl, perturbation(6.0 + DT, "back", rng, rise_s=0.6, hold_s=0.6))
         assert all(r.fault is None for r in results), cfg
+
+
+def test_epoch_timestamps_decide_as_small_ones(model: GaussianDirectionClassifier) -> None:
+    """ROS stamps as float seconds since 1970 resolve only ~0.2 us: the windows and the release
+    clock must not hinge on that (a 1 ns tolerance let frames jitter in and out of a window)."""
+    epoch = 1_797_198_439.123457  # a ROS time in 2026
+
+    def shifted(frames: list[SensorFrame], dt: float) -> list[SensorFrame]:
+        return [dataclasses.replace(f, timestamp_s=f.timestamp_s + dt) for f in frames]
+
+    runs = []
+    for offset in (0.0, epoch):
+        rng = np.random.default_rng(7)
+        ctl = HandoverController(model=model)
+        ctl.tare(shifted(rest_frames(0.0, 1.0, rng), offset))
+        ctl.calibrate(shifted(grasp_frames(1.0, 5.0, rng), offset))
+        frames = shifted(perturbation(6.0 + DT, "back", rng), offset)
+        steps = [ctl.step(f) for f in frames]
+        runs.append(steps)
+    small, big = runs
+    assert [r.event for r in small] == [r.event for r in big]
+    assert [r.direction for r in small] == [r.direction for r in big]
+    assert small[-1].released and big[-1].released
+    assert big[-1].release_time_s - epoch == pytest.approx(small[-1].release_time_s, abs=1e-5)

@@ -68,3 +68,16 @@ def test_covariance_validation() -> None:
         steady_state_covariance(np.zeros((3, 3)))
     cov = steady_state_covariance(np.zeros((50, 3)), min_std_N=0.01)
     np.testing.assert_allclose(cov, np.eye(3) * 1e-4)
+
+
+@pytest.mark.parametrize("base_s", [0.0, 1_797_198_439.123457])
+def test_window_size_does_not_jitter_with_epoch_timestamps(base_s: float) -> None:
+    """A float of seconds since 1970 resolves ~0.2 us; a 100 Hz stream must still keep exactly
+    5 samples in a 50 ms window (with a 1 ns tolerance it held 5 or 6 by rounding)."""
+    w = TimeWindow(0.05, (1,))
+    sizes = set()
+    for k in range(2000):
+        w.push(base_s + (-6.1 + k * 0.01), np.zeros(1))
+        if k >= 5:
+            sizes.add(len(w))
+    assert sizes == {5}

@@ -7,9 +7,9 @@ preset release direction), the object is released.
 Choices (see ``docs/design.md``):
 
 * Time is measured with the frames' timestamps, never by counting frames, and the rule fires
-  *at* ``t* + t_th`` (a 1 ns tolerance absorbs floating-point error in the timestamps): the
-  paper's "during more than t_th seconds" is ``>``, which on a 10 ms grid would fire one frame
-  late for no reason.
+  *at* ``t* + t_th`` (a 1 us tolerance absorbs floating-point error in the timestamps, about
+  0.2 us for seconds since 1970): the paper's "during more than t_th seconds" is ``>``, which
+  on a 10 ms grid would fire one frame late for no reason.
 * A new episode (a load-force change after a quiet spell, when the priors are reset) forgets
   ``dir_{k-1}``, so the clock restarts on its first frame. Read literally, Algorithm 1 would
   keep ``t*`` from the previous episode and could release on the very first frame of a new one.
@@ -20,7 +20,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-_TIME_TOL_S = 1e-9
+_TIME_TOL_S = 1e-6  # float seconds since 1970 resolve about 0.2 us
 
 
 @dataclass

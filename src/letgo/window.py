@@ -10,7 +10,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-_EPS_S = 1e-9
+_EPS_S = 1e-6
+"""Timestamps closer than this are equal: float seconds since 1970 resolve about 0.2 us."""
 
 _add = np.add.reduce
 """``x.sum(axis=0)`` is ``np.add.reduce(x, 0)`` behind a Python wrapper; in the loop, directly."""
