@@ -15,10 +15,12 @@ def test_window_is_time_based_and_splits_in_equal_halves() -> None:
     w = TimeWindow(0.05, (1,))
     for k in range(10):
         w.push(k * 0.01, np.array([float(k)]))
-    # 0.05 s at 100 Hz: samples 5..9 (t - t_i < 0.05).
-    np.testing.assert_array_equal(w.values()[:, 0], [5, 6, 7, 8, 9])
+    # 0.05 s at 100 Hz: samples 4..9 (t - t_i <= 0.05), two equal halves of 3.
+    np.testing.assert_array_equal(w.values()[:, 0], [4, 5, 6, 7, 8, 9])
     old, new = w.half_means()
-    assert old[0] == pytest.approx(5.5) and new[0] == pytest.approx(8.5)  # middle sample dropped
+    assert old[0] == pytest.approx(5.0) and new[0] == pytest.approx(8.0)
+    w.push(0.095, np.array([9.5]))  # an odd count: the middle sample belongs to neither half
+    np.testing.assert_array_equal(w.values()[:, 0], [5, 6, 7, 8, 9, 9.5])
     # A gap empties the window instead of stretching it.
     w.push(1.0, np.array([42.0]))
     assert len(w) == 1
@@ -28,7 +30,7 @@ def test_window_wraps_its_ring_buffer() -> None:
     w = TimeWindow(0.05, (2,), capacity=8)
     for k in range(100):
         w.push(k * 0.01, np.array([k, -k], dtype=float))
-    np.testing.assert_array_equal(w.values()[:, 0], [95, 96, 97, 98, 99])
+    np.testing.assert_array_equal(w.values()[:, 0], [94, 95, 96, 97, 98, 99])
 
 
 def test_change_is_mahalanobis_of_half_means() -> None:
@@ -80,4 +82,4 @@ def test_window_size_does_not_jitter_with_epoch_timestamps(base_s: float) -> Non
         w.push(base_s + (-6.1 + k * 0.01), np.zeros(1))
         if k >= 5:
             sizes.add(len(w))
-    assert sizes == {5}
+    assert sizes == {6}

@@ -18,7 +18,11 @@ _add = np.add.reduce
 
 
 class TimeWindow:
-    """Samples ``x(t_i)`` with ``t_now - t_i < duration_s``, oldest first.
+    """Samples ``x(t_i)`` with ``t_now - t_i <= duration_s``, oldest first.
+
+    Inclusive, so that a window of ``Delta t = 0.05 s`` over a 100 Hz stream holds 6 samples
+    and splits into "two equal sized sequences" of 3 (Sect. 2.3); with ``<`` it held 5, and the
+    halves compared 2 samples each with the middle one left out.
 
     Storage is a ring buffer written twice (at ``i`` and ``i + capacity``), so the window is
     always one contiguous slice: a step costs a few array operations at any time, with no
@@ -54,7 +58,7 @@ class TimeWindow:
         self._t[end] = t_s
         self._x[end] = self._x[end + cap] = x
         self._n += 1
-        horizon = t_s - self.duration_s + _EPS_S
+        horizon = t_s - self.duration_s - _EPS_S
         t = self._t
         while self._n and t[self._start] < horizon:
             self._start = (self._start + 1) % cap

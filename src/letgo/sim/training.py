@@ -172,11 +172,23 @@ def cache_dir() -> Path:
     return Path(base)
 
 
+def _code_digest() -> str:
+    """Hash of letgo's own source and data: a change to the pipeline retrains the cached model
+    (a version number alone missed a change of the window's semantics)."""
+    root = Path(letgo.__file__).parent
+    h = hashlib.sha256()
+    for path in sorted([*root.rglob("*.py"), *root.rglob("*.json")]):
+        h.update(path.relative_to(root).as_posix().encode())
+        h.update(path.read_bytes())
+    return h.hexdigest()[:16]
+
+
 def default_model_path(trials_per_class: int, seed: int, ccfg: ControllerConfig) -> Path:
-    """Cache path keyed by everything the model depends on."""
+    """Cache path keyed by everything the model depends on: settings and code."""
     key = json.dumps(
         {
             "v": letgo.__version__,
+            "code": _code_digest(),
             "set": TRAINING_SET_VERSION,
             "n": trials_per_class,
             "seed": seed,
