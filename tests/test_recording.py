@@ -20,8 +20,10 @@ from mcap.reader import make_reader
 from mcap.writer import Writer
 
 from conftest import REAL_DATA, grasp_frames, perturbation_frames, rest_frames
+from letgo import messages as msgs
 from letgo import recording as rec
 from letgo.frames import SensorFrame
+from letgo.messages import MessageError
 from letgo.recording import (
     RecordingError,
     RecordingWriter,
@@ -96,7 +98,7 @@ def full_recording(tmp_path_factory: pytest.TempPathFactory, frames: list[Sensor
                 )
             else:
                 w.write_decision(t, None, (), None, False, False, math.nan, "frozen TH")
-            w.write_wrench(rec.RECEIVER_WRENCH_TOPIC, t, [k, 2.0, 3.0], [0.1, 0.2, k], "world")
+            w.write_wrench(msgs.RECEIVER_WRENCH_TOPIC, t, [k, 2.0, 3.0], [0.1, 0.2, k], "world")
     return path
 
 
@@ -108,7 +110,7 @@ def test_frames_round_trip_exactly(tmp_path: Path, frames: list[SensorFrame]) ->
     r = read_recording(write(tmp_path / "a.mcap", frames))
     assert_frames_equal(r.frames, frames)
     assert not r.truncated and r.truncation_reason is None and r.aborted is None
-    assert r.time_base_ns == rec.DEFAULT_TIME_BASE_NS
+    assert r.time_base_ns == msgs.DEFAULT_TIME_BASE_NS
 
 
 def test_timestamps_are_kept_to_the_nanosecond(tmp_path: Path, frames: list[SensorFrame]) -> None:
@@ -158,7 +160,7 @@ def test_metadata_round_trip_and_readers_without_ros(tmp_path: Path, frames: lis
     summary = json.loads(attachments["letgo.json"].data)
     assert attachments["letgo.json"].media_type == "application/json"
     assert summary["metadata"] == want and summary["frames"] == 30
-    assert summary["time_base_ns"] == rec.DEFAULT_TIME_BASE_NS
+    assert summary["time_base_ns"] == msgs.DEFAULT_TIME_BASE_NS
 
 
 def test_empty_recording(tmp_path: Path) -> None:
@@ -187,7 +189,7 @@ def test_decisions_and_wrenches_round_trip(full_recording: Path, frames: list) -
     assert d0.posterior is None and d0.classes == () and d0.direction is None
     assert math.isnan(d0.load_change) and d0.fault == "frozen TH"
     assert r.decisions[303].event and r.decisions[303].released
-    w = r.wrenches[rec.RECEIVER_WRENCH_TOPIC]
+    w = r.wrenches[msgs.RECEIVER_WRENCH_TOPIC]
     assert w.frame_id == "world" and w.force_N.shape == (len(frames), 3)
     np.testing.assert_array_equal(w.t_s, [f.timestamp_s for f in frames])
     np.testing.assert_array_equal(w.force_N[:, 0], np.arange(len(frames)))
@@ -224,7 +226,7 @@ def test_write_step_records_the_core_output(tmp_path: Path) -> None:
     for j, finger in enumerate(("TH", "FF", "MF")):
         w = r.wrenches[f"/letgo/contact_force/{finger}"]
         np.testing.assert_array_equal(w.force_N, [s.tip_force_E_N[j] for s in steps])
-        assert w.frame_id == rec.FINGERTIP_FRAME_IDS[j]
+        assert w.frame_id == msgs.FINGERTIP_FRAME_IDS[j]
 
 
 def test_counts_must_be_int16(tmp_path: Path, frames: list[SensorFrame]) -> None:
@@ -245,9 +247,9 @@ def test_counts_must_be_int16(tmp_path: Path, frames: list[SensorFrame]) -> None
     ]
     with RecordingWriter(tmp_path / "a.mcap", {}) as w:
         for frame, message in bad:
-            with pytest.raises(RecordingError, match=message):
+            with pytest.raises(MessageError, match=message):
                 w.write_frame(frame)
-        with pytest.raises(RecordingError, match="cannot be recorded"):
+        with pytest.raises(MessageError, match="cannot be encoded"):
             w.write_frame(
                 SensorFrame(math.inf, f.pdc_counts, f.electrodes_counts, f.joint_positions_rad)
             )
@@ -282,13 +284,13 @@ def test_write_and_read_speed(tmp_path: Path) -> None:
             w.write_decision(t, [0.2] * 5, CLASSES, "back", False, False, 1.0)
             for j, finger in enumerate(("TH", "FF", "MF")):
                 w.write_wrench(
-                    rec.contact_force_topic(finger),
+                    msgs.contact_force_topic(finger),
                     t,
                     (0.1, 0.0, -1.0),
                     (0, 0, 0),
-                    rec.FINGERTIP_FRAME_IDS[j],
+                    msgs.FINGERTIP_FRAME_IDS[j],
                 )
-            w.write_wrench(rec.RECEIVER_WRENCH_TOPIC, t, (1, 2, 3), (0, 0, 0), "world")
+            w.write_wrench(msgs.RECEIVER_WRENCH_TOPIC, t, (1, 2, 3), (0, 0, 0), "world")
     t_write = time.perf_counter() - t0
     t0 = time.perf_counter()
     r = read_recording(path)
@@ -308,7 +310,7 @@ def test_bytes_match_the_rosbags_serialiser(full_recording: Path) -> None:
     """Every message is byte-identical to what rosbags serialises from its own decoding."""
     rosbags = pytest.importorskip("rosbags.typesys")
     store = rosbags.get_typestore(rosbags.Stores.EMPTY)
-    for name, text in rec.MSG_DEFINITIONS.items():
+    for name, text in msgs.MSG_DEFINITIONS.items():
         store.register(rosbags.get_types_from_msg(text, name))
     seen: dict[str, int] = {}
     with full_recording.open("rb") as f:
@@ -336,7 +338,7 @@ def test_rosbags_anyreader_reads_the_file(full_recording: Path, frames: list) ->
     assert len(got) == len(frames)
     for msg, f in zip(got, frames, strict=True):
         stamp = msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec
-        assert stamp == rec.DEFAULT_TIME_BASE_NS + round(f.timestamp_s * 1e9)
+        assert stamp == msgs.DEFAULT_TIME_BASE_NS + round(f.timestamp_s * 1e9)
         th, ff, mf, rf = msg.tactiles[4], msg.tactiles[0], msg.tactiles[1], msg.tactiles[2]
         np.testing.assert_array_equal([th.pdc, ff.pdc, mf.pdc], f.pdc_counts)
         np.testing.assert_array_equal(mf.electrodes, f.electrodes_counts[2])
@@ -375,7 +377,7 @@ def test_biotac_definition_is_the_real_hands(full_recording: Path) -> None:
     with highlevel.AnyReader([full_recording]) as reader:
         conn = next(c for c in reader.connections if c.topic == "/rh/tactile")
         ours = conn.msgdef.data
-    assert ours == rec.schema_text("sr_robot_msgs/msg/BiotacAll")
+    assert ours == msgs.schema_text("sr_robot_msgs/msg/BiotacAll")
     blocks = ours.split("=" * 80 + "\n")
     ros1 = typesys.get_typestore(typesys.Stores.ROS1_NOETIC)
     types = typesys.get_types_from_msg(blocks[0], "sr_robot_msgs/msg/BiotacAll")
@@ -411,9 +413,9 @@ def test_schema_texts_are_what_rosbags_generates() -> None:
     typesys = pytest.importorskip("rosbags.typesys")
     store = typesys.get_typestore(typesys.Stores.ROS2_HUMBLE)
     for name in ("sr_robot_msgs/msg/Biotac", "sr_robot_msgs/msg/BiotacAll", "letgo/msg/Decision"):
-        store.register(typesys.get_types_from_msg(rec.MSG_DEFINITIONS[name], name))
-    for msgtype in (rec.BIOTAC_ALL, rec.JOINT_STATE, rec.WRENCH_STAMPED, rec.DECISION):
-        assert rec.schema_text(msgtype) == store.generate_msgdef(msgtype, ros_version=2)[0]
+        store.register(typesys.get_types_from_msg(msgs.MSG_DEFINITIONS[name], name))
+    for msgtype in (msgs.BIOTAC_ALL, msgs.JOINT_STATE, msgs.WRENCH_STAMPED, msgs.DECISION):
+        assert msgs.schema_text(msgtype) == store.generate_msgdef(msgtype, ros_version=2)[0]
 
 
 # -- truncation and crash recovery ---------------------------------------------------------------
@@ -567,8 +569,8 @@ def test_refuses_an_unknown_tactile_type(tmp_path: Path) -> None:
 
 
 def test_refuses_the_old_biotac_layout(tmp_path: Path) -> None:
-    old = rec.schema_text(rec.BIOTAC_ALL).replace(
-        rec.BIOTAC_MSG,
+    old = msgs.schema_text(msgs.BIOTAC_ALL).replace(
+        msgs.BIOTAC_MSG,
         textwrap.dedent("""\
         int16 pac0
         int16 pac1
@@ -578,7 +580,7 @@ def test_refuses_the_old_biotac_layout(tmp_path: Path) -> None:
         int16[19] electrodes
         """),
     )
-    path = foreign_mcap(tmp_path / "a.mcap", "/rh/tactile", rec.BIOTAC_ALL, old, letgo=True)
+    path = foreign_mcap(tmp_path / "a.mcap", "/rh/tactile", msgs.BIOTAC_ALL, old, letgo=True)
     with pytest.raises(
         RecordingError, match=r"unknown /rh/tactile layout: sr_robot_msgs/msg/Biotac is"
     ) as err:
@@ -587,10 +589,10 @@ def test_refuses_the_old_biotac_layout(tmp_path: Path) -> None:
 
 
 def test_refuses_a_ros1_header(tmp_path: Path) -> None:
-    ros1ish = rec.schema_text(rec.BIOTAC_ALL).replace(
+    ros1ish = msgs.schema_text(msgs.BIOTAC_ALL).replace(
         "MSG: std_msgs/Header\n", "MSG: std_msgs/Header\nuint32 seq\n"
     )
-    path = foreign_mcap(tmp_path / "a.mcap", "/rh/tactile", rec.BIOTAC_ALL, ros1ish, letgo=True)
+    path = foreign_mcap(tmp_path / "a.mcap", "/rh/tactile", msgs.BIOTAC_ALL, ros1ish, letgo=True)
     with pytest.raises(RecordingError, match="std_msgs/msg/Header is"):
         read_recording(path)
 
@@ -618,11 +620,11 @@ def test_reads_messages_from_another_writer(tmp_path: Path, frames: list[SensorF
     velocities and efforts, serialised by rosbags."""
     typesys = pytest.importorskip("rosbags.typesys")
     store = typesys.get_typestore(typesys.Stores.EMPTY)
-    for name, text in rec.MSG_DEFINITIONS.items():
+    for name, text in msgs.MSG_DEFINITIONS.items():
         store.register(typesys.get_types_from_msg(text, name))
     T = store.types
     order = np.random.default_rng(1).permutation(15)
-    names = [rec.JOINT_STATE_NAMES[i] for i in order]
+    names = [msgs.JOINT_STATE_NAMES[i] for i in order]
     path = tmp_path / "node.mcap"
     with path.open("wb") as f:
         w = Writer(f)
@@ -632,8 +634,11 @@ def test_reads_messages_from_another_writer(tmp_path: Path, frames: list[SensorF
             {"format": "letgo.recording", "format_version": "1", "time_base_ns": "0"},
         )
         ids = {}
-        for topic, msgtype in (("/rh/tactile", rec.BIOTAC_ALL), ("/joint_states", rec.JOINT_STATE)):
-            sid = w.register_schema(msgtype, "ros2msg", rec.schema_text(msgtype).encode())
+        for topic, msgtype in (
+            ("/rh/tactile", msgs.BIOTAC_ALL),
+            ("/joint_states", msgs.JOINT_STATE),
+        ):
+            sid = w.register_schema(msgtype, "ros2msg", msgs.schema_text(msgtype).encode())
             ids[topic] = w.register_channel(topic, "cdr", sid, {"offered_qos_profiles": ""})
         for k, fr in enumerate(frames[:40]):
             stamp_ns = 1_700_000_000_000_000_000 + 10_000_000 * k
@@ -641,7 +646,7 @@ def test_reads_messages_from_another_writer(tmp_path: Path, frames: list[SensorF
                 T["builtin_interfaces/msg/Time"](*divmod(stamp_ns, 10**9)), "rh_palm" + "x" * k
             )
             tactiles = []
-            for slot in rec.BIOTAC_ALL_SLOTS:
+            for slot in msgs.BIOTAC_ALL_SLOTS:
                 j = ("TH", "FF", "MF").index(slot) if slot in ("TH", "FF", "MF") else None
                 el = np.zeros(19) if j is None else fr.electrodes_counts[j]
                 pdc = 0 if j is None else int(fr.pdc_counts[j])
@@ -651,13 +656,13 @@ def test_reads_messages_from_another_writer(tmp_path: Path, frames: list[SensorF
                         2000, 2001, pac, pdc, 2050, 2300, el.astype(np.int16)
                     )
                 )
-            tactile = T[rec.BIOTAC_ALL](header, tactiles)
-            joints = T[rec.JOINT_STATE](
+            tactile = T[msgs.BIOTAC_ALL](header, tactiles)
+            joints = T[msgs.JOINT_STATE](
                 header, names, fr.joint_positions_rad[order], np.ones(15), np.full(15, 0.5)
             )
             for topic, msg, msgtype in (
-                ("/rh/tactile", tactile, rec.BIOTAC_ALL),
-                ("/joint_states", joints, rec.JOINT_STATE),
+                ("/rh/tactile", tactile, msgs.BIOTAC_ALL),
+                ("/joint_states", joints, msgs.JOINT_STATE),
             ):
                 data = bytes(store.serialize_cdr(msg, msgtype))
                 w.add_message(ids[topic], stamp_ns, data, stamp_ns)

@@ -22,32 +22,28 @@ metadata); the essentials:
 * Chunks are closed every ``frames_per_chunk`` frames (25 = 0.25 s at 100 Hz) and flushed to
   the operating system, so a writer killed mid-trial loses at most that much.
 
-The container is written and parsed with the ``mcap`` package. The messages themselves are
-encoded here (little-endian plain CDR, byte for byte what rosbags and the ROS 2 middleware
-produce) from per-type templates, and decoded by small readers that are general in string and
-sequence lengths, so that messages from other writers (a ROS 2 node with PAC samples, another
-``frame_id``, another joint order) read too. A general serialiser (rosbags, mcap-ros2-support)
-costs 3 to 10 times more per message, which matters at seven messages per 10 ms frame; the
-tests check every message type against rosbags' serialiser and mcap-ros2-support's decoder.
+The container is written and parsed with the ``mcap`` package. The messages are encoded by
+:mod:`letgo.messages` (the one encoding path, shared with the live view) and decoded here by
+small readers that are general in string and sequence lengths, so that messages from other
+writers (a ROS 2 node with PAC samples, another ``frame_id``, another joint order) read too.
 
-Layer: above the core. Imports :mod:`letgo.frames` (and :mod:`letgo.controller`'s
-``StepResult`` for type checking), never the simulator.
+Layer: above the core. Imports :mod:`letgo.frames`, :mod:`letgo.messages` and
+:mod:`letgo.sinks`, never the simulator.
 """
 
 from __future__ import annotations
 
 import functools
 import json
-import math
 import struct
 import warnings
 import zlib
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from io import BytesIO
 from pathlib import Path
 from types import TracebackType
-from typing import IO, TYPE_CHECKING, Any, Final
+from typing import IO, Any, Final
 
 import lz4.frame
 import numpy as np
@@ -60,18 +56,25 @@ from mcap.writer import CompressionType, Writer
 from numpy.typing import NDArray
 
 from letgo import __version__
-from letgo.frames import (
-    FINGERS,
-    JOINT_NAMES,
-    N_ELECTRODES,
-    N_FINGERS,
-    N_JOINTS,
-    SensorFrame,
-    check_frame_shapes,
+from letgo.frames import N_ELECTRODES, N_FINGERS, SensorFrame
+from letgo.messages import (
+    BIOTAC_ALL,
+    BIOTAC_ALL_SLOTS,
+    DECISION,
+    DECISION_TOPIC,
+    DEFAULT_TIME_BASE_NS,
+    JOINT_STATE,
+    JOINT_STATE_NAMES,
+    JOINT_STATES_TOPIC,
+    MSG_DEFINITIONS,
+    SLOT_OF_FINGER,
+    TACTILE_TOPIC,
+    WRENCH_STAMPED,
+    Encoded,
+    dependencies,
+    schema_text,
 )
-
-if TYPE_CHECKING:
-    from letgo.controller import StepResult
+from letgo.sinks import EncodingSink
 
 # --------------------------------------------------------------------------------------------
 # Format constants
@@ -81,28 +84,6 @@ FORMAT_NAME: Final = "letgo.recording"
 FORMAT_VERSION: Final = 1
 """Version of the layout below; :func:`read_recording` refuses newer ones."""
 
-TACTILE_TOPIC: Final = "/rh/tactile"
-JOINT_STATES_TOPIC: Final = "/joint_states"
-DECISION_TOPIC: Final = "/letgo/decision"
-RECEIVER_WRENCH_TOPIC: Final = "/receiver/wrench"
-"""The receiver's ground-truth wrench on the object (simulator truth, scoring only)."""
-CONTACT_FORCE_TOPIC_PREFIX: Final = "/letgo/contact_force/"
-"""Followed by the finger (``TH``, ``FF``, ``MF``): the core's per-finger force estimate."""
-
-BIOTAC_ALL_SLOTS: Final[tuple[str, ...]] = ("FF", "MF", "RF", "LF", "TH")
-"""Finger of each ``BiotacAll.tactiles`` slot, the Shadow driver's order."""
-SLOT_OF_FINGER: Final[tuple[int, ...]] = tuple(BIOTAC_ALL_SLOTS.index(f) for f in FINGERS)
-"""``BiotacAll`` slot of each letgo finger (TH, FF, MF): 4, 0, 1."""
-JOINT_STATE_NAMES: Final[tuple[str, ...]] = tuple(f"rh_{j}" for j in JOINT_NAMES)
-"""``JointState.name`` as the Shadow driver spells it, in :data:`letgo.frames.JOINT_NAMES` order."""
-
-TACTILE_FRAME_ID: Final = "rh_distal"
-"""``header.frame_id`` of ``/rh/tactile`` (as in the public Shadow hand recordings)."""
-FINGERTIP_FRAME_IDS: Final[tuple[str, ...]] = tuple(f"rh_{f.lower()}_biotac" for f in FINGERS)
-"""``frame_id`` of the per-finger contact forces: the BioTAC frames E_j of ``docs/frames.md``."""
-
-DEFAULT_TIME_BASE_NS: Final = 1_000_000_000 * 1_000_000_000
-"""ROS time (ns) of trial time 0: 1e9 s, 2001-09-09T01:46:40Z."""
 DEFAULT_FRAMES_PER_CHUNK: Final = 25
 """Frames per MCAP chunk: 0.25 s at 100 Hz, the most a killed writer loses."""
 _CHUNK_SIZE_LIMIT_BYTES: Final = 4 * 1024 * 1024
@@ -116,93 +97,6 @@ METADATA_ATTACHMENT: Final = "letgo.json"
 _OFFERED_QOS: Final = "[]"
 """``offered_qos_profiles`` of every channel (required by the MCAP ros2 profile): none
 recorded, so ``ros2 bag play`` uses its defaults."""
-
-# --------------------------------------------------------------------------------------------
-# Message definitions (ROS 2 .msg text)
-# --------------------------------------------------------------------------------------------
-
-BIOTAC_MSG: Final = """\
-int16 pac0
-int16 pac1
-int16[] pac
-int16 pdc
-int16 tac
-int16 tdc
-int16[] electrodes
-"""
-"""``sr_robot_msgs/msg/Biotac`` as in the Shadow hand's recorded bags (ROS 1 md5 of this
-definition: ``5c3a5147c01f3b197dcc35a05634125f``)."""
-
-BIOTAC_ALL_MSG: Final = """\
-std_msgs/Header header
-sr_robot_msgs/Biotac[5] tactiles
-"""
-"""``sr_robot_msgs/msg/BiotacAll``: the ROS 2 form of the real ROS 1 type (``Header`` without
-``seq``, as ``rosbags-convert`` maps it)."""
-
-DECISION_MSG: Final = """\
-std_msgs/Header header
-string[] classes
-float64[] posterior
-string direction
-bool event
-bool released
-float64 load_change
-string fault
-"""
-"""``letgo/msg/Decision``: one core step. ``posterior`` is empty without a direction model
-(else one value per ``classes`` entry), ``direction`` and ``fault`` are empty for none,
-``load_change`` is NaN while the window fills."""
-
-_STD_MSGS: Final[dict[str, str]] = {
-    "builtin_interfaces/msg/Time": "int32 sec\nuint32 nanosec\n",
-    "std_msgs/msg/Header": "builtin_interfaces/Time stamp\nstring frame_id\n",
-    "sensor_msgs/msg/JointState": (
-        "std_msgs/Header header\nstring[] name\nfloat64[] position\nfloat64[] velocity\n"
-        "float64[] effort\n"
-    ),
-    "geometry_msgs/msg/Vector3": "float64 x\nfloat64 y\nfloat64 z\n",
-    "geometry_msgs/msg/Wrench": "geometry_msgs/Vector3 force\ngeometry_msgs/Vector3 torque\n",
-    "geometry_msgs/msg/WrenchStamped": "std_msgs/Header header\ngeometry_msgs/Wrench wrench\n",
-}
-
-MSG_DEFINITIONS: Final[dict[str, str]] = {
-    **_STD_MSGS,
-    "sr_robot_msgs/msg/Biotac": BIOTAC_MSG,
-    "sr_robot_msgs/msg/BiotacAll": BIOTAC_ALL_MSG,
-    "letgo/msg/Decision": DECISION_MSG,
-}
-"""Every type a recording uses, by full name."""
-
-BIOTAC_ALL: Final = "sr_robot_msgs/msg/BiotacAll"
-JOINT_STATE: Final = "sensor_msgs/msg/JointState"
-WRENCH_STAMPED: Final = "geometry_msgs/msg/WrenchStamped"
-DECISION: Final = "letgo/msg/Decision"
-
-_DEPENDENCIES: Final[dict[str, tuple[str, ...]]] = {
-    BIOTAC_ALL: ("std_msgs/msg/Header", "builtin_interfaces/msg/Time", "sr_robot_msgs/msg/Biotac"),
-    JOINT_STATE: ("std_msgs/msg/Header", "builtin_interfaces/msg/Time"),
-    WRENCH_STAMPED: (
-        "std_msgs/msg/Header",
-        "builtin_interfaces/msg/Time",
-        "geometry_msgs/msg/Wrench",
-        "geometry_msgs/msg/Vector3",
-    ),
-    DECISION: ("std_msgs/msg/Header", "builtin_interfaces/msg/Time"),
-}
-"""The dependency blocks of each recorded type, in the order ROS 2 tools write them."""
-
-_SEPARATOR: Final = "=" * 80 + "\n"
-
-
-def schema_text(msgtype: str) -> str:
-    """The MCAP ``ros2msg`` schema of a recorded type: its definition, then one
-    ``MSG: pkg/Type`` block per dependency (the concatenated form ROS 2 and Foxglove use)."""
-    blocks = [MSG_DEFINITIONS[msgtype]]
-    for dep in _DEPENDENCIES[msgtype]:
-        blocks.append(f"{_SEPARATOR}MSG: {dep.replace('/msg/', '/')}\n{MSG_DEFINITIONS[dep]}")
-    return "".join(blocks)
-
 
 # --------------------------------------------------------------------------------------------
 # Errors and results
@@ -290,181 +184,6 @@ class Recording:
 
 
 # --------------------------------------------------------------------------------------------
-# CDR encoding
-# --------------------------------------------------------------------------------------------
-
-_CDR_LE_HEADER: Final = b"\x00\x01\x00\x00"
-"""Encapsulation header: plain CDR, little endian (what ROS 2 middleware writes)."""
-_NS_PER_S: Final = 1_000_000_000
-_STAMP: Final = struct.Struct("<iI")
-_F64: Final = struct.Struct("<d")
-_F64X6: Final = struct.Struct("<6d")
-_BOOL2: Final = struct.Struct("<??")
-
-
-class _CdrEncoder:
-    """Appends CDR fields to a buffer. Alignment is relative to the end of the 4-byte
-    encapsulation header; a sequence with no elements is not aligned (as Fast-CDR does).
-    Used to build the message templates, not per message."""
-
-    __slots__ = ("buf",)
-
-    def __init__(self) -> None:
-        self.buf = bytearray(_CDR_LE_HEADER)
-
-    def align(self, size: int) -> None:
-        self.buf += bytes(-(len(self.buf) - 4) % size)
-
-    def pack(self, fmt: str, value: float | bool) -> int:
-        """Append one primitive (``struct`` format character); return its byte offset."""
-        size = struct.calcsize(fmt)
-        self.align(size)
-        offset = len(self.buf)
-        self.buf += struct.pack("<" + fmt, value)
-        return offset
-
-    def stamp(self) -> int:
-        """A zero ``builtin_interfaces/Time``; return its offset."""
-        self.align(4)
-        offset = len(self.buf)
-        self.buf += bytes(8)
-        return offset
-
-    def string(self, text: str) -> None:
-        data = text.encode()
-        self.pack("I", len(data) + 1)
-        self.buf += data + b"\x00"
-
-    def strings(self, texts: Sequence[str]) -> None:
-        self.pack("I", len(texts))
-        for text in texts:
-            self.string(text)
-
-    def sequence(self, n: int, itemsize: int) -> int:
-        """A sequence of ``n`` zero primitives; return the offset of its first element."""
-        self.pack("I", n)
-        if n:
-            self.align(itemsize)
-        offset = len(self.buf)
-        self.buf += bytes(n * itemsize)
-        return offset
-
-
-def _check_stamp(stamp_ns: int) -> None:
-    if not 0 <= stamp_ns // _NS_PER_S < 2**31:
-        raise RecordingError(
-            f"ROS time {stamp_ns} ns is outside builtin_interfaces/Time (0 .. 2^31 s): "
-            "choose another time_base_ns"
-        )
-
-
-class _BiotacAllTemplate:
-    """``BiotacAll`` with a fixed layout (``frame_id``, empty ``pac``, 19 electrodes per
-    slot); per frame only the stamp, PDC and electrodes change."""
-
-    def __init__(self, frame_id: str) -> None:
-        enc = _CdrEncoder()
-        self.stamp_offset = enc.stamp()
-        enc.string(frame_id)
-        pdc_offsets, el_offsets = [], []
-        for _slot in BIOTAC_ALL_SLOTS:
-            enc.pack("h", 0)  # pac0
-            enc.pack("h", 0)  # pac1
-            enc.sequence(0, 2)  # pac
-            pdc_offsets.append(enc.pack("h", 0))
-            enc.pack("h", 0)  # tac
-            enc.pack("h", 0)  # tdc
-            el_offsets.append(enc.sequence(N_ELECTRODES, 2))
-        self.template = bytes(enc.buf)
-        # Every int16 sits at an even byte offset (the header is 4 bytes): index an int16 view.
-        self.pdc_index = np.array([pdc_offsets[s] // 2 for s in SLOT_OF_FINGER])
-        self.el_index = np.array([el_offsets[s] // 2 for s in SLOT_OF_FINGER])[:, None] + np.arange(
-            N_ELECTRODES
-        )
-
-    def encode(self, stamp_ns: int, pdc: NDArray[np.int16], el: NDArray[np.int16]) -> bytes:
-        buf = bytearray(self.template)
-        _STAMP.pack_into(buf, self.stamp_offset, *divmod(stamp_ns, _NS_PER_S))
-        words = np.frombuffer(buf, dtype="<i2", count=len(buf) // 2)
-        words[self.pdc_index] = pdc
-        words[self.el_index] = el
-        del words  # release the buffer export before copying
-        return bytes(buf)
-
-
-class _JointStateTemplate:
-    """``JointState`` with :data:`JOINT_STATE_NAMES`, positions only."""
-
-    def __init__(self) -> None:
-        enc = _CdrEncoder()
-        self.stamp_offset = enc.stamp()
-        enc.string("")
-        enc.strings(JOINT_STATE_NAMES)
-        self.position_offset = enc.sequence(N_JOINTS, 8)
-        enc.sequence(0, 8)  # velocity
-        enc.sequence(0, 8)  # effort
-        self.template = bytes(enc.buf)
-
-    def encode(self, stamp_ns: int, q_rad: NDArray[np.float64]) -> bytes:
-        buf = bytearray(self.template)
-        _STAMP.pack_into(buf, self.stamp_offset, *divmod(stamp_ns, _NS_PER_S))
-        off = self.position_offset
-        buf[off : off + 8 * N_JOINTS] = np.ascontiguousarray(q_rad, dtype="<f8").tobytes()
-        return bytes(buf)
-
-
-class _WrenchTemplate:
-    """``WrenchStamped`` with a fixed ``frame_id``."""
-
-    def __init__(self, frame_id: str) -> None:
-        enc = _CdrEncoder()
-        self.stamp_offset = enc.stamp()
-        enc.string(frame_id)
-        self.wrench_offset = enc.pack("d", 0.0)
-        enc.buf += bytes(5 * 8)
-        self.template = bytes(enc.buf)
-
-    def encode(self, stamp_ns: int, values: Sequence[float]) -> bytes:
-        buf = bytearray(self.template)
-        _STAMP.pack_into(buf, self.stamp_offset, *divmod(stamp_ns, _NS_PER_S))
-        _F64X6.pack_into(buf, self.wrench_offset, *values)
-        return bytes(buf)
-
-
-class _DecisionTemplate:
-    """``letgo/msg/Decision`` for given classes, posterior length, direction and fault."""
-
-    def __init__(self, classes: Sequence[str], n_posterior: int, direction: str, fault: str):
-        enc = _CdrEncoder()
-        self.stamp_offset = enc.stamp()
-        enc.string("")
-        enc.strings(classes)
-        self.posterior_offset = enc.sequence(n_posterior, 8)
-        self.posterior = struct.Struct(f"<{n_posterior}d")
-        enc.string(direction)
-        self.flags_offset = enc.pack("?", False)
-        enc.pack("?", False)
-        self.load_change_offset = enc.pack("d", 0.0)
-        enc.string(fault)
-        self.template = bytes(enc.buf)
-
-    def encode(
-        self,
-        stamp_ns: int,
-        posterior: Sequence[float],
-        event: bool,
-        released: bool,
-        load_change: float,
-    ) -> bytes:
-        buf = bytearray(self.template)
-        _STAMP.pack_into(buf, self.stamp_offset, *divmod(stamp_ns, _NS_PER_S))
-        self.posterior.pack_into(buf, self.posterior_offset, *posterior)
-        _BOOL2.pack_into(buf, self.flags_offset, event, released)
-        _F64.pack_into(buf, self.load_change_offset, load_change)
-        return bytes(buf)
-
-
-# --------------------------------------------------------------------------------------------
 # Metadata
 # --------------------------------------------------------------------------------------------
 
@@ -496,27 +215,6 @@ def _encode_metadata(metadata: Mapping[str, Any]) -> dict[str, str]:
 # --------------------------------------------------------------------------------------------
 
 
-def _int16_counts(counts: NDArray[np.float64], name: str, t_s: float) -> NDArray[np.int16]:
-    """``counts`` as int16, or :class:`RecordingError` if that would change a value."""
-    with np.errstate(invalid="ignore"):
-        out = counts.astype(np.int16)
-    if out.astype(np.float64).tobytes() != counts.tobytes() and not np.array_equal(out, counts):
-        bad = counts[out != counts]
-        raise RecordingError(
-            f"frame at t = {t_s} s: {name} must be integers in -32768..32767 "
-            f"(sr_robot_msgs/Biotac stores int16), got {bad[:3].tolist()}"
-        )
-    return out
-
-
-def _three(values: Sequence[float] | NDArray[np.float64], what: str) -> tuple[float, float, float]:
-    try:
-        x, y, z = values
-        return float(x), float(y), float(z)
-    except (TypeError, ValueError) as exc:
-        raise RecordingError(f"{what} must have 3 components, got {values!r}") from exc
-
-
 _COMPRESSIONS: Final = {
     "zstd": CompressionType.ZSTD,
     "lz4": CompressionType.LZ4,
@@ -524,8 +222,11 @@ _COMPRESSIONS: Final = {
 }
 
 
-class RecordingWriter:
+class RecordingWriter(EncodingSink):
     """Writes one trial to one MCAP file (a context manager; :meth:`close` finishes it).
+
+    A :class:`letgo.sinks.Sink`: ``write_frame``, ``write_step``, ``write_wrench``,
+    ``write_decision`` and ``update_metadata``, shared with the live view.
 
     Args:
         path: the ``.mcap`` file (replaced if it exists).
@@ -537,9 +238,10 @@ class RecordingWriter:
         compression: ``"zstd"``, ``"lz4"`` or ``"none"``, per chunk.
 
     BioTAC counts are stored as ``int16`` as on the real hand: a frame whose counts are not
-    integers in ``-32768 .. 32767`` (NaN included) is refused with :class:`RecordingError`
-    rather than rounded. Timestamps are kept to the nanosecond. Leaving the ``with`` block by
-    an exception still finishes the file, and records the exception (``Recording.aborted``).
+    integers in ``-32768 .. 32767`` (NaN included) is refused with
+    :class:`~letgo.messages.MessageError` rather than rounded. Timestamps are kept to the
+    nanosecond. Leaving the ``with`` block by an exception still finishes the file, and
+    records the exception (``Recording.aborted``).
     """
 
     def __init__(
@@ -555,10 +257,9 @@ class RecordingWriter:
             raise RecordingError(f"compression must be one of {sorted(_COMPRESSIONS)}")
         if frames_per_chunk < 1:
             raise RecordingError("frames_per_chunk must be at least 1")
-        _check_stamp(time_base_ns)
+        super().__init__(time_base_ns)
         initial = _encode_metadata(metadata or {})
         self.path = Path(path)
-        self.time_base_ns = int(time_base_ns)
         self.frames_per_chunk = int(frames_per_chunk)
         self._metadata: dict[str, Any] = {k: json.loads(v) for k, v in initial.items()}
         self._final: dict[str, str] = {}
@@ -566,10 +267,6 @@ class RecordingWriter:
         self._last_stamp_ns = self.time_base_ns
         self._closed = False
         self._aborted: str | None = None
-        self._tactile = _BiotacAllTemplate(TACTILE_FRAME_ID)
-        self._joints = _JointStateTemplate()
-        self._wrench_templates: dict[str, _WrenchTemplate] = {}
-        self._decision_templates: dict[tuple[Any, ...], _DecisionTemplate] = {}
         self._schemas: dict[str, int] = {}
         self._channels: dict[str, tuple[int, str]] = {}
         self._sequence: dict[int, int] = {}
@@ -591,9 +288,12 @@ class RecordingWriter:
         )
         self._mcap.add_metadata(METADATA_RECORD, initial)
         self._file.flush()
-        self._tactile_channel = self._channel(TACTILE_TOPIC, BIOTAC_ALL)
-        self._joint_channel = self._channel(JOINT_STATES_TOPIC, JOINT_STATE)
-        self._decision_channel = self._channel(DECISION_TOPIC, DECISION)
+        for topic, msgtype in (
+            (TACTILE_TOPIC, BIOTAC_ALL),
+            (JOINT_STATES_TOPIC, JOINT_STATE),
+            (DECISION_TOPIC, DECISION),
+        ):
+            self._channel(topic, msgtype)  # always there, even in a file cut short
 
     # -- bookkeeping -------------------------------------------------------------------------
     def _channel(self, topic: str, msgtype: str) -> int:
@@ -614,113 +314,30 @@ class RecordingWriter:
         self._sequence[cid] = 0
         return cid
 
-    def _stamp_ns(self, t_s: float) -> int:
-        if not math.isfinite(t_s):
-            raise RecordingError(f"time {t_s!r} s cannot be recorded")
-        stamp_ns = self.time_base_ns + round(t_s * 1e9)
-        _check_stamp(stamp_ns)
-        return stamp_ns
-
-    def _add(self, cid: int, stamp_ns: int, data: bytes) -> None:
-        seq = self._sequence[cid]
-        self._sequence[cid] = seq + 1
-        self._mcap.add_message(cid, stamp_ns, data, stamp_ns, seq)
-        if stamp_ns > self._last_stamp_ns:
-            self._last_stamp_ns = stamp_ns
+    def _emit(self, messages: Iterable[Encoded]) -> None:
+        for m in messages:
+            cid = self._channel(m.topic, m.msgtype)
+            seq = self._sequence[cid]
+            self._sequence[cid] = seq + 1
+            self._mcap.add_message(cid, m.stamp_ns, m.data, m.stamp_ns, seq)
+            if m.stamp_ns > self._last_stamp_ns:
+                self._last_stamp_ns = m.stamp_ns
 
     def _check_open(self) -> None:
         if self._closed:
             raise RecordingError(f"{self.path} is closed")
+
+    def _on_frame(self) -> None:
+        if self._frames and self._frames % self.frames_per_chunk == 0:
+            self._mcap.flush()  # close the chunk and hand it to the operating system
+        self._frames += 1
 
     @property
     def frames_written(self) -> int:
         """Frames written so far."""
         return self._frames
 
-    # -- writing -----------------------------------------------------------------------------
-    def write_frame(self, frame: SensorFrame) -> None:
-        """``/rh/tactile`` and ``/joint_states`` for one frame, both stamped with its time."""
-        self._check_open()
-        check_frame_shapes(frame)
-        t_s = frame.timestamp_s
-        pdc = _int16_counts(frame.pdc_counts, "pdc_counts", t_s)
-        el = _int16_counts(frame.electrodes_counts, "electrodes_counts", t_s)
-        stamp_ns = self._stamp_ns(t_s)
-        if self._frames and self._frames % self.frames_per_chunk == 0:
-            self._mcap.flush()  # close the chunk and hand it to the operating system
-        self._add(self._tactile_channel, stamp_ns, self._tactile.encode(stamp_ns, pdc, el))
-        q = self._joints.encode(stamp_ns, frame.joint_positions_rad)
-        self._add(self._joint_channel, stamp_ns, q)
-        self._frames += 1
-
-    def write_wrench(
-        self,
-        topic: str,
-        t_s: float,
-        force_N: Sequence[float] | NDArray[np.float64],
-        torque_Nm: Sequence[float] | NDArray[np.float64],
-        frame_id: str,
-    ) -> None:
-        """A ``geometry_msgs/msg/WrenchStamped`` on ``topic`` (e.g. :data:`RECEIVER_WRENCH_TOPIC`
-        or :func:`contact_force_topic`); ``force_N`` and ``torque_Nm`` have 3 components."""
-        self._check_open()
-        values = (*_three(force_N, "force_N"), *_three(torque_Nm, "torque_Nm"))
-        template = self._wrench_templates.get(frame_id)
-        if template is None:
-            template = self._wrench_templates[frame_id] = _WrenchTemplate(frame_id)
-        cid = self._channel(topic, WRENCH_STAMPED)
-        stamp_ns = self._stamp_ns(t_s)
-        self._add(cid, stamp_ns, template.encode(stamp_ns, values))
-
-    def write_decision(
-        self,
-        t_s: float,
-        posterior: Sequence[float] | NDArray[np.float64] | None,
-        classes: Sequence[str],
-        direction: str | None,
-        event: bool,
-        released: bool,
-        load_change: float,
-        fault: str | None = None,
-    ) -> None:
-        """A ``letgo/msg/Decision`` on :data:`DECISION_TOPIC`. ``posterior`` (None without a
-        model) has one value per class."""
-        self._check_open()
-        post: Sequence[float] = () if posterior is None else [float(p) for p in posterior]
-        if posterior is not None and len(post) != len(classes):
-            raise RecordingError(f"posterior has {len(post)} values for {len(classes)} classes")
-        key = (tuple(classes), len(post), direction or "", fault or "")
-        template = self._decision_templates.get(key)
-        if template is None:
-            if len(self._decision_templates) > 256:
-                self._decision_templates.clear()
-            template = self._decision_templates[key] = _DecisionTemplate(*key)
-        stamp_ns = self._stamp_ns(t_s)
-        data = template.encode(stamp_ns, post, bool(event), bool(released), float(load_change))
-        self._add(self._decision_channel, stamp_ns, data)
-
-    def write_step(self, result: StepResult, classes: Sequence[str]) -> None:
-        """One core step: its decision, and each finger's estimated force (in its fingertip
-        frame, ``StepResult.tip_force_E_N``) on ``/letgo/contact_force/<finger>``."""
-        self.write_decision(
-            result.timestamp_s,
-            result.posterior,
-            classes if result.posterior is not None else (),
-            result.direction,
-            result.event,
-            result.released,
-            result.load_change,
-            None if result.fault is None else result.fault.message,
-        )
-        for j, finger in enumerate(FINGERS):
-            self.write_wrench(
-                contact_force_topic(finger),
-                result.timestamp_s,
-                result.tip_force_E_N[j],
-                (0.0, 0.0, 0.0),
-                FINGERTIP_FRAME_IDS[j],
-            )
-
+    # -- metadata and closing ----------------------------------------------------------------
     def update_metadata(self, metadata: Mapping[str, Any]) -> None:
         """Add or replace metadata entries (e.g. the trial's outcome); written on close."""
         self._check_open()
@@ -728,7 +345,6 @@ class RecordingWriter:
         self._final.update(encoded)
         self._metadata.update({k: json.loads(v) for k, v in encoded.items()})
 
-    # -- closing -----------------------------------------------------------------------------
     def close(self) -> None:
         """Finish the file: the last chunk, ``letgo.final``, ``letgo.json``, the summary."""
         if self._closed:
@@ -772,13 +388,6 @@ class RecordingWriter:
         if exc is not None:
             self._aborted = f"{type(exc).__name__}: {exc}"
         self.close()
-
-
-def contact_force_topic(finger: str) -> str:
-    """The topic of one finger's estimated contact force, e.g. ``/letgo/contact_force/TH``."""
-    if finger not in FINGERS:
-        raise ValueError(f"finger must be one of {FINGERS}, got {finger!r}")
-    return CONTACT_FORCE_TOPIC_PREFIX + finger
 
 
 # --------------------------------------------------------------------------------------------
@@ -893,7 +502,7 @@ def _layout_problem(
     except (UnicodeDecodeError, ValueError) as exc:
         return f"the {msgtype} definition of {topic} does not parse: {exc}"
     expected = _expected_fields()
-    for name in (msgtype, *_DEPENDENCIES[msgtype]):
+    for name in (msgtype, *dependencies(msgtype)):
         got = found.get(name)
         if got is None:
             return f"unknown {topic} layout: its definition lacks {name}"
@@ -914,8 +523,13 @@ def _layout_problem(
 # alignment and for 8-byte fields is ``(4 - pos) % 8``. Out-of-range reads raise
 # ``struct.error`` or ``ValueError``, which :func:`read_recording` reports.
 
+_NS_PER_S: Final = 1_000_000_000
+_STAMP: Final = struct.Struct("<iI")
 _U32: Final = struct.Struct("<I")
 _I16: Final = struct.Struct("<h")
+_F64: Final = struct.Struct("<d")
+_F64X6: Final = struct.Struct("<6d")
+_BOOL2: Final = struct.Struct("<??")
 
 
 def _check_cdr(data: bytes) -> None:

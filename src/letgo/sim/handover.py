@@ -36,7 +36,7 @@ from numpy.typing import NDArray
 from letgo.classifier import GaussianDirectionClassifier
 from letgo.controller import ControllerConfig, HandoverController, StepResult
 from letgo.frames import FINGERS, N_JOINTS, SensorFrame
-from letgo.recording import RECEIVER_WRENCH_TOPIC, RecordingWriter
+from letgo.messages import RECEIVER_WRENCH_TOPIC
 from letgo.sim.biotac_emulator import (
     BiotacEmulator,
     BiotacEmulatorParams,
@@ -51,6 +51,7 @@ from letgo.sim.objects import OBJECT_BODY, OBJECT_GEOM, get_object
 from letgo.sim.receiver import Receiver
 from letgo.sim.scenario import Trial
 from letgo.sim.scene import build_scene, reset_to_grasp
+from letgo.sinks import Sink
 
 SHAPE_TO_OBJECT = {
     "cube": "cube",
@@ -289,14 +290,16 @@ def run_trial(
     sim_config: SimConfig | None = None,
     on_frame: Callable[[StepResult], None] | None = None,
     frame_hook: Callable[[HandoverSim, float], None] | None = None,
-    recorder: RecordingWriter | None = None,
+    recorder: Sink | None = None,
 ) -> TrialResult:
     """Simulate one handover with the core in the loop (see the module docstring).
 
     With ``recorder`` every raw frame (tare, calibration, handover), the receiver's
     ground-truth wrench and every core decision are recorded, with the trial, its seed, the
     phase times and the grasp's hold efforts as metadata, so the recording can be replayed
-    through the core exactly as it ran."""
+    through the core exactly as it ran. ``recorder`` is any :class:`letgo.sinks.Sink`: a
+    :class:`~letgo.recording.RecordingWriter`, a live view, or a :class:`~letgo.sinks.Tee` of
+    both."""
     sim = HandoverSim(trial, seed, sim_config)
     cfg = sim.config
     ctl = HandoverController(model=model, config=controller_config)
