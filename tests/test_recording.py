@@ -267,7 +267,8 @@ def test_exception_in_the_with_block_still_finishes_the_file(tmp_path: Path, fra
 
 
 def test_write_and_read_speed(tmp_path: Path) -> None:
-    """A full trial (1,300 frames, each with a decision and four wrenches: 9,100 messages)."""
+    """A full trial (1,300 frames, each with a decision, a posterior and four wrenches: 10,400
+    messages)."""
     base = trial_frames(1)
     stream = [
         SensorFrame(
@@ -320,7 +321,13 @@ def test_bytes_match_the_rosbags_serialiser(full_recording: Path) -> None:
             seen[channel.topic] = seen.get(channel.topic, 0) + 1
             msg = store.deserialize_cdr(message.data, schema.name)
             assert bytes(store.serialize_cdr(msg, schema.name)) == message.data, channel.topic
-    assert set(seen) == {"/rh/tactile", "/joint_states", "/letgo/decision", "/receiver/wrench"}
+    assert set(seen) == {
+        "/rh/tactile",
+        "/joint_states",
+        "/letgo/decision",
+        "/letgo/posterior",
+        "/receiver/wrench",
+    }
 
 
 def test_rosbags_anyreader_reads_the_file(full_recording: Path, frames: list) -> None:
@@ -331,6 +338,7 @@ def test_rosbags_anyreader_reads_the_file(full_recording: Path, frames: list) ->
             "/rh/tactile": "sr_robot_msgs/msg/BiotacAll",
             "/joint_states": "sensor_msgs/msg/JointState",
             "/letgo/decision": "letgo/msg/Decision",
+            "/letgo/posterior": "letgo/msg/Posterior",
             "/receiver/wrench": "geometry_msgs/msg/WrenchStamped",
         }
         conns = [c for c in reader.connections if c.topic == "/rh/tactile"]
@@ -362,10 +370,19 @@ def test_mcap_ros2_decoder_reads_the_file(full_recording: Path, frames: list) ->
                 assert list(msg.position) == frames[k].joint_positions_rad.tolist()
                 assert msg.name[0] == "rh_WRJ2" and msg.name[-1] == "rh_THJ1"
             elif channel.topic == "/letgo/decision" and k % 2:
-                assert list(msg.posterior) == [0.1, 0.2, 0.3, 0.25, 0.15]
                 assert msg.direction == "back" and msg.load_change == 0.5 * k
+                assert msg.released == (k > 300) and msg.fault == ""
+            elif channel.topic == "/letgo/decision":
+                assert msg.direction == "" and msg.fault == "frozen TH"
+            elif channel.topic == "/letgo/posterior":  # only the steps with a model: odd frames
+                assert list(msg.classes) == list(CLASSES)
+                assert list(msg.probabilities) == [0.1, 0.2, 0.3, 0.25, 0.15]
+                stamp = msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec
+                t_s = frames[2 * k + 1].timestamp_s
+                assert stamp == msgs.DEFAULT_TIME_BASE_NS + round(t_s * 1e9)
             elif channel.topic == "/receiver/wrench":
                 assert msg.wrench.force.x == k and msg.wrench.torque.z == k
+    assert counts.pop("/letgo/posterior") == len(frames) // 2
     assert set(counts.values()) == {len(frames)}
 
 
@@ -412,9 +429,10 @@ def test_biotac_definition_is_the_real_hands(full_recording: Path) -> None:
 def test_schema_texts_are_what_rosbags_generates() -> None:
     typesys = pytest.importorskip("rosbags.typesys")
     store = typesys.get_typestore(typesys.Stores.ROS2_HUMBLE)
-    for name in ("sr_robot_msgs/msg/Biotac", "sr_robot_msgs/msg/BiotacAll", "letgo/msg/Decision"):
+    custom = (msgs.BIOTAC_ALL, "sr_robot_msgs/msg/Biotac", msgs.DECISION, msgs.POSTERIOR)
+    for name in custom:
         store.register(typesys.get_types_from_msg(msgs.MSG_DEFINITIONS[name], name))
-    for msgtype in (msgs.BIOTAC_ALL, msgs.JOINT_STATE, msgs.WRENCH_STAMPED, msgs.DECISION):
+    for msgtype in (*custom[:1], msgs.JOINT_STATE, msgs.WRENCH_STAMPED, *custom[2:]):
         assert msgs.schema_text(msgtype) == store.generate_msgdef(msgtype, ros_version=2)[0]
 
 
@@ -678,3 +696,59 @@ def test_reads_messages_from_another_writer(tmp_path: Path, frames: list[SensorF
         np.testing.assert_array_equal(a.electrodes_counts, b.electrodes_counts)
         np.testing.assert_array_equal(a.pdc_counts, b.pdc_counts)
         np.testing.assert_array_equal(a.joint_positions_rad, b.joint_positions_rad)
+
+
+def test_reads_format_version_1(tmp_path: Path, frames: list[SensorFrame]) -> None:
+    """Version 1 files (the posterior inside letgo/msg/Decision) read as before."""
+    typesys = pytest.importorskip("rosbags.typesys")
+    store = typesys.get_typestore(typesys.Stores.EMPTY)
+    for name, text in {**msgs.MSG_DEFINITIONS, msgs.DECISION: rec.DECISION_V1_MSG}.items():
+        store.register(typesys.get_types_from_msg(text, name))
+    T = store.types
+    v1_schema = msgs.schema_text(msgs.DECISION).replace(msgs.DECISION_MSG, rec.DECISION_V1_MSG)
+    encoder = msgs.MessageEncoder()
+    path = tmp_path / "v1.mcap"
+    with path.open("wb") as f:
+        w = Writer(f)
+        w.start("ros2", "letgo 0.1.0 (letgo.recording)")
+        w.add_metadata(
+            "letgo.format",
+            {"format": "letgo.recording", "format_version": "1", "time_base_ns": str(10**18)},
+        )
+        ids = {}
+        for topic, msgtype, text in (
+            ("/rh/tactile", msgs.BIOTAC_ALL, msgs.schema_text(msgs.BIOTAC_ALL)),
+            ("/joint_states", msgs.JOINT_STATE, msgs.schema_text(msgs.JOINT_STATE)),
+            ("/letgo/decision", msgs.DECISION, v1_schema),
+        ):
+            sid = w.register_schema(msgtype, "ros2msg", text.encode())
+            ids[topic] = w.register_channel(topic, "cdr", sid, {"offered_qos_profiles": "[]"})
+        for k, fr in enumerate(frames[:30]):
+            for m in encoder.frame(fr):
+                w.add_message(ids[m.topic], m.stamp_ns, m.data, m.stamp_ns)
+            stamp_ns = encoder.stamp_ns(fr.timestamp_s)
+            header = T["std_msgs/msg/Header"](
+                T["builtin_interfaces/msg/Time"](*divmod(stamp_ns, 10**9)), ""
+            )
+            post = np.full(5, 0.2) if k % 2 else np.zeros(0)
+            decision = T[msgs.DECISION](
+                header, list(CLASSES) if k % 2 else [], post, "up", k > 20, False, 0.1 * k, ""
+            )
+            data = bytes(store.serialize_cdr(decision, msgs.DECISION))
+            w.add_message(ids["/letgo/decision"], stamp_ns, data, stamp_ns)
+        w.finish()
+    r = read_recording(path)
+    assert r.format_version == 1
+    assert_frames_equal(r.frames, frames[:30])
+    assert len(r.decisions) == 30
+    d0, d1 = r.decisions[0], r.decisions[1]
+    assert d0.posterior is None and d0.classes == () and d0.direction == "up"
+    assert d1.posterior == (0.2,) * 5 and d1.classes == CLASSES and d1.load_change == 0.1
+    assert d1.t_s == frames[1].timestamp_s and r.decisions[21].event
+
+
+def test_decision_layout_other_than_both_versions_is_refused(tmp_path: Path) -> None:
+    wrong = msgs.schema_text(msgs.DECISION).replace("bool event\n", "int8 event\n")
+    path = foreign_mcap(tmp_path / "a.mcap", "/letgo/decision", msgs.DECISION, wrong, letgo=True)
+    with pytest.raises(RecordingError, match=r"unknown /letgo/decision layout"):
+        read_recording(path)

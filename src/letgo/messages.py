@@ -45,6 +45,7 @@ if TYPE_CHECKING:
 TACTILE_TOPIC: Final = "/rh/tactile"
 JOINT_STATES_TOPIC: Final = "/joint_states"
 DECISION_TOPIC: Final = "/letgo/decision"
+POSTERIOR_TOPIC: Final = "/letgo/posterior"
 RECEIVER_WRENCH_TOPIC: Final = "/receiver/wrench"
 """The receiver's ground-truth wrench on the object (simulator truth, scoring only)."""
 CONTACT_FORCE_TOPIC_PREFIX: Final = "/letgo/contact_force/"
@@ -90,17 +91,23 @@ sr_robot_msgs/Biotac[5] tactiles
 
 DECISION_MSG: Final = """\
 std_msgs/Header header
-string[] classes
-float64[] posterior
 string direction
 bool event
 bool released
 float64 load_change
 string fault
 """
-"""``letgo/msg/Decision``: one core step. ``posterior`` is empty without a direction model
-(else one value per ``classes`` entry), ``direction`` and ``fault`` are empty for none,
-``load_change`` is NaN while the window fills."""
+"""``letgo/msg/Decision``: what one core step decided. ``direction`` (the MAP class of the
+current episode) and ``fault`` are empty for none, ``load_change`` (Eq. 6) is NaN while the
+window fills. (Format version 1 also carried the posterior; it has its own type now.)"""
+
+POSTERIOR_MSG: Final = """\
+std_msgs/Header header
+string[] classes
+float64[] probabilities
+"""
+"""``letgo/msg/Posterior``: the direction model's ``p(h | X)`` at one core step, one value per
+``classes`` entry; none is published without a model."""
 
 _STD_MSGS: Final[dict[str, str]] = {
     "builtin_interfaces/msg/Time": "int32 sec\nuint32 nanosec\n",
@@ -119,6 +126,7 @@ MSG_DEFINITIONS: Final[dict[str, str]] = {
     "sr_robot_msgs/msg/Biotac": BIOTAC_MSG,
     "sr_robot_msgs/msg/BiotacAll": BIOTAC_ALL_MSG,
     "letgo/msg/Decision": DECISION_MSG,
+    "letgo/msg/Posterior": POSTERIOR_MSG,
 }
 """Every type a recording uses, by full name."""
 
@@ -126,6 +134,17 @@ BIOTAC_ALL: Final = "sr_robot_msgs/msg/BiotacAll"
 JOINT_STATE: Final = "sensor_msgs/msg/JointState"
 WRENCH_STAMPED: Final = "geometry_msgs/msg/WrenchStamped"
 DECISION: Final = "letgo/msg/Decision"
+POSTERIOR: Final = "letgo/msg/Posterior"
+
+TOPICS: Final[dict[str, str]] = {
+    TACTILE_TOPIC: BIOTAC_ALL,
+    JOINT_STATES_TOPIC: JOINT_STATE,
+    DECISION_TOPIC: DECISION,
+    POSTERIOR_TOPIC: POSTERIOR,
+    **{CONTACT_FORCE_TOPIC_PREFIX + f: WRENCH_STAMPED for f in FINGERS},
+    RECEIVER_WRENCH_TOPIC: WRENCH_STAMPED,
+}
+"""Every topic letgo publishes, with its type (``write_wrench`` may add other topics)."""
 
 _DEPENDENCIES: Final[dict[str, tuple[str, ...]]] = {
     BIOTAC_ALL: ("std_msgs/msg/Header", "builtin_interfaces/msg/Time", "sr_robot_msgs/msg/Biotac"),
@@ -137,6 +156,7 @@ _DEPENDENCIES: Final[dict[str, tuple[str, ...]]] = {
         "geometry_msgs/msg/Vector3",
     ),
     DECISION: ("std_msgs/msg/Header", "builtin_interfaces/msg/Time"),
+    POSTERIOR: ("std_msgs/msg/Header", "builtin_interfaces/msg/Time"),
 }
 """The dependency blocks of each recorded type, in the order ROS 2 tools write them."""
 
@@ -298,15 +318,12 @@ class _WrenchTemplate:
 
 
 class _DecisionTemplate:
-    """``letgo/msg/Decision`` for given classes, posterior length, direction and fault."""
+    """``letgo/msg/Decision`` for a given direction and fault."""
 
-    def __init__(self, classes: Sequence[str], n_posterior: int, direction: str, fault: str):
+    def __init__(self, direction: str, fault: str) -> None:
         enc = _CdrEncoder()
         self.stamp_offset = enc.stamp()
         enc.string("")
-        enc.strings(classes)
-        self.posterior_offset = enc.sequence(n_posterior, 8)
-        self.posterior = struct.Struct(f"<{n_posterior}d")
         enc.string(direction)
         self.flags_offset = enc.pack("?", False)
         enc.pack("?", False)
@@ -314,19 +331,30 @@ class _DecisionTemplate:
         enc.string(fault)
         self.template = bytes(enc.buf)
 
-    def encode(
-        self,
-        stamp_ns: int,
-        posterior: Sequence[float],
-        event: bool,
-        released: bool,
-        load_change: float,
-    ) -> bytes:
+    def encode(self, stamp_ns: int, event: bool, released: bool, load_change: float) -> bytes:
         buf = bytearray(self.template)
         _STAMP.pack_into(buf, self.stamp_offset, *divmod(stamp_ns, _NS_PER_S))
-        self.posterior.pack_into(buf, self.posterior_offset, *posterior)
         _BOOL2.pack_into(buf, self.flags_offset, event, released)
         _F64.pack_into(buf, self.load_change_offset, load_change)
+        return bytes(buf)
+
+
+class _PosteriorTemplate:
+    """``letgo/msg/Posterior`` for given classes."""
+
+    def __init__(self, classes: Sequence[str]) -> None:
+        enc = _CdrEncoder()
+        self.stamp_offset = enc.stamp()
+        enc.string("")
+        enc.strings(classes)
+        self.offset = enc.sequence(len(classes), 8)
+        self.values = struct.Struct(f"<{len(classes)}d")
+        self.template = bytes(enc.buf)
+
+    def encode(self, stamp_ns: int, probabilities: Sequence[float]) -> bytes:
+        buf = bytearray(self.template)
+        _STAMP.pack_into(buf, self.stamp_offset, *divmod(stamp_ns, _NS_PER_S))
+        self.values.pack_into(buf, self.offset, *probabilities)
         return bytes(buf)
 
 
@@ -399,7 +427,8 @@ class MessageEncoder:
         self._tactile = _BiotacAllTemplate(TACTILE_FRAME_ID)
         self._joints = _JointStateTemplate()
         self._wrench_templates: dict[str, _WrenchTemplate] = {}
-        self._decision_templates: dict[tuple[object, ...], _DecisionTemplate] = {}
+        self._decision_templates: dict[tuple[str, str], _DecisionTemplate] = {}
+        self._posterior_templates: dict[tuple[str, ...], _PosteriorTemplate] = {}
 
     def stamp_ns(self, t_s: float) -> int:
         """The ROS time (ns) of ``t_s``; :class:`MessageError` if it has none."""
@@ -454,20 +483,30 @@ class MessageEncoder:
         load_change: float,
         fault: str | None = None,
     ) -> list[Encoded]:
-        """A ``letgo/msg/Decision`` on :data:`DECISION_TOPIC`. ``posterior`` (None without a
-        model) has one value per class."""
-        post: Sequence[float] = () if posterior is None else [float(p) for p in posterior]
-        if posterior is not None and len(post) != len(classes):
-            raise MessageError(f"posterior has {len(post)} values for {len(classes)} classes")
-        key = (tuple(classes), len(post), direction or "", fault or "")
+        """A ``letgo/msg/Decision`` on :data:`DECISION_TOPIC`, and with a ``posterior`` (None
+        without a model; one value per class) a ``letgo/msg/Posterior`` on
+        :data:`POSTERIOR_TOPIC`, both with the same stamp."""
+        stamp_ns = self.stamp_ns(t_s)
+        key = (direction or "", fault or "")
         template = self._decision_templates.get(key)
         if template is None:
-            if len(self._decision_templates) > 256:
+            if len(self._decision_templates) > 256:  # fault texts may vary without bound
                 self._decision_templates.clear()
-            template = self._decision_templates[key] = _DecisionTemplate(*key)  # type: ignore[arg-type]
-        stamp_ns = self.stamp_ns(t_s)
-        data = template.encode(stamp_ns, post, bool(event), bool(released), float(load_change))
-        return [Encoded(DECISION_TOPIC, DECISION, stamp_ns, data)]
+            template = self._decision_templates[key] = _DecisionTemplate(*key)
+        data = template.encode(stamp_ns, bool(event), bool(released), float(load_change))
+        out = [Encoded(DECISION_TOPIC, DECISION, stamp_ns, data)]
+        if posterior is not None:
+            post = [float(p) for p in posterior]
+            if len(post) != len(classes):
+                raise MessageError(f"posterior has {len(post)} values for {len(classes)} classes")
+            names = tuple(classes)
+            ptemplate = self._posterior_templates.get(names)
+            if ptemplate is None:
+                ptemplate = self._posterior_templates[names] = _PosteriorTemplate(names)
+            out.append(
+                Encoded(POSTERIOR_TOPIC, POSTERIOR, stamp_ns, ptemplate.encode(stamp_ns, post))
+            )
+        return out
 
     def step(self, result: StepResult, classes: Sequence[str]) -> list[Encoded]:
         """One core step: its decision, and each finger's estimated force (in its fingertip

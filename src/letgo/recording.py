@@ -10,7 +10,8 @@ metadata); the essentials:
 * ``/rh/tactile``, ``sr_robot_msgs/msg/BiotacAll`` (slots FF, MF, RF, LF, TH; letgo fills
   TH, FF, MF and leaves RF and LF at zero), and ``/joint_states``, ``sensor_msgs/msg/JointState``
   (``rh_WRJ2`` ... ``rh_THJ1``): one of each per frame, with the same stamp.
-* ``/letgo/decision``, ``letgo/msg/Decision``: one per core step.
+* ``/letgo/decision``, ``letgo/msg/Decision``: one per core step; ``/letgo/posterior``,
+  ``letgo/msg/Posterior``: one per core step with a direction model.
 * ``geometry_msgs/msg/WrenchStamped`` on any topic, e.g. ``/receiver/wrench`` (simulator truth)
   and ``/letgo/contact_force/TH`` (the core's fingertip force estimates).
 * Time: ROS time = ``time_base_ns + round(timestamp_s * 1e9)`` ns, ``time_base_ns`` = 1e18
@@ -33,12 +34,13 @@ Layer: above the core. Imports :mod:`letgo.frames`, :mod:`letgo.messages` and
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import json
 import struct
 import warnings
 import zlib
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from io import BytesIO
 from pathlib import Path
@@ -67,6 +69,8 @@ from letgo.messages import (
     JOINT_STATE_NAMES,
     JOINT_STATES_TOPIC,
     MSG_DEFINITIONS,
+    POSTERIOR,
+    POSTERIOR_TOPIC,
     SLOT_OF_FINGER,
     TACTILE_TOPIC,
     WRENCH_STAMPED,
@@ -81,8 +85,22 @@ from letgo.sinks import EncodingSink
 # --------------------------------------------------------------------------------------------
 
 FORMAT_NAME: Final = "letgo.recording"
-FORMAT_VERSION: Final = 1
-"""Version of the layout below; :func:`read_recording` refuses newer ones."""
+FORMAT_VERSION: Final = 2
+"""Version of the layout below; :func:`read_recording` refuses newer ones. 2: the posterior on
+its own channel (``/letgo/posterior``), out of ``letgo/msg/Decision``. Version 1 files read
+as before."""
+
+DECISION_V1_MSG: Final = """\
+std_msgs/Header header
+string[] classes
+float64[] posterior
+string direction
+bool event
+bool released
+float64 load_change
+string fault
+"""
+"""``letgo/msg/Decision`` of format version 1 (posterior inside), for reading old files."""
 
 DEFAULT_FRAMES_PER_CHUNK: Final = 25
 """Frames per MCAP chunk: 0.25 s at 100 Hz, the most a killed writer loses."""
@@ -130,7 +148,8 @@ class WrenchSeries:
 
 @dataclass(frozen=True)
 class Decision:
-    """One ``/letgo/decision`` message.
+    """One ``/letgo/decision`` message, with the ``/letgo/posterior`` of the same stamp (format
+    version 1 carried both in one message).
 
     Attributes:
         t_s: time of the step's frame (s).
@@ -485,9 +504,14 @@ def _describe(fields: list[tuple[str, str]]) -> str:
 
 
 def _layout_problem(
-    topic: str, channel: Channel, schema: Schema | None, msgtype: str
+    topic: str,
+    channel: Channel,
+    schema: Schema | None,
+    msgtype: str,
+    fields: list[tuple[str, str]] | None = None,
 ) -> str | None:
-    """Why ``channel`` does not carry ``msgtype`` as recorded here, or None."""
+    """Why ``channel`` does not carry ``msgtype`` as recorded here (with ``fields``, if given,
+    instead of the current definition of ``msgtype`` itself), or None."""
     if schema is None:
         return f"{topic} has no schema (expected {msgtype})"
     if schema.name != msgtype or schema.encoding != "ros2msg":
@@ -502,6 +526,8 @@ def _layout_problem(
     except (UnicodeDecodeError, ValueError) as exc:
         return f"the {msgtype} definition of {topic} does not parse: {exc}"
     expected = _expected_fields()
+    if fields is not None:
+        expected = {**expected, msgtype: fields}
     for name in (msgtype, *dependencies(msgtype)):
         got = found.get(name)
         if got is None:
@@ -627,20 +653,34 @@ def _decode_wrench(data: bytes) -> tuple[int, str, tuple[float, ...]]:
     return stamp, frame_id, _F64X6.unpack_from(data, pos)
 
 
-def _decode_decision(data: bytes, seconds: Callable[[int], float]) -> Decision:
+def _decode_posterior(data: bytes) -> tuple[int, tuple[str, ...], tuple[float, ...]]:
+    """Stamp, classes and probabilities of a ``letgo/msg/Posterior``."""
     stamp, _, pos = _header_at(data)
     classes, pos = _strings_at(data, pos)
-    posterior, pos = _f64_array_at(data, pos)
+    probabilities, _ = _f64_array_at(data, pos)
+    return stamp, tuple(classes), tuple(probabilities.tolist())
+
+
+def _decode_decision(data: bytes, v1: bool) -> tuple[int, Decision]:
+    """Stamp and content of a ``letgo/msg/Decision`` (``t_s`` still 0; with ``v1``, the format
+    version 1 layout, which carries the posterior)."""
+    stamp, _, pos = _header_at(data)
+    classes: list[str] = []
+    posterior: tuple[float, ...] = ()
+    if v1:
+        classes, pos = _strings_at(data, pos)
+        values, pos = _f64_array_at(data, pos)
+        posterior = tuple(values.tolist())
     direction, pos = _string_at(data, pos)
     event, released = _BOOL2.unpack_from(data, pos)
     pos += 2
     pos += (4 - pos) % 8
     (load_change,) = _F64.unpack_from(data, pos)
     fault, _ = _string_at(data, pos + 8)
-    return Decision(
-        t_s=seconds(stamp),
+    return stamp, Decision(
+        t_s=0.0,
         classes=tuple(classes),
-        posterior=tuple(posterior.tolist()) or None,
+        posterior=posterior or None,
         direction=direction or None,
         event=bool(event),
         released=bool(released),
@@ -823,7 +863,13 @@ def _interpret(path: Path, scan: _Scan) -> Recording:
     for cid, ch in scan.channels.items():
         by_topic.setdefault(ch.topic, []).append(cid)
 
-    def channel_for(topic: str, msgtype: str, required: bool) -> int | None:
+    legacy: set[int] = set()
+
+    def channel_for(
+        topic: str, msgtype: str, required: bool, old_fields: list | None = None
+    ) -> int | None:
+        """The channel of ``topic``, checked; with ``old_fields`` an older layout of
+        ``msgtype`` is accepted too (its channel is put in ``legacy``)."""
         ids = by_topic.get(topic, [])
         if not ids:
             if required:
@@ -836,7 +882,12 @@ def _interpret(path: Path, scan: _Scan) -> Recording:
             problems.append(f"{len(ids)} channels on {topic}")
             return None
         ch = scan.channels[ids[0]]
-        problem = _layout_problem(topic, ch, scan.schemas.get(ch.schema_id), msgtype)
+        schema = scan.schemas.get(ch.schema_id)
+        problem = _layout_problem(topic, ch, schema, msgtype)
+        old_ok = old_fields is not None and problem is not None
+        if old_ok and _layout_problem(topic, ch, schema, msgtype, old_fields) is None:
+            legacy.add(ids[0])
+            return ids[0]
         if problem:
             problems.append(problem)
             return None
@@ -846,7 +897,10 @@ def _interpret(path: Path, scan: _Scan) -> Recording:
     cut_early = scan.truncated and not scan.channels and not problems
     tactile_id = channel_for(TACTILE_TOPIC, BIOTAC_ALL, required=not cut_early)
     joint_id = channel_for(JOINT_STATES_TOPIC, JOINT_STATE, required=not cut_early)
-    decision_id = channel_for(DECISION_TOPIC, DECISION, required=False)
+    decision_id = channel_for(
+        DECISION_TOPIC, DECISION, required=False, old_fields=_parse_fields(DECISION_V1_MSG, "")
+    )
+    posterior_id = channel_for(POSTERIOR_TOPIC, POSTERIOR, required=False)
     wrench_topics: dict[int, str] = {}
     for topic, ids in by_topic.items():
         if _schema_name(scan, scan.channels[ids[0]]) == WRENCH_STAMPED:
@@ -870,7 +924,8 @@ def _interpret(path: Path, scan: _Scan) -> Recording:
         return (stamp_ns - time_base_ns) / 1e9
 
     frames: list[SensorFrame] = []
-    decisions: list[Decision] = []
+    decision_rows: list[tuple[int, Decision]] = []
+    posteriors: dict[int, tuple[tuple[str, ...], tuple[float, ...]]] = {}
     wrench_rows: dict[int, list[tuple[int, str, tuple[float, ...]]]] = {
         c: [] for c in wrench_topics
     }
@@ -916,7 +971,10 @@ def _interpret(path: Path, scan: _Scan) -> Recording:
             frames.append(SensorFrame(seconds(stamp), pending[1], pending[2], q))
             pending = None
         elif cid == decision_id:
-            decisions.append(_decode_decision(data, seconds))
+            decision_rows.append(_decode_decision(data, cid in legacy))
+        elif cid == posterior_id:
+            stamp, classes, probabilities = _decode_posterior(data)
+            posteriors[stamp] = (classes, probabilities)
         elif cid in wrench_rows:
             wrench_rows[cid].append(_decode_wrench(data))
 
@@ -927,6 +985,13 @@ def _interpret(path: Path, scan: _Scan) -> Recording:
                 f"{path}: the last {TACTILE_TOPIC} message has no {JOINT_STATES_TOPIC} message"
             )
         reason = f"{reason}; dropped a last frame without its joint state"
+
+    decisions = []
+    for stamp, d in decision_rows:
+        classes, posterior = posteriors.get(stamp, (d.classes, d.posterior))
+        decisions.append(
+            dataclasses.replace(d, t_s=seconds(stamp), classes=classes, posterior=posterior)
+        )
 
     wrenches: dict[str, WrenchSeries] = {}
     for cid, rows in wrench_rows.items():
