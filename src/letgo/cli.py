@@ -125,15 +125,20 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         return 2
     config = ControllerConfig()
     model = _load_model(args.model, config)
+    record = Path(args.record) if args.record else None
     bar, update = _progress(f"simulating {len(scenario.trials)} trials")
     with bar:
-        results = run_scenario(scenario, model, config, workers=args.workers, progress=update)
+        results = run_scenario(
+            scenario, model, config, workers=args.workers, progress=update, record_dir=record
+        )
     path = write_results(results, Path(args.out))
     released = sum(r.released for r in results)
     console.print(
         f"{len(results)} trials: {released} released, {sum(r.dropped for r in results)} dropped, "
         f"{sum(r.false_release for r in results)} false releases -> {path}"
     )
+    if record is not None:
+        console.print(f"recordings: {record}/trial-*.mcap (docs/recordings.md)")
     return 0
 
 
@@ -306,6 +311,7 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--model", help="a model file (default: the cached default model)")
     sim.add_argument("--out", required=True, help="output folder (results.jsonl)")
     sim.add_argument("--workers", type=int, default=None, help="processes (default: cores)")
+    sim.add_argument("--record", metavar="DIR", help="also record each trial as MCAP into DIR")
     sim.set_defaults(func=_cmd_simulate)
 
     fig2 = sub.add_parser("fig2", help="the paper's Fig. 2: position vs effort control")

@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import json
 from collections.abc import Callable
+from contextlib import ExitStack
+from functools import partial
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -12,7 +15,11 @@ from letgo.classifier import GaussianDirectionClassifier
 from letgo.controller import ControllerConfig
 from letgo.sim.handover import SimConfig, TrialResult, run_trial
 from letgo.sim.scenario import Scenario
-from letgo.sim.training import map_trials
+from letgo.sim.training import map_trials, recording_name
+from letgo.sinks import Sink, Tee
+
+if TYPE_CHECKING:
+    from letgo.live import LiveView
 
 
 def trial_seeds(scenario: Scenario) -> list[int]:
@@ -22,10 +29,21 @@ def trial_seeds(scenario: Scenario) -> list[int]:
     ]
 
 
-def _run(args: tuple) -> TrialResult:
-    trial, index, seed, model_dict, ccfg, scfg = args
+def _run(args: tuple, live: LiveView | None = None) -> TrialResult:
+    trial, index, seed, model_dict, ccfg, scfg, record_dir = args
     model = None if model_dict is None else GaussianDirectionClassifier.from_dict(model_dict)
-    result = run_trial(trial, index, seed, model, ccfg, scfg)
+    with ExitStack() as stack:
+        sinks: list[Sink] = []
+        if record_dir is not None:
+            from letgo.recording import RecordingWriter
+
+            path = Path(record_dir) / recording_name(index)
+            sinks.append(stack.enter_context(RecordingWriter(path, {"run": "letgo simulate"})))
+        if live is not None:
+            live.new_session()  # each trial's clock starts again at the tare
+            sinks.append(live)
+        recorder = sinks[0] if len(sinks) == 1 else Tee(*sinks) if sinks else None
+        result = run_trial(trial, index, seed, model, ccfg, scfg, recorder=recorder)
     result.steps = []  # not sent back between processes: the series carry what is needed
     return result
 
@@ -37,13 +55,25 @@ def run_scenario(
     sim_config: SimConfig | None = None,
     workers: int | None = None,
     progress: Callable[[int, int], None] | None = None,
+    record_dir: Path | None = None,
+    live: LiveView | None = None,
 ) -> list[TrialResult]:
-    """Every trial with the core in the loop; results in trial order."""
+    """Every trial with the core in the loop; results in trial order.
+
+    With ``record_dir``, each trial is recorded to ``record_dir/trial-NNNNN.mcap`` (the format
+    of ``letgo collect``). With ``live``, every trial streams to that live view as it runs, in
+    this process, one trial at a time (``workers`` is then 1)."""
     md = None if model is None else model.to_dict()
+    record = None
+    if record_dir is not None:
+        record_dir.mkdir(parents=True, exist_ok=True)
+        record = str(record_dir)
     jobs = [
-        (t, i, s, md, controller_config, sim_config)
+        (t, i, s, md, controller_config, sim_config, record)
         for i, (t, s) in enumerate(zip(scenario.trials, trial_seeds(scenario), strict=True))
     ]
+    if live is not None:
+        return map_trials(partial(_run, live=live), jobs, 1, progress)
     return map_trials(_run, jobs, workers, progress)
 
 

@@ -192,6 +192,11 @@ def default_model_path(trials_per_class: int, seed: int, ccfg: ControllerConfig)
 DATASET_INDEX = "dataset.json"
 
 
+def recording_name(index: int) -> str:
+    """The file of trial ``index`` in a folder of recordings (``letgo collect``, ``simulate``)."""
+    return f"trial-{index:05d}.mcap"
+
+
 def _collect_one(args: tuple[Trial, int, int, str, ControllerConfig, SimConfig]) -> dict[str, Any]:
     from letgo.recording import RecordingWriter
 
@@ -218,7 +223,7 @@ def collect_dataset(
     scfg = sim_config or SimConfig()
     seeds = np.random.SeedSequence(scenario.seed).generate_state(len(scenario.trials))
     jobs = [
-        (t, i, int(s), str(out_dir / f"trial-{i:05d}.mcap"), ccfg, scfg)
+        (t, i, int(s), str(out_dir / recording_name(i)), ccfg, scfg)
         for i, (t, s) in enumerate(zip(scenario.trials, seeds, strict=True))
     ]
     rows = map_trials(_collect_one, jobs, workers, progress)
