@@ -56,6 +56,26 @@ def _progress(description: str):
     return bar, update
 
 
+def _start_live_view(args: argparse.Namespace):
+    """The live view of ``--foxglove``, once a viewer subscribes (or ``--foxglove-wait`` has
+    passed); None if the port cannot be had."""
+    from letgo.live import LiveView
+
+    try:
+        view = LiveView(args.foxglove_port)
+    except RuntimeError as exc:  # the SDK's FoxgloveError, e.g. the port is taken
+        print(f"error: no live view on port {args.foxglove_port}: {exc}", file=sys.stderr)
+        return None
+    print(
+        f"live view: {view.url} (Foxglove: Open connection > Foxglove WebSocket; layout "
+        "docs/foxglove/letgo-layout.json)",
+        file=sys.stderr,
+    )
+    if args.foxglove_wait > 0 and not view.wait_for_subscriber(args.foxglove_wait):
+        print(f"no viewer after {args.foxglove_wait:g} s: streaming anyway", file=sys.stderr)
+    return view
+
+
 def _load_model(path: str | None, config):
     from letgo.classifier import GaussianDirectionClassifier
     from letgo.sim.demo import default_model
@@ -126,11 +146,23 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     config = ControllerConfig()
     model = _load_model(args.model, config)
     record = Path(args.record) if args.record else None
+    live = None
+    if args.foxglove:
+        if args.workers not in (None, 1):
+            console.print("--foxglove streams one trial at a time: --workers is 1")
+        live = _start_live_view(args)
+        if live is None:
+            return 2
     bar, update = _progress(f"simulating {len(scenario.trials)} trials")
-    with bar:
-        results = run_scenario(
-            scenario, model, config, workers=args.workers, progress=update, record_dir=record
-        )
+    try:
+        with bar:
+            results = run_scenario(
+                scenario, model, config, workers=args.workers, progress=update,
+                record_dir=record, live=live,
+            )  # fmt: skip
+    finally:
+        if live is not None:
+            live.close()
     path = write_results(results, Path(args.out))
     released = sum(r.released for r in results)
     console.print(
@@ -269,6 +301,8 @@ def _cmd_replay(args: argparse.Namespace) -> int:
         if path.suffix == ".bag":
             if args.model:
                 print("--model is ignored for ROS 1 bags (estimator only)", file=sys.stderr)
+            if args.foxglove:
+                print("--foxglove streams .mcap replays only", file=sys.stderr)
             summary = replay_bag(path, Path(args.out))
         elif path.suffix == ".mcap":
             model = None
@@ -276,7 +310,17 @@ def _cmd_replay(args: argparse.Namespace) -> int:
                 from letgo.classifier import GaussianDirectionClassifier
 
                 model = GaussianDirectionClassifier.load(args.model)
-            summary = replay_recording(path, model, Path(args.out))
+            if not args.foxglove:
+                summary = replay_recording(path, model, Path(args.out))
+            else:
+                from letgo.sinks import Paced
+
+                live = _start_live_view(args)
+                if live is None:
+                    return 2
+                with live:
+                    paced = Paced(live, args.speed)
+                    summary = replay_recording(path, model, Path(args.out), live=paced)
         else:
             print(f"{path}: expected a .mcap recording or a .bag", file=sys.stderr)
             return 2
@@ -285,6 +329,19 @@ def _cmd_replay(args: argparse.Namespace) -> int:
         return 2
     print(json.dumps(summary, indent=1))
     return 0
+
+
+def _add_live_options(parser: argparse.ArgumentParser, what: str) -> None:
+    parser.add_argument(
+        "--foxglove", action="store_true", help=f"stream {what} to Foxglove (127.0.0.1)"
+    )
+    parser.add_argument(
+        "--foxglove-port", type=int, default=8765, metavar="N", help="its port (0: a free one)"
+    )
+    parser.add_argument(
+        "--foxglove-wait", type=float, default=30.0, metavar="S",
+        help="wait up to S s for a viewer to subscribe before streaming (default 30)",
+    )  # fmt: skip
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -312,6 +369,7 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--out", required=True, help="output folder (results.jsonl)")
     sim.add_argument("--workers", type=int, default=None, help="processes (default: cores)")
     sim.add_argument("--record", metavar="DIR", help="also record each trial as MCAP into DIR")
+    _add_live_options(sim, "each trial as it is simulated (one at a time)")
     sim.set_defaults(func=_cmd_simulate)
 
     fig2 = sub.add_parser("fig2", help="the paper's Fig. 2: position vs effort control")
@@ -360,6 +418,10 @@ def build_parser() -> argparse.ArgumentParser:
     replay.add_argument("recording", help="a letgo .mcap recording or a ROS 1 .bag")
     replay.add_argument("--model", help="a direction model (.mcap only)")
     replay.add_argument("--out", required=True, help="output folder")
+    _add_live_options(replay, "the replay at the recorded timing (.mcap only)")
+    replay.add_argument(
+        "--speed", type=float, default=1.0, help="with --foxglove: times real time (default 1)"
+    )
     replay.set_defaults(func=_cmd_replay)
     return parser
 

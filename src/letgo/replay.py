@@ -4,7 +4,8 @@ the force estimator.
 * :func:`replay_recording` replays a letgo recording (``letgo.recording``) through
   :class:`~letgo.controller.HandoverController` exactly as it ran (tare, calibration with the
   recorded hold efforts, one step per handover frame), optionally with a direction model, and
-  writes the decisions (``decisions.jsonl``) and the Fig. 10/11-like plots.
+  writes the decisions (``decisions.jsonl``) and the Fig. 10/11-like plots; optionally it
+  streams the replay to a live view (:func:`stream_replay`, ``letgo replay --foxglove``).
 * :func:`read_tactile_bag` reads the ``sr_robot_msgs/BiotacAll`` messages of a ROS 1 bag (the
   type is registered from the definition stored in the bag itself, since ``sr_robot_msgs`` is
   installed nowhere), and :func:`replay_bag` runs them through the force estimator (Eq. 3-5)
@@ -21,15 +22,21 @@ import dataclasses
 import json
 import math
 import struct
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Final
+from typing import TYPE_CHECKING, Any, Final
 
 import numpy as np
 from numpy.typing import NDArray
 
 from letgo.frames import FINGERS, N_ELECTRODES
+from letgo.messages import contact_force_topic
+
+if TYPE_CHECKING:
+    from letgo.controller import StepResult
+    from letgo.recording import Recording
+    from letgo.sinks import Sink
 
 BIOTAC_ALL_TYPE: Final = "sr_robot_msgs/msg/BiotacAll"
 BIOTAC_ALL_SLOTS: Final[tuple[str, ...]] = ("FF", "MF", "RF", "LF", "TH")
@@ -340,12 +347,51 @@ def _num(x: float) -> float | None:
     return None if math.isnan(x) else float(x)
 
 
+def stream_replay(
+    rec: Recording, steps: Sequence[StepResult], classes: Sequence[str], sink: Sink
+) -> None:
+    """Write a replayed recording to ``sink`` in recorded order: every frame, the replayed
+    step of each handover frame (``steps``, one per frame from ``t = 0``; they replace the
+    recorded decisions and contact forces), and the recorded wrenches of other topics (e.g.
+    the receiver's), each after the frame it came with. Wrap ``sink`` in
+    :class:`letgo.sinks.Paced` to stream at the recorded timing."""
+    replayed = {contact_force_topic(f) for f in FINGERS}
+    rows = sorted(
+        (float(w.t_s[k]), topic, k)
+        for topic, w in rec.wrenches.items()
+        if topic not in replayed
+        for k in range(len(w.t_s))
+    )
+    step_of = iter(steps)
+    i = 0
+
+    def wrenches_until(t_s: float) -> None:
+        nonlocal i
+        while i < len(rows) and rows[i][0] <= t_s:
+            t, topic, k = rows[i]
+            w = rec.wrenches[topic]
+            sink.write_wrench(topic, t, w.force_N[k], w.torque_Nm[k], w.frame_id)
+            i += 1
+
+    for f in rec.frames:
+        sink.write_frame(f)
+        if f.timestamp_s >= 0.0:
+            sink.write_step(next(step_of), classes)
+        wrenches_until(f.timestamp_s)
+    wrenches_until(math.inf)
+
+
 def replay_recording(
-    path: str | Path, model: Any = None, out_dir: str | Path = "letgo-replay"
+    path: str | Path,
+    model: Any = None,
+    out_dir: str | Path = "letgo-replay",
+    live: Sink | None = None,
 ) -> dict[str, Any]:
     """Replay a letgo MCAP recording through the core as it ran: tare on its tare frames,
     calibrate on its calibration frames with the recorded hold efforts, step on every
     handover frame (``timestamp_s >= 0``), with ``model`` (a direction model) if given.
+    With ``live`` (e.g. a paced :class:`letgo.live.LiveView`), the replay is also written to
+    it (:func:`stream_replay`) once the outputs are written.
 
     Writes ``out_dir/decisions.jsonl`` (per handover frame: ``t``, ``forces_E_N`` per finger,
     ``load_change`` (null while the window fills), ``event``, ``posterior``, ``direction``,
@@ -387,9 +433,12 @@ def replay_recording(
             }
             fh.write(json.dumps(row) + "\n")
     plots = [out / "forces.png", out / "posteriors.png"]
+    classes = tuple(model.classes) if model is not None else ()
     if steps:
         plot_forces(steps, plots[0])
-        plot_posteriors(steps, tuple(model.classes) if model is not None else (), plots[1])
+        plot_posteriors(steps, classes, plots[1])
+    if live is not None:
+        stream_replay(rec, steps, classes, live)
     release = next((r.release_time_s for r in steps if r.release_time_s is not None), None)
     fault = next((r.fault for r in steps if r.fault is not None), None)
     return {
@@ -402,4 +451,5 @@ def replay_recording(
         "fault": None if fault is None else str(fault),
         "out": str(out / "decisions.jsonl"),
         "plots": [str(p) for p in plots if p.exists()],
+        **({} if live is None else {"streamed": True}),
     }
