@@ -13,6 +13,7 @@ import textwrap
 import time
 import warnings
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -309,10 +310,7 @@ def test_write_and_read_speed(tmp_path: Path) -> None:
 
 def test_bytes_match_the_rosbags_serialiser(full_recording: Path) -> None:
     """Every message is byte-identical to what rosbags serialises from its own decoding."""
-    rosbags = pytest.importorskip("rosbags.typesys")
-    store = rosbags.get_typestore(rosbags.Stores.EMPTY)
-    for name, text in msgs.MSG_DEFINITIONS.items():
-        store.register(rosbags.get_types_from_msg(text, name))
+    store = rosbags_store(msgs.MSG_DEFINITIONS)
     seen: dict[str, int] = {}
     with full_recording.open("rb") as f:
         for schema, channel, message in make_reader(f).iter_messages():
@@ -535,15 +533,32 @@ def test_killed_writer_leaves_a_readable_file(tmp_path: Path) -> None:
 # -- refusals ------------------------------------------------------------------------------------
 
 
+def start_mcap(f: Any, library: str, version: str | None, time_base_ns: int = 10**18) -> Writer:
+    """An MCAP writer of the ros2 profile, started; with ``version``, the file says it is a
+    letgo recording of that format version."""
+    w = Writer(f)
+    w.start("ros2", library)
+    if version is not None:
+        w.add_metadata(
+            "letgo.format",
+            {"format": "letgo.recording", "format_version": version,
+             "time_base_ns": str(time_base_ns)},
+        )  # fmt: skip
+    return w
+
+
+def rosbags_store(definitions: dict[str, str]) -> Any:
+    """A rosbags typestore with exactly ``definitions`` (no ROS distribution's types)."""
+    typesys = pytest.importorskip("rosbags.typesys")
+    store = typesys.get_typestore(typesys.Stores.EMPTY)
+    for name, text in definitions.items():
+        store.register(typesys.get_types_from_msg(text, name))
+    return store
+
+
 def foreign_mcap(path: Path, topic: str, name: str, text: str, letgo: bool = False) -> Path:
     with path.open("wb") as f:
-        w = Writer(f)
-        w.start("ros2", "test")
-        if letgo:
-            w.add_metadata(
-                "letgo.format",
-                {"format": "letgo.recording", "format_version": "1", "time_base_ns": str(10**18)},
-            )
+        w = start_mcap(f, "test", "1" if letgo else None)
         sid = w.register_schema(name, "ros2msg", text.encode())
         cid = w.register_channel(topic, "cdr", sid)
         w.add_message(cid, 1, b"\x00\x01\x00\x00\x03\x00\x00\x00hi\x00", 1)
@@ -636,21 +651,13 @@ def test_message_definitions_parse_with_comments_and_constants() -> None:
 def test_reads_messages_from_another_writer(tmp_path: Path, frames: list[SensorFrame]) -> None:
     """A ROS 2 node's messages: PAC samples, another frame_id, joints in another order with
     velocities and efforts, serialised by rosbags."""
-    typesys = pytest.importorskip("rosbags.typesys")
-    store = typesys.get_typestore(typesys.Stores.EMPTY)
-    for name, text in msgs.MSG_DEFINITIONS.items():
-        store.register(typesys.get_types_from_msg(text, name))
+    store = rosbags_store(msgs.MSG_DEFINITIONS)
     T = store.types
     order = np.random.default_rng(1).permutation(15)
     names = [msgs.JOINT_STATE_NAMES[i] for i in order]
     path = tmp_path / "node.mcap"
     with path.open("wb") as f:
-        w = Writer(f)
-        w.start("ros2", "a ROS 2 node")
-        w.add_metadata(
-            "letgo.format",
-            {"format": "letgo.recording", "format_version": "1", "time_base_ns": "0"},
-        )
+        w = start_mcap(f, "a ROS 2 node", "1", time_base_ns=0)
         ids = {}
         for topic, msgtype in (
             ("/rh/tactile", msgs.BIOTAC_ALL),
@@ -700,21 +707,13 @@ def test_reads_messages_from_another_writer(tmp_path: Path, frames: list[SensorF
 
 def test_reads_format_version_1(tmp_path: Path, frames: list[SensorFrame]) -> None:
     """Version 1 files (the posterior inside letgo/msg/Decision) read as before."""
-    typesys = pytest.importorskip("rosbags.typesys")
-    store = typesys.get_typestore(typesys.Stores.EMPTY)
-    for name, text in {**msgs.MSG_DEFINITIONS, msgs.DECISION: rec.DECISION_V1_MSG}.items():
-        store.register(typesys.get_types_from_msg(text, name))
+    store = rosbags_store({**msgs.MSG_DEFINITIONS, msgs.DECISION: rec.DECISION_V1_MSG})
     T = store.types
     v1_schema = msgs.schema_text(msgs.DECISION).replace(msgs.DECISION_MSG, rec.DECISION_V1_MSG)
     encoder = msgs.MessageEncoder()
     path = tmp_path / "v1.mcap"
     with path.open("wb") as f:
-        w = Writer(f)
-        w.start("ros2", "letgo 0.1.0 (letgo.recording)")
-        w.add_metadata(
-            "letgo.format",
-            {"format": "letgo.recording", "format_version": "1", "time_base_ns": str(10**18)},
-        )
+        w = start_mcap(f, "letgo 0.1.0 (letgo.recording)", "1")
         ids = {}
         for topic, msgtype, text in (
             ("/rh/tactile", msgs.BIOTAC_ALL, msgs.schema_text(msgs.BIOTAC_ALL)),

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import time
 from collections.abc import Iterable, Mapping
-from types import TracebackType
 from typing import Any, Final
 
 import foxglove
@@ -133,14 +132,3 @@ class LiveView(EncodingSink):
         for channel, _ in self._channels.values():
             channel.close()
         self._server.stop()
-
-    def __enter__(self) -> LiveView:
-        return self
-
-    def __exit__(
-        self,
-        exc_type: type[BaseException] | None,
-        exc: BaseException | None,
-        tb: TracebackType | None,
-    ) -> None:
-        self.close()

@@ -395,9 +395,6 @@ class RecordingWriter(EncodingSink):
         finally:
             self._file.close()
 
-    def __enter__(self) -> RecordingWriter:
-        return self
-
     def __exit__(
         self,
         exc_type: type[BaseException] | None,
@@ -406,7 +403,7 @@ class RecordingWriter(EncodingSink):
     ) -> None:
         if exc is not None:
             self._aborted = f"{type(exc).__name__}: {exc}"
-        self.close()
+        super().__exit__(exc_type, exc, tb)
 
 
 # --------------------------------------------------------------------------------------------

@@ -14,7 +14,8 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Iterable, Mapping, Sequence
-from typing import TYPE_CHECKING, Any, Protocol
+from types import TracebackType
+from typing import TYPE_CHECKING, Any, Protocol, Self
 
 import numpy as np
 from numpy.typing import NDArray
@@ -66,7 +67,7 @@ class Sink(Protocol):
 
 class EncodingSink:
     """:class:`Sink` over one :class:`~letgo.messages.MessageEncoder`; a subclass delivers the
-    encoded messages (:meth:`_emit`) and keeps the metadata.
+    encoded messages (:meth:`_emit`), keeps the metadata and closes (a context manager).
 
     Args:
         time_base_ns: ROS time of ``timestamp_s = 0`` (``docs/recordings.md``, time base).
@@ -134,6 +135,21 @@ class EncodingSink:
     def update_metadata(self, metadata: Mapping[str, Any]) -> None:
         """Add or replace metadata entries."""
         raise NotImplementedError
+
+    def close(self) -> None:
+        """Deliver what is pending and release the destination; idempotent."""
+        raise NotImplementedError
+
+    def __enter__(self) -> Self:
+        return self
+
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
+    ) -> None:
+        self.close()
 
 
 class Tee:
