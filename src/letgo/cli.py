@@ -148,8 +148,8 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     record = Path(args.record) if args.record else None
     live = None
     if args.foxglove:
-        if args.workers not in (None, 1):
-            console.print("--foxglove streams one trial at a time: --workers is 1")
+        if args.workers != 1:  # unset means all cores: say so either way
+            console.print("--foxglove streams one trial at a time: --workers 1")
         live = _start_live_view(args)
         if live is None:
             return 2
