@@ -12,7 +12,8 @@ CORE = {
 }  # fmt: skip
 ABOVE_CORE = (
     "letgo.sim", "letgo.cli", "letgo.bench", "letgo.plots", "letgo.synthetic", "letgo.evaluation",
-    "letgo.report", "letgo.recording", "letgo.replay", "letgo.ros1",
+    "letgo.report", "letgo.recording", "letgo.replay", "letgo.messages", "letgo.sinks",
+    "letgo.live", "letgo.ros1",
 )  # fmt: skip
 MIDDLEWARE = ("rospy", "genpy", "actionlib", "std_msgs", "sensor_msgs", "std_srvs")
 

@@ -16,8 +16,9 @@ import socket
 import subprocess
 import time
 import xmlrpc.client
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -35,7 +36,7 @@ def _ros_python() -> str | None:
     py = os.environ.get("LETGO_ROS_PYTHON") or str(REPO / ".venv-ros" / "bin" / "python")
     if not Path(py).exists() or shutil.which("roscore") is None:
         return None
-    probe = "import rospy, actionlib, std_srvs.srv, genpy, letgo.ros1.node"
+    probe = "import rospy, actionlib, std_srvs.srv, genpy"  # ROS only: letgo's errors must fail
     ok = subprocess.run([py, "-c", probe], capture_output=True, timeout=60).returncode == 0
     return py if ok else None
 
@@ -123,33 +124,79 @@ def recording(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 def _handover(
-    env: dict[str, str], recording: Path, out: Path, *player_args: str
-) -> tuple[dict, Path]:
-    """Start the node, play the recording into it, stop the node; the player's summary and the
-    node's recording folder."""
+    env: dict[str, str],
+    recording: Path,
+    out: Path,
+    *player_args: str,
+    foxglove_port: int | None = None,
+    during: Callable[[], Any] | None = None,
+) -> tuple[dict, Path, Any]:
+    """Start the node, play the recording into it (running ``during()`` meanwhile), stop the
+    node; the player's summary, the node's recording folder and what ``during`` returned."""
     assert ROS_PY is not None
     out.mkdir()
     record = out / "node-recording"
     node_log = (out / "node.log").open("w")
+    live = [] if foxglove_port is None else ["--foxglove", "--foxglove-port", str(foxglove_port)]
     node = subprocess.Popen(
         [ROS_PY, "-m", "letgo", "ros1", "node", "--model", str(MODEL), "--record", str(record),
-         "_sensor_timeout_s:=0.1"],
+         *live, "_sensor_timeout_s:=0.1"],
         env=env, stdout=node_log, stderr=subprocess.STDOUT, start_new_session=True,
     )  # fmt: skip
     summary_path = out / "summary.json"
+    seen = None
     try:
-        player = subprocess.run(
+        player = subprocess.Popen(
             [ROS_PY, "-m", "letgo", "ros1", "play", str(recording), "--speed", "2",
              "--out", str(summary_path), *player_args],
-            env=env, capture_output=True, text=True, timeout=120, start_new_session=True,
+            env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+            start_new_session=True,
         )  # fmt: skip
+        try:
+            seen = during() if during is not None else None
+            _, player_err = player.communicate(timeout=120)
+        finally:
+            _stop(player, signal.SIGTERM)
     finally:
         _stop(node)
         node_log.close()
     log = (out / "node.log").read_text()
-    assert player.returncode == 0, f"player failed:\n{player.stderr}\nnode:\n{log}"
+    assert player.returncode == 0, f"player failed:\n{player_err}\nnode:\n{log}"
     assert node.returncode == 0, f"node exited {node.returncode}:\n{log}"
-    return json.loads(summary_path.read_text()), record
+    return json.loads(summary_path.read_text()), record, seen
+
+
+def _first_live_decision(port: int) -> Any:
+    """Connect to the node's Foxglove live view as a viewer would (it starts with the first
+    tactile message) and decode the first ``/letgo/decision`` it streams."""
+    import asyncio
+
+    websockets = pytest.importorskip("websockets")
+    from test_live import Client
+
+    async def run() -> Any:
+        deadline = time.monotonic() + 30
+        while True:
+            try:
+                ws = await websockets.connect(
+                    f"ws://127.0.0.1:{port}", subprotocols=["foxglove.sdk.v1"]
+                )
+                break
+            except OSError:
+                assert time.monotonic() < deadline, "the node's live view never came up"
+                await asyncio.sleep(0.05)
+        async with ws:
+            client = Client(ws)
+            await client.handshake(1)
+            while "/letgo/decision" not in client.channels:
+                await client.handshake(len(client.channels) + 1)
+            (sub,) = await client.subscribe(["/letgo/decision"])
+            while True:
+                got, _, data = await asyncio.wait_for(client.binary(), 30)
+                if got == sub:
+                    return client.decode("/letgo/decision", data)
+
+    return asyncio.run(run())
 
 
 def _offline_release(path: Path) -> float | None:
@@ -168,13 +215,17 @@ def test_biotac_all_md5_is_the_real_packages() -> None:
     assert out.returncode == 0, out.stderr
     md5, types = out.stdout.splitlines()
     assert md5 == "e27dd065f854b80a2d092dd322ddfd40"
-    assert "HandoverAction" in types and "HandoverActionGoal" in types and "Decision" in types
+    assert {"HandoverAction", "HandoverActionGoal", "Decision", "Posterior"} <= set(eval(types))
 
 
 def test_handover_through_real_ros_topics_and_the_action(
     ros_env: dict[str, str], recording: Path, tmp_path: Path
 ) -> None:
-    summary, record = _handover(ros_env, recording, tmp_path / "run")
+    port = _free_port()
+    summary, record, live = _handover(
+        ros_env, recording, tmp_path / "run", foxglove_port=port,
+        during=lambda: _first_live_decision(port),
+    )  # fmt: skip
     states = [s for _, s in summary["states"]]
     want = ["idle", "taring", "tared", "calibrating", "holding", "handover", "released"]
     assert [s for s in states if s in want][: len(want)] == want, states
@@ -213,6 +264,9 @@ def test_handover_through_real_ros_topics_and_the_action(
     replayed = _offline_release(files[0])
     assert replayed == pytest.approx(action["release_time_s"], abs=1e-6)
 
+    # The Foxglove live view streamed the decisions (CDR, decoded as a viewer would).
+    assert live.released is False and live.fault == ""
+
 
 def test_sensor_loss_mid_pull_holds_and_never_releases(
     ros_env: dict[str, str], recording: Path, tmp_path: Path
@@ -220,7 +274,7 @@ def test_sensor_loss_mid_pull_holds_and_never_releases(
     offline = _offline_release(recording)
     assert offline is not None and offline > 0.7  # the cut below is before the release
     stop_at = PULL_ONSET_S + 0.15
-    summary, _ = _handover(ros_env, recording, tmp_path / "run", "--stop-after", str(stop_at))
+    summary, _, _ = _handover(ros_env, recording, tmp_path / "run", "--stop-after", str(stop_at))
     states = [s for _, s in summary["states"]]
     assert "handover" in states and states[-1] == "fault", states
     assert "released" not in states and summary["release_s"] is None

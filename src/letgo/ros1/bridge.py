@@ -21,7 +21,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from letgo.frames import JOINT_NAMES, N_ELECTRODES, N_JOINTS
-from letgo.replay import BIOTAC_ALL_SLOTS, SLOT_OF_FINGER
+from letgo.messages import BIOTAC_ALL_SLOTS, SLOT_OF_FINGER
 
 EFFORT_CONTROLLERS: Final[dict[str, tuple[str, ...]]] = {
     "ffj0": ("FFJ1", "FFJ2"),

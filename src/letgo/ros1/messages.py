@@ -39,17 +39,23 @@ BIOTAC_ALL_MD5: Final = "e27dd065f854b80a2d092dd322ddfd40"
 
 DECISION_MSG: Final = """\
 Header header
-string[] classes
-float64[] posterior
 string direction
 bool event
 bool released
 float64 load_change
 string fault
 """
-"""``letgo/Decision``: one core step (the ROS 1 twin of the recordings' ``letgo/msg/Decision``):
-``posterior`` is empty without a model, ``direction`` and ``fault`` are empty for none,
-``load_change`` is NaN while the window fills."""
+"""``letgo/Decision``: what one core step decided (the ROS 1 twin of the recordings'
+``letgo/msg/Decision``): ``direction`` and ``fault`` are empty for none, ``load_change``
+(Eq. 6) is NaN while the window fills."""
+
+POSTERIOR_MSG: Final = """\
+Header header
+string[] classes
+float64[] probabilities
+"""
+"""``letgo/Posterior``: ``p(h | X)`` at one core step, one value per class (none without a
+model, and none before the first load-force event)."""
 
 HANDOVER_GOAL_MSG: Final = """\
 string direction
@@ -104,15 +110,16 @@ def sr_robot_msgs() -> dict[str, Any]:
 
 @cache
 def letgo_msgs() -> dict[str, Any]:
-    """``Decision`` and the handover action's seven messages (``HandoverAction``,
+    """``Decision``, ``Posterior`` and the handover action's seven messages (``HandoverAction``,
     ``HandoverGoal``, ...), by short name."""
     import genpy.dynamic
     from actionlib_msgs.msg import GoalID, GoalStatus
 
     header = ("std_msgs/Header", _std_header_text())
     out: dict[str, Any] = {}
-    decision = genpy.dynamic.generate_dynamic(f"{PKG}/Decision", _cat(DECISION_MSG, [header]))
-    out["Decision"] = decision[f"{PKG}/Decision"]
+    for name, text in (("Decision", DECISION_MSG), ("Posterior", POSTERIOR_MSG)):
+        full = f"{PKG}/{name}"
+        out[name] = genpy.dynamic.generate_dynamic(full, _cat(text, [header]))[full]
 
     goal, result, feedback = (f"{PKG}/{ACTION}{s}" for s in ("Goal", "Result", "Feedback"))
     wrappers = {

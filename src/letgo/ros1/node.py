@@ -5,7 +5,7 @@
     /rh/tactile (BiotacAll) --+
     /joint_states ------------+--> HandoverController.step --> /sh_rh_<joint>_effort_controller/...
                                                            +-> /letgo/contact_force/{TH,FF,MF}
-                                                           +-> /letgo/decision, /letgo/release
+                                                           +-> /letgo/decision, posterior, release
     services /letgo/tare, /letgo/calibrate, /letgo/reset, /letgo/clear_fault (std_srvs/Trigger)
     action   /letgo/handover (letgo/HandoverAction: goal direction + t_th; feedback posterior;
                              result released + release time; cancel)
@@ -52,14 +52,15 @@ from letgo.classifier import GaussianDirectionClassifier
 from letgo.controller import ControllerConfig, HandoverController, StepResult
 from letgo.faults import Fault, FaultKind
 from letgo.frames import FINGERS, FrameError, SensorFrame
-from letgo.recording import (
+from letgo.messages import (
     CONTACT_FORCE_TOPIC_PREFIX,
     DECISION_TOPIC,
     FINGERTIP_FRAME_IDS,
     JOINT_STATES_TOPIC,
+    POSTERIOR_TOPIC,
     TACTILE_TOPIC,
-    RecordingWriter,
 )
+from letgo.recording import RecordingWriter
 from letgo.ros1.bridge import (
     DEFAULT_EFFORT_TOPIC,
     EFFORT_CONTROLLERS,
@@ -151,6 +152,9 @@ class HandoverNode:
             goal).
         record_dir: if given, one MCAP recording per calibrated grasp is written there, in the
             format of ``letgo collect`` (``letgo replay`` replays it).
+        foxglove_port: if given, a Foxglove live view (:class:`letgo.live.LiveView`, on
+            127.0.0.1, 0 for a free port) streams every frame and step with the recordings'
+            channels; it starts with the first tactile message (its time base).
     """
 
     def __init__(
@@ -159,6 +163,7 @@ class HandoverNode:
         model: GaussianDirectionClassifier | None,
         config: ControllerConfig | None = None,
         record_dir: str | Path | None = None,
+        foxglove_port: int | None = None,
     ) -> None:
         import actionlib
         import rospy
@@ -195,6 +200,8 @@ class HandoverNode:
         self._recorder: RecordingWriter | None = None
         self._t0 = 0.0
         self._origin = None  # rospy.Time of the first tactile message
+        self._foxglove_port = foxglove_port
+        self.live = None  # the LiveView, once the first message set the time base
         self._last_feedback = -math.inf
         self._pending: tuple[str, float] | None = None  # a goal waiting for calibration
 
@@ -203,6 +210,9 @@ class HandoverNode:
         self._pub_fault = rospy.Publisher("/letgo/fault", String, **latched)
         self._pub_release = rospy.Publisher("/letgo/release", TimeMsg, **latched)
         self._pub_decision = rospy.Publisher(DECISION_TOPIC, self.msgs["Decision"], queue_size=10)
+        self._pub_posterior = rospy.Publisher(
+            POSTERIOR_TOPIC, self.msgs["Posterior"], queue_size=10
+        )
         self._pub_forces = [
             rospy.Publisher(CONTACT_FORCE_TOPIC_PREFIX + f, WrenchStamped, queue_size=10)
             for f in FINGERS
@@ -366,6 +376,11 @@ class HandoverNode:
         stamp = msg.header.stamp if not msg.header.stamp.is_zero() else self._rospy.Time.now()
         if self._origin is None:
             self._origin = stamp
+            if self._foxglove_port is not None:
+                from letgo.live import LiveView
+
+                self.live = LiveView(self._foxglove_port, time_base_ns=stamp.to_nsec())
+                self._rospy.loginfo(f"letgo: Foxglove live view on {self.live.url}")
         assert self._q is not None
         return SensorFrame.from_arrays((stamp - self._origin).to_sec(), pdc, el, self._q)
 
@@ -380,6 +395,8 @@ class HandoverNode:
             except (BridgeError, FrameError) as exc:
                 self._problem(f"bad tactile message: {exc}", FaultKind.NONFINITE)
                 return
+            if self.live is not None:
+                self.live.write_frame(frame)
             if self.state is State.TARING:
                 self._collect(frame, self.params.tare_s, self._finish_tare)
             elif self.state is State.CALIBRATING:
@@ -436,6 +453,8 @@ class HandoverNode:
     def _run(self, frame: SensorFrame, stamp) -> None:
         r = self.ctl.step(frame)
         self._publish(r, stamp)
+        if self.live is not None:
+            self.live.write_step(r, self.model.classes if self.model is not None else ())
         if self._recorder is not None:
             self._record(frame, r)
         if r.fault is not None and self.state is not State.FAULT:
@@ -499,10 +518,13 @@ class HandoverNode:
             w.header.stamp, w.header.frame_id = stamp, FINGERTIP_FRAME_IDS[j]
             w.wrench.force.x, w.wrench.force.y, w.wrench.force.z = r.tip_force_E_N[j].tolist()
             pub.publish(w)
+        if r.posterior is not None and self.model is not None:
+            p = self.msgs["Posterior"]()
+            p.header.stamp, p.header.frame_id = stamp, self.params.base_frame
+            p.classes, p.probabilities = list(self.model.classes), r.posterior.tolist()
+            self._pub_posterior.publish(p)
         d = self.msgs["Decision"]()
         d.header.stamp, d.header.frame_id = stamp, self.params.base_frame
-        if r.posterior is not None and self.model is not None:
-            d.classes, d.posterior = list(self.model.classes), r.posterior.tolist()
         d.direction = r.direction or ""
         d.event, d.released, d.load_change = bool(r.event), bool(r.released), float(r.load_change)
         d.fault = "" if r.fault is None else r.fault.message
@@ -556,6 +578,8 @@ class HandoverNode:
         with self._lock:
             self._timer.shutdown()
             self._close_recording()
+            if self.live is not None:
+                self.live.close()
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -569,12 +593,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="letgo ros1 node", description=__doc__.split("\n")[0])
     parser.add_argument("--model", help="direction model JSON (without: hold only)")
     parser.add_argument("--record", help="folder for one MCAP recording per grasp")
+    parser.add_argument("--foxglove", action="store_true", help="stream to Foxglove (127.0.0.1)")
+    parser.add_argument("--foxglove-port", type=int, default=8765, help="its port (0: free)")
     args = parser.parse_args(argv)
     model = None
     if args.model:
         model = GaussianDirectionClassifier.load(args.model)
     rospy.init_node("letgo")
-    node = HandoverNode(NodeParams.from_ros(), model, record_dir=args.record)
+    port = args.foxglove_port if args.foxglove else None
+    node = HandoverNode(NodeParams.from_ros(), model, record_dir=args.record, foxglove_port=port)
     rospy.on_shutdown(node.shutdown)
     rospy.loginfo("letgo: node up (%s)", "model loaded" if model else "no model: hold only")
     rospy.spin()

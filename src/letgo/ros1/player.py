@@ -26,14 +26,16 @@ from typing import Any
 import numpy as np
 
 from letgo.frames import JOINT_NAMES, SensorFrame
-from letgo.recording import (
+from letgo.messages import (
+    BIOTAC_ALL_SLOTS,
     CONTACT_FORCE_TOPIC_PREFIX,
     DECISION_TOPIC,
     JOINT_STATES_TOPIC,
+    POSTERIOR_TOPIC,
+    SLOT_OF_FINGER,
     TACTILE_TOPIC,
-    read_recording,
 )
-from letgo.replay import BIOTAC_ALL_SLOTS, SLOT_OF_FINGER
+from letgo.recording import read_recording
 from letgo.ros1.bridge import DEFAULT_EFFORT_TOPIC, EFFORT_CONTROLLERS
 
 _STATUS = {
@@ -45,7 +47,7 @@ _STATUS = {
 class _Listener:
     """Everything the node publishes, as plain numbers (callbacks run on rospy threads)."""
 
-    def __init__(self, base_s: float, effort_topic: str, classes_topic: str) -> None:
+    def __init__(self, base_s: float, effort_topic: str) -> None:
         import rospy
         from geometry_msgs.msg import WrenchStamped
         from std_msgs.msg import Float64, String
@@ -60,13 +62,15 @@ class _Listener:
         self.efforts: dict[str, list[tuple[float, float]]] = {n: [] for n in EFFORT_CONTROLLERS}
         self.forces: dict[str, list[list[float]]] = {f: [] for f in ("TH", "FF", "MF")}
         self.decisions: list[dict[str, Any]] = []
+        self.posteriors: dict[float, list[float]] = {}  # by stamp
         self.release_s: float | None = None
         self.t0 = time.monotonic()
         sub = rospy.Subscriber
         sub("/letgo/state", String, lambda m: self._add(self.states, m.data))
         sub("/letgo/fault", String, lambda m: m.data and self._add(self.faults, m.data))
         sub("/letgo/release", TimeMsg, self._on_release)
-        sub(classes_topic, letgo_msgs()["Decision"], self._on_decision, queue_size=1000)
+        sub(DECISION_TOPIC, letgo_msgs()["Decision"], self._on_decision, queue_size=1000)
+        sub(POSTERIOR_TOPIC, letgo_msgs()["Posterior"], self._on_posterior, queue_size=1000)
         for name in EFFORT_CONTROLLERS:
             sub(effort_topic.format(joint=name), Float64, self._effort(name), queue_size=1000)
         for f in self.forces:
@@ -86,7 +90,7 @@ class _Listener:
     def _on_decision(self, m) -> None:
         row = {
             "t": m.header.stamp.to_sec() - self.base_s,
-            "posterior": list(m.posterior),
+            "stamp_ns": m.header.stamp.to_nsec(),
             "direction": m.direction,
             "event": m.event,
             "released": m.released,
@@ -94,6 +98,10 @@ class _Listener:
         }
         with self.lock:
             self.decisions.append(row)
+
+    def _on_posterior(self, m) -> None:
+        with self.lock:
+            self.posteriors[m.header.stamp.to_nsec()] = list(m.probabilities)
 
     def _effort(self, name: str):
         def cb(m) -> None:
@@ -159,7 +167,7 @@ def play(
     frames = [f for f in rec.frames if stop_after_s is None or f.timestamp_s < stop_after_s]
     start = time.monotonic()
     base_s = rospy.get_time() - frames[0].timestamp_s + 0.5
-    listener = _Listener(base_s, effort_topic, DECISION_TOPIC)
+    listener = _Listener(base_s, effort_topic)
     tactile = rospy.Publisher(TACTILE_TOPIC, sr["BiotacAll"], queue_size=100)
     joints = rospy.Publisher(JOINT_STATES_TOPIC, JointState, queue_size=100)
     services = {n: rospy.ServiceProxy(f"/letgo/{n}", Trigger) for n in ("tare", "calibrate")}
@@ -237,7 +245,10 @@ def play(
                 f: {"n": len(v), "finite": bool(np.isfinite(v).all()) if v else False}
                 for f, v in listener.forces.items()
             },
-            "decisions": listener.decisions,
+            "decisions": [
+                {**d, "posterior": listener.posteriors.get(d["stamp_ns"])}
+                for d in listener.decisions
+            ],
         }
     return summary
 
