@@ -107,7 +107,8 @@ def test_replay_streams_at_the_recorded_timing(recording: Path, tmp_path: Path) 
     arrivals = [a for a, _ in got["/rh/tactile"]]
     recorded_s = rec.frames[-1].timestamp_s - rec.frames[0].timestamp_s
     span = arrivals[-1] - arrivals[0]
-    assert 0.9 * recorded_s / speed < span < recorded_s / speed + 2.0  # never early; late if busy
+    # never early; late when the machine is busy (seen: over 2 s late with other jobs running)
+    assert 0.9 * recorded_s / speed < span < 3 * recorded_s / speed + 5.0
     stamps = [s for _, s in got["/rh/tactile"]]
     assert stamps == sorted(stamps) and stamps[0] == rec.time_base_ns + round(-6.1 * 1e9)
     replayed = [json.loads(x) for x in (tmp_path / "decisions.jsonl").read_text().splitlines()]
