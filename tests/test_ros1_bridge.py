@@ -74,5 +74,7 @@ def test_node_parameters_are_checked() -> None:
         NodeParams(sensor_timeout_s=0.0)
     with pytest.raises(ValueError, match="joint"):
         NodeParams(effort_topic="/no/placeholder")
+    with pytest.raises(ValueError, match="unknown joints"):
+        NodeParams(effort_controllers={"ffj0": ("FFJ9",)})
     with pytest.raises(ValueError, match="15"):
         NodeParams(hold_efforts_Nm=(1.0, 2.0))

@@ -287,3 +287,20 @@ def test_sensor_loss_mid_pull_holds_and_never_releases(
     assert ffj3["n_after_last_frame"] >= 5
     assert all(v > 0 for v in ffj3["values"])
     assert not any(d["released"] for d in summary["decisions"])
+
+
+def test_cancelled_handover_keeps_holding_through_the_pull(
+    ros_env: dict[str, str], recording: Path, tmp_path: Path
+) -> None:
+    cancel_at = PULL_ONSET_S + 0.05  # the pull goes on for 2 s after this: it must not release
+    summary, _, _ = _handover(
+        ros_env, recording, tmp_path / "run", "--cancel-after", str(cancel_at)
+    )
+    # (the stream's end is a sensor loss: a fault after the last frame, not before)
+    states = [s for t, s in summary["states"] if t <= summary["last_frame_wall_s"]]
+    assert states[-2:] == ["handover", "holding"] and "released" not in states, states
+    action = summary["action"]
+    assert action["status"] == "preempted" and action["released"] is False
+    assert summary["release_s"] is None
+    assert not any(d["released"] for d in summary["decisions"])
+    assert all(v > 0 for v in summary["efforts"]["ffj3"]["values"])  # flexing: holding

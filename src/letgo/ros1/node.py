@@ -51,7 +51,7 @@ from letgo.calibration import CalibrationError
 from letgo.classifier import GaussianDirectionClassifier
 from letgo.controller import ControllerConfig, HandoverController, StepResult
 from letgo.faults import Fault, FaultKind
-from letgo.frames import FINGERS, FrameError, SensorFrame
+from letgo.frames import FINGERS, JOINT_NAMES, FrameError, SensorFrame
 from letgo.messages import (
     CONTACT_FORCE_TOPIC_PREFIX,
     DECISION_TOPIC,
@@ -94,6 +94,9 @@ class NodeParams:
         tactile_topic, joint_states_topic: the hand's topics.
         joint_prefix: prefix of the joint names in ``JointState`` (``rh_`` for a right hand).
         effort_topic: effort command topic per controller, ``{joint}`` replaced by ``ffj0``...
+        effort_controllers: the effort controllers and the joints each drives (their efforts
+            are averaged: a coupled tendon); default the Shadow hand's
+            (:data:`letgo.ros1.bridge.EFFORT_CONTROLLERS`).
         effort_units_per_Nm: driver effort units per newton metre (1: the driver takes N m).
         tare_s: no-contact data for ``tare`` (the core needs at least 0.5 s).
         calibration_s: steady-grasp data for ``calibrate`` (the core needs at least 5 s).
@@ -109,6 +112,9 @@ class NodeParams:
     joint_states_topic: str = JOINT_STATES_TOPIC
     joint_prefix: str = "rh_"
     effort_topic: str = DEFAULT_EFFORT_TOPIC
+    effort_controllers: dict[str, tuple[str, ...]] = dataclasses.field(
+        default_factory=lambda: dict(EFFORT_CONTROLLERS)
+    )
     effort_units_per_Nm: float = 1.0
     tare_s: float = 0.5
     calibration_s: float = 5.0
@@ -127,6 +133,9 @@ class NodeParams:
                 raise ValueError(f"parameter {name} must be positive, got {getattr(self, name)}")
         if "{joint}" not in self.effort_topic:
             raise ValueError("parameter effort_topic must contain '{joint}'")
+        unknown = {j for js in self.effort_controllers.values() for j in js} - set(JOINT_NAMES)
+        if unknown or not self.effort_controllers:
+            raise ValueError(f"parameter effort_controllers names unknown joints {unknown}")
         if self.hold_efforts_Nm is not None and len(self.hold_efforts_Nm) != 15:
             raise ValueError("parameter hold_efforts_Nm must have 15 values")
 
@@ -138,7 +147,11 @@ class NodeParams:
         values: dict[str, Any] = {}
         for f in dataclasses.fields(cls):
             value = rospy.get_param("~" + f.name, getattr(base, f.name))
-            values[f.name] = tuple(value) if isinstance(value, list) else value
+            if isinstance(value, list):
+                value = tuple(value)
+            elif isinstance(value, dict):
+                value = {str(k): tuple(v) for k, v in value.items()}
+            values[f.name] = value
         return cls(**values)
 
 
@@ -219,7 +232,7 @@ class HandoverNode:
         ]
         self._pub_efforts = {
             name: rospy.Publisher(params.effort_topic.format(joint=name), Float64, queue_size=1)
-            for name in EFFORT_CONTROLLERS
+            for name in params.effort_controllers
         }
         self._server = actionlib.SimpleActionServer(
             "/letgo/handover", self.msgs["HandoverAction"], auto_start=False
@@ -507,7 +520,8 @@ class HandoverNode:
 
     # -- output ------------------------------------------------------------------------------
     def _publish_efforts(self, r: StepResult) -> None:
-        commands = effort_commands(r.efforts_Nm, self.params.effort_units_per_Nm)
+        p = self.params
+        commands = effort_commands(r.efforts_Nm, p.effort_units_per_Nm, p.effort_controllers)
         for name, value in commands.items():
             self._pub_efforts[name].publish(self._Float64(value))
 

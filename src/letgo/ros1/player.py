@@ -141,6 +141,7 @@ def play(
     t_th_s: float = 0.0,
     effort_topic: str = DEFAULT_EFFORT_TOPIC,
     wait_s: float = 10.0,
+    cancel_after_s: float | None = None,
 ) -> dict[str, Any]:
     """Play one recording into a running node (see the module docstring); returns the summary.
 
@@ -149,6 +150,7 @@ def play(
             ``tare_end_s``, ``calibration_start_s`` and ``hold_efforts_Nm`` metadata).
         speed: wall-clock speed-up of the publishing.
         stop_after_s: stop publishing at this handover time (a sensor-loss test).
+        cancel_after_s: cancel the goal at this handover time (and play on).
         direction, t_th_s: the goal (empty / 0: the node's defaults).
         wait_s: how long to wait for the node to come up, and for the result after the last
             frame.
@@ -187,7 +189,7 @@ def play(
     joint_names = ["rh_" + j for j in JOINT_NAMES]
     t_first = frames[0].timestamp_s
     wall0 = time.monotonic()
-    goal_sent = False
+    goal_sent = cancelled = False
     for f in frames:
         if "tare" not in calls:
             calls["tare"] = services["tare"]().message
@@ -197,6 +199,9 @@ def play(
             goal = lg["HandoverGoal"](direction=direction, t_th=t_th_s)
             client.send_goal(goal)
             goal_sent = True
+        if goal_sent and not cancelled and f.timestamp_s >= (cancel_after_s or math.inf):
+            client.cancel_goal()
+            cancelled = True
         delay = wall0 + (f.timestamp_s - t_first) / speed - time.monotonic()
         if delay > 0:
             time.sleep(delay)
@@ -208,6 +213,7 @@ def play(
     last_frame_wall = listener.now()
     result: dict[str, Any] = {"status": None}
     if goal_sent and client.wait_for_result(rospy.Duration(wait_s)):
+        # (after a cancel the result came long before the last frame)
         r = client.get_result()
         result = {
             "status": _STATUS.get(client.get_state(), str(client.get_state())),
@@ -265,12 +271,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("recording", help="a letgo .mcap recording")
     parser.add_argument("--speed", type=float, default=1.0, help="wall-clock speed-up")
     parser.add_argument("--stop-after", type=float, default=None, help="stop at this time (s)")
+    parser.add_argument("--cancel-after", type=float, default=None, help="cancel at this time")
     parser.add_argument("--direction", default="", help="goal direction (default: the node's)")
     parser.add_argument("--t-th", type=float, default=0.0, help="goal t_th (default: node's)")
     parser.add_argument("--out", help="write the summary JSON here (default: stdout)")
     args = parser.parse_args(argv)
     rospy.init_node("letgo_player", anonymous=True, disable_signals=True)
-    summary = play(args.recording, args.speed, args.stop_after, args.direction, args.t_th)
+    summary = play(
+        args.recording, args.speed, args.stop_after, args.direction, args.t_th,
+        cancel_after_s=args.cancel_after,
+    )  # fmt: skip
     text = json.dumps(summary)
     if args.out:
         Path(args.out).write_text(text)
