@@ -264,6 +264,11 @@ def test_handover_through_real_ros_topics_and_the_action(
     replayed = _offline_release(files[0])
     assert replayed == pytest.approx(action["release_time_s"], abs=1e-6)
 
+    # Through ROS and back (tactile published -> decision received) within a frame period.
+    lat = summary["decision_latency_ms"]
+    print(f"decision latency through ROS: {lat}")
+    assert lat["n"] >= n_handover - 1 and lat["p50"] < 10.0
+
     # The Foxglove live view streamed the decisions (CDR, decoded as a viewer would).
     assert live.released is False and live.fault == ""
 

@@ -40,6 +40,7 @@ import enum
 import math
 import threading
 import time
+from collections import deque
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -211,6 +212,7 @@ class HandoverNode:
         self._calib_frames: list[SensorFrame] = []
         self._hold_efforts: np.ndarray | None = None
         self._recorder: RecordingWriter | None = None
+        self._backlog: deque[tuple[SensorFrame, StepResult | None]] = deque()
         self._t0 = 0.0
         self._origin = None  # rospy.Time of the first tactile message
         self._foxglove_port = foxglove_port
@@ -218,16 +220,16 @@ class HandoverNode:
         self._last_feedback = -math.inf
         self._pending: tuple[str, float] | None = None  # a goal waiting for calibration
 
-        latched = {"queue_size": 1, "latch": True}
+        latched = {"queue_size": 10, "latch": True}  # 10: transitions microseconds apart
         self._pub_state = rospy.Publisher("/letgo/state", String, **latched)
         self._pub_fault = rospy.Publisher("/letgo/fault", String, **latched)
         self._pub_release = rospy.Publisher("/letgo/release", TimeMsg, **latched)
-        self._pub_decision = rospy.Publisher(DECISION_TOPIC, self.msgs["Decision"], queue_size=10)
+        self._pub_decision = rospy.Publisher(DECISION_TOPIC, self.msgs["Decision"], queue_size=100)
         self._pub_posterior = rospy.Publisher(
-            POSTERIOR_TOPIC, self.msgs["Posterior"], queue_size=10
+            POSTERIOR_TOPIC, self.msgs["Posterior"], queue_size=100
         )
         self._pub_forces = [
-            rospy.Publisher(CONTACT_FORCE_TOPIC_PREFIX + f, WrenchStamped, queue_size=10)
+            rospy.Publisher(CONTACT_FORCE_TOPIC_PREFIX + f, WrenchStamped, queue_size=100)
             for f in FINGERS
         ]
         self._pub_efforts = {
@@ -246,9 +248,16 @@ class HandoverNode:
             ("clear_fault", self._srv_clear_fault),
         ):
             rospy.Service(f"/letgo/{name}", Trigger, self._trigger(fn))
-        rospy.Subscriber(params.joint_states_topic, JointState, self._on_joints, queue_size=10)
         rospy.Subscriber(
-            params.tactile_topic, sr_robot_msgs()["BiotacAll"], self._on_tactile, queue_size=10
+            params.joint_states_topic, JointState, self._on_joints, queue_size=10,
+            tcp_nodelay=True,
+        )  # fmt: skip
+        rospy.Subscriber(
+            params.tactile_topic,
+            sr_robot_msgs()["BiotacAll"],
+            self._on_tactile,
+            queue_size=100,
+            tcp_nodelay=True,  # every frame, in order: a dropped one is a gap
         )
         self._server.start()
         self._set_state(State.IDLE)
@@ -566,22 +575,27 @@ class HandoverNode:
         if self._hold_efforts is not None:
             meta["hold_efforts_Nm"] = self._hold_efforts.tolist()
         self._recorder = RecordingWriter(path, meta, time_base_ns=base_ns)
-        for f in (*self._tare_frames, *self._calib_frames):
-            self._recorder.write_frame(dataclasses.replace(f, timestamp_s=f.timestamp_s - self._t0))
+        # The tare and calibration frames (several hundred) are written a few per frame from
+        # here on, not all at once: at once they stalled the loop for about 60 ms.
+        self._backlog.extend((f, None) for f in (*self._tare_frames, *self._calib_frames))
         self._rospy.loginfo(f"letgo: recording to {path}")
 
-    def _record(self, frame: SensorFrame, r: StepResult) -> None:
+    def _record(self, frame: SensorFrame | None, r: StepResult | None, n: int = 8) -> None:
+        """Queue this frame and step; write the oldest ``n`` queued (all when ``n`` is 0)."""
         assert self._recorder is not None
+        if frame is not None:
+            self._backlog.append((frame, r))
         classes = self.model.classes if self.model is not None else ()
-        self._recorder.write_frame(
-            dataclasses.replace(frame, timestamp_s=frame.timestamp_s - self._t0)
-        )
-        self._recorder.write_step(
-            dataclasses.replace(r, timestamp_s=r.timestamp_s - self._t0), classes
-        )
+        for _ in range(min(n, len(self._backlog)) if n else len(self._backlog)):
+            f, step = self._backlog.popleft()
+            self._recorder.write_frame(dataclasses.replace(f, timestamp_s=f.timestamp_s - self._t0))
+            if step is not None:
+                step = dataclasses.replace(step, timestamp_s=step.timestamp_s - self._t0)
+                self._recorder.write_step(step, classes)
 
     def _close_recording(self) -> None:
         if self._recorder is not None:
+            self._record(None, None, n=0)
             self._recorder.update_metadata(
                 {"released": self.ctl.released, "state": self.state.value}
             )

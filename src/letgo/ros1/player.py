@@ -88,7 +88,9 @@ class _Listener:
             self.release_s = m.data.to_sec() - self.base_s
 
     def _on_decision(self, m) -> None:
+        arrived = time.monotonic()
         row = {
+            "arrived": arrived,
             "t": m.header.stamp.to_sec() - self.base_s,
             "stamp_ns": m.header.stamp.to_nsec(),
             "direction": m.direction,
@@ -190,6 +192,7 @@ def play(
     t_first = frames[0].timestamp_s
     wall0 = time.monotonic()
     goal_sent = cancelled = False
+    sent: dict[int, float] = {}  # publish time of each tactile frame, by stamp
     for f in frames:
         if "tare" not in calls:
             calls["tare"] = services["tare"]().message
@@ -209,6 +212,7 @@ def play(
         js = JointState(name=joint_names, position=f.joint_positions_rad.tolist(), effort=hold_list)
         js.header.stamp = stamp
         joints.publish(js)
+        sent[stamp.to_nsec()] = time.monotonic()
         tactile.publish(_biotac_all(sr, f, stamp))
     last_frame_wall = listener.now()
     result: dict[str, Any] = {"status": None}
@@ -225,7 +229,18 @@ def play(
         }
     time.sleep(0.3)  # the watchdog's holding efforts after a sensor loss, and late messages
     with listener.lock:
+        timed = [d for d in listener.decisions if d["stamp_ns"] in sent]
+        latency = [d["arrived"] - sent[d["stamp_ns"]] for d in timed]
         summary = {
+            "decision_latency_ms": {
+                "n": len(latency),
+                "p50": 1e3 * float(np.percentile(latency, 50)) if latency else None,
+                "p99": 1e3 * float(np.percentile(latency, 99)) if latency else None,
+                "max": 1e3 * max(latency, default=math.nan),
+                "slow_frames_t_s": [
+                    d["t"] for d, x in zip(timed, latency, strict=True) if x > 0.01
+                ],
+            },
             "recording": str(recording),
             "frames_published": len(frames),
             "last_frame_s": frames[-1].timestamp_s,
@@ -252,7 +267,7 @@ def play(
                 for f, v in listener.forces.items()
             },
             "decisions": [
-                {**d, "posterior": listener.posteriors.get(d["stamp_ns"])}
+                {**d, "posterior": listener.posteriors.get(d["stamp_ns"]), "arrived": None}
                 for d in listener.decisions
             ],
         }
