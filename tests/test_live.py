@@ -74,6 +74,19 @@ class Client:
                 return sub, log_time, message[_MESSAGE_HEAD.size :]
 
 
+async def connect_when_up(port: int, until: float, what: str = "the live view") -> Any:
+    """A ``foxglove.sdk.v1`` websocket to 127.0.0.1:``port``, retried while a server starts
+    (``until``: a ``time.monotonic()`` deadline)."""
+    while True:
+        try:
+            return await websockets.connect(
+                f"ws://127.0.0.1:{port}", subprotocols=["foxglove.sdk.v1"]
+            )
+        except OSError:
+            assert time.monotonic() < until, f"{what} never came up"
+            await asyncio.sleep(0.05)
+
+
 @asynccontextmanager
 async def connect(view: LiveView) -> AsyncIterator[Client]:
     async with websockets.connect(view.url, subprotocols=["foxglove.sdk.v1"]) as ws:

@@ -16,6 +16,7 @@ import pytest
 
 from letgo.cli import main
 from letgo.recording import read_recording
+from test_live import connect_when_up
 
 websockets = pytest.importorskip("websockets")
 
@@ -41,15 +42,7 @@ def watch(port: int, topics: list[str], until: float) -> dict[str, list[tuple[fl
     collect (arrival time, log time) per topic until the server closes or ``until`` passes."""
 
     async def run() -> dict[str, list[tuple[float, int]]]:
-        while True:
-            try:
-                ws = await websockets.connect(
-                    f"ws://127.0.0.1:{port}", subprotocols=["foxglove.sdk.v1"]
-                )
-                break
-            except OSError:
-                assert time.monotonic() < until, "the live view never started"
-                await asyncio.sleep(0.05)
+        ws = await connect_when_up(port, until)
         got: dict[str, list[tuple[float, int]]] = {t: [] for t in topics}
         subs: dict[int, str] = {}
         async with ws:

@@ -171,20 +171,11 @@ def _first_live_decision(port: int) -> Any:
     tactile message) and decode the first ``/letgo/decision`` it streams."""
     import asyncio
 
-    websockets = pytest.importorskip("websockets")
-    from test_live import Client
+    pytest.importorskip("websockets")
+    from test_live import Client, connect_when_up
 
     async def run() -> Any:
-        deadline = time.monotonic() + 30
-        while True:
-            try:
-                ws = await websockets.connect(
-                    f"ws://127.0.0.1:{port}", subprotocols=["foxglove.sdk.v1"]
-                )
-                break
-            except OSError:
-                assert time.monotonic() < deadline, "the node's live view never came up"
-                await asyncio.sleep(0.05)
+        ws = await connect_when_up(port, time.monotonic() + 30, "the node's live view")
         async with ws:
             client = Client(ws)
             await client.handshake(1)
