@@ -13,6 +13,7 @@ import pytest
 
 from letgo.classifier import GaussianDirectionClassifier
 from letgo.controller import ControllerConfig
+from letgo.execution import ProcessExecutor
 from letgo.sim.campaign import run_scenario, write_results
 from letgo.sim.demo import run_demo
 from letgo.sim.scenario import load_scenario, parse_scenario
@@ -56,7 +57,7 @@ def test_backward_pulls_release_and_the_receiver_takes_the_object(model) -> None
     sc = scenario(
         [trial("cube", pull("back", f, rise)) for f, rise in ((2.0, 0.6), (3.0, 0.7), (4.0, 0.8))]
     )
-    for r in run_scenario(sc, model, workers=2):
+    for r in run_scenario(sc, model, executor=ProcessExecutor(2)):
         assert r.released, f"trial {r.trial}: a backward pull must release"
         assert r.release_time is not None and r.release_time > 0.8
         assert r.taken and not r.dropped and not r.false_release
@@ -116,7 +117,7 @@ def test_nothing_but_a_backward_pull_releases(model) -> None:
             ),
         ]
     )
-    for r in run_scenario(sc, model, workers=2):
+    for r in run_scenario(sc, model, executor=ProcessExecutor(2)):
         assert not r.released, (
             f"trial {r.trial} ({sc.trials[r.trial].perturbations[0].kind}) released"
         )
@@ -141,7 +142,9 @@ def test_no_drop_under_4N_pulls_and_10N_bumps(shape: str) -> None:
                 "duration": 0.02, "rise": 0.0}  # fmt: skip
         trials.append(trial(shape, bump))
     dropped = set()
-    for kind, r in zip(kinds, run_scenario(scenario(trials), None, workers=2), strict=True):
+    for kind, r in zip(
+        kinds, run_scenario(scenario(trials), None, executor=ProcessExecutor(2)), strict=True
+    ):
         assert not r.released
         assert r.peak_joint_effort_Nm <= 2.0 + 1e-9  # within the core's limits
         if r.dropped:
@@ -158,7 +161,7 @@ def test_demo_hands_over(model, tmp_path: Path) -> None:
 
 def test_results_jsonl(model, tmp_path: Path) -> None:
     sc = load_scenario(ROOT / "scenarios" / "example.yaml")
-    results = run_scenario(sc, model, workers=2)
+    results = run_scenario(sc, model, executor=ProcessExecutor(2))
     path = write_results(results, tmp_path)
     rows = [json.loads(line) for line in path.read_text().splitlines()]
     assert len(rows) == len(sc.trials)
@@ -178,7 +181,7 @@ def test_results_jsonl(model, tmp_path: Path) -> None:
 
 def test_identical_seeds_give_identical_results(model) -> None:
     sc = scenario([trial("cube", pull("back", 2.5))], seed=9)
-    a = run_scenario(sc, model, workers=1)[0]
-    b = run_scenario(sc, model, workers=1)[0]
+    a = run_scenario(sc, model, executor=ProcessExecutor(1))[0]
+    b = run_scenario(sc, model, executor=ProcessExecutor(1))[0]
     assert a.release_time == b.release_time
     assert a.series["force_E_N"] == b.series["force_E_N"]

@@ -12,7 +12,7 @@ CORE = {
 }  # fmt: skip
 ABOVE_CORE = (
     "letgo.sim", "letgo.cli", "letgo.bench", "letgo.plots", "letgo.synthetic", "letgo.evaluation",
-    "letgo.report", "letgo.recording", "letgo.replay",
+    "letgo.report", "letgo.recording", "letgo.replay", "letgo.execution",
 )  # fmt: skip
 
 

@@ -7,6 +7,8 @@ import json
 import sys
 from collections.abc import Sequence
 
+from letgo.execution import BACKENDS, BackendError, Executor, make_executor
+
 
 def _cmd_bench(args: argparse.Namespace) -> int:
     if args.sim:
@@ -56,7 +58,12 @@ def _progress(description: str):
     return bar, update
 
 
-def _load_model(path: str | None, config):
+def _executor(args: argparse.Namespace) -> Executor:
+    """Where the command's trials run (``--backend``, ``--workers``, ``--ray-address``)."""
+    return make_executor(args.backend, args.workers, args.ray_address)
+
+
+def _load_model(path: str | None, config, executor: Executor):
     from letgo.classifier import GaussianDirectionClassifier
     from letgo.sim.demo import default_model
 
@@ -64,7 +71,7 @@ def _load_model(path: str | None, config):
         return GaussianDirectionClassifier.load(path)
     bar, update = _progress("training the default model (first run only)")
     with bar:
-        model, _, _ = default_model(config, update)
+        model, _, _ = default_model(config, update, executor=executor)
     return model
 
 
@@ -81,14 +88,15 @@ def _cmd_demo(args: argparse.Namespace) -> int:
 
     console = Console()
     config = ControllerConfig()
+    executor = _executor(args)
     if args.model:
-        model = _load_model(args.model, config)
+        model = _load_model(args.model, config, executor)
     else:
         bar, update = _progress("training the default model on simulated cube trials")
         from letgo.sim.training import cache_dir
 
         with bar:
-            model, path, trained = default_model(config, update, retrain=args.retrain)
+            model, path, trained = default_model(config, update, args.retrain, executor)
         console.print(
             f"model: {path} ({'trained now' if trained else 'cached'}; cache: {cache_dir()})"
         )
@@ -118,16 +126,17 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     from letgo.sim.scenario import ScenarioError, load_scenario
 
     console = Console()
+    executor = _executor(args)
     try:
         scenario = load_scenario(args.scenario)
     except ScenarioError as exc:
         console.print(f"[red]{exc}[/red]")
         return 2
     config = ControllerConfig()
-    model = _load_model(args.model, config)
+    model = _load_model(args.model, config, executor)
     bar, update = _progress(f"simulating {len(scenario.trials)} trials")
     with bar:
-        results = run_scenario(scenario, model, config, workers=args.workers, progress=update)
+        results = run_scenario(scenario, model, config, executor=executor, progress=update)
     path = write_results(results, Path(args.out))
     released = sum(r.released for r in results)
     console.print(
@@ -182,13 +191,14 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
     from letgo.sim.scenario import load_scenario
 
     console = Console()
+    executor = _executor(args)
     config = ControllerConfig()
     model = GaussianDirectionClassifier.load(args.model)
     scenarios = [load_scenario(f) for f in args.scenarios]
     n = sum(len(s.trials) for s in scenarios)
     bar, update = _progress(f"simulating {n} trials (posterior sequences)")
     with bar:
-        sequences, drops = evaluate_scenarios(scenarios, model, config, args.workers, update)
+        sequences, drops = evaluate_scenarios(scenarios, model, config, executor, update)
     command = "letgo " + " ".join(shlex.quote(a) for a in sys.argv[1:])
     report = build_report(sequences, config.release_direction, config.quiet_reset_s, drops, command)
     for p in write_report(report, model.classes, Path(args.out)):
@@ -220,10 +230,11 @@ def _cmd_collect(args: argparse.Namespace) -> int:
 
     from letgo.sim.training import collect_dataset
 
+    executor = _executor(args)
     scenario = _labelled_scenario(args)
     bar, update = _progress(f"recording {len(scenario.trials)} trials")
     with bar:
-        index = collect_dataset(scenario, Path(args.out), workers=args.workers, progress=update)
+        index = collect_dataset(scenario, Path(args.out), executor=executor, progress=update)
     Console().print(f"wrote {len(scenario.trials)} recordings and {index}")
     return 0
 
@@ -236,10 +247,11 @@ def _cmd_train(args: argparse.Namespace) -> int:
     from letgo.controller import ControllerConfig
     from letgo.sim.training import train_from_dataset, train_model
 
+    executor = _executor(args)
     if args.dataset:
         bar, update = _progress(f"replaying the recordings of {args.dataset}")
         with bar:
-            model = train_from_dataset(Path(args.dataset), ControllerConfig(), args.workers, update)
+            model = train_from_dataset(Path(args.dataset), ControllerConfig(), executor, update)
         model.save(args.out)
         Console().print(
             f"wrote {args.out}: samples per class {model.metadata['n_samples_per_class']}"
@@ -248,7 +260,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
     scenario = _labelled_scenario(args)
     bar, update = _progress(f"simulating {len(scenario.trials)} training trials")
     with bar:
-        model = train_model(scenario, ControllerConfig(), workers=args.workers, progress=update)
+        model = train_model(scenario, ControllerConfig(), executor=executor, progress=update)
     model.save(args.out)
     Console().print(f"wrote {args.out}: samples per class {model.metadata['n_samples_per_class']}")
     return 0
@@ -282,6 +294,18 @@ def _cmd_replay(args: argparse.Namespace) -> int:
     return 0
 
 
+def _add_execution_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--workers", type=int, default=None, help="processes or CPUs (default: cores)")
+    p.add_argument(
+        "--backend", choices=BACKENDS, default="process",
+        help="a local process pool, or Ray (pip install 'letgo[ray]', docs/execution.md)",
+    )  # fmt: skip
+    p.add_argument(
+        "--ray-address", default=None,
+        help="join this Ray cluster (auto, HOST:6379) instead of starting a local one",
+    )  # fmt: skip
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="letgo", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -299,13 +323,14 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument("--out", default="letgo-demo", help="output folder for the plots")
     demo.add_argument("--video", action="store_true", help="also render an animated GIF")
     demo.add_argument("--retrain", action="store_true", help="retrain the default model")
+    _add_execution_args(demo)
     demo.set_defaults(func=_cmd_demo)
 
     sim = sub.add_parser("simulate", help="run a scenario file's trials with the core in the loop")
     sim.add_argument("scenario", help="scenario YAML (docs/scenarios.md)")
     sim.add_argument("--model", help="a model file (default: the cached default model)")
     sim.add_argument("--out", required=True, help="output folder (results.jsonl)")
-    sim.add_argument("--workers", type=int, default=None, help="processes (default: cores)")
+    _add_execution_args(sim)
     sim.set_defaults(func=_cmd_simulate)
 
     fig2 = sub.add_parser("fig2", help="the paper's Fig. 2: position vs effort control")
@@ -318,7 +343,7 @@ def build_parser() -> argparse.ArgumentParser:
     collect.add_argument("--scenario", help="labelled scenario (default: the cube training set)")
     collect.add_argument("--per-class", type=int, default=8)
     collect.add_argument("--seed", type=int, default=0)
-    collect.add_argument("--workers", type=int, default=None)
+    _add_execution_args(collect)
     collect.add_argument("--out", required=True, help="dataset folder")
     collect.set_defaults(func=_cmd_collect)
 
@@ -329,7 +354,7 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument("--scenario", help="labelled training scenario (default: the cube set)")
     train.add_argument("--per-class", type=int, default=8)
     train.add_argument("--seed", type=int, default=0)
-    train.add_argument("--workers", type=int, default=None)
+    _add_execution_args(train)
     train.add_argument("--out", required=True)
     train.set_defaults(func=_cmd_train)
 
@@ -345,7 +370,7 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--model", required=True)
     ev.add_argument("--scenarios", nargs="+", required=True)
     ev.add_argument("--out", required=True)
-    ev.add_argument("--workers", type=int, default=None)
+    _add_execution_args(ev)
     ev.set_defaults(func=_cmd_evaluate)
 
     replay = sub.add_parser(
@@ -360,7 +385,11 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
-    return int(args.func(args))
+    try:
+        return int(args.func(args))
+    except BackendError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":

@@ -3,16 +3,15 @@
 from __future__ import annotations
 
 import json
-from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 
 from letgo.classifier import GaussianDirectionClassifier
 from letgo.controller import ControllerConfig
+from letgo.execution import Executor, Progress, map_trials
 from letgo.sim.handover import SimConfig, TrialResult, run_trial
 from letgo.sim.scenario import Scenario
-from letgo.sim.training import map_trials
 
 
 def trial_seeds(scenario: Scenario) -> list[int]:
@@ -30,21 +29,29 @@ def _run(args: tuple) -> TrialResult:
     return result
 
 
+def _jobs(
+    scenario: Scenario,
+    model_dict: dict | None,
+    controller_config: ControllerConfig | None,
+    sim_config: SimConfig | None,
+) -> list[tuple]:
+    return [
+        (t, i, s, model_dict, controller_config, sim_config)
+        for i, (t, s) in enumerate(zip(scenario.trials, trial_seeds(scenario), strict=True))
+    ]
+
+
 def run_scenario(
     scenario: Scenario,
     model: GaussianDirectionClassifier | None,
     controller_config: ControllerConfig | None = None,
     sim_config: SimConfig | None = None,
-    workers: int | None = None,
-    progress: Callable[[int, int], None] | None = None,
+    executor: Executor | None = None,
+    progress: Progress | None = None,
 ) -> list[TrialResult]:
     """Every trial with the core in the loop; results in trial order."""
     md = None if model is None else model.to_dict()
-    jobs = [
-        (t, i, s, md, controller_config, sim_config)
-        for i, (t, s) in enumerate(zip(scenario.trials, trial_seeds(scenario), strict=True))
-    ]
-    return map_trials(_run, jobs, workers, progress)
+    return map_trials(_run, _jobs(scenario, md, controller_config, sim_config), executor, progress)
 
 
 def write_results(results: list[TrialResult], out_dir: Path) -> Path:
@@ -60,8 +67,8 @@ def evaluate_scenarios(
     scenarios: list[Scenario],
     model: GaussianDirectionClassifier,
     controller_config: ControllerConfig,
-    workers: int | None = None,
-    progress: Callable[[int, int], None] | None = None,
+    executor: Executor | None = None,
+    progress: Progress | None = None,
 ) -> tuple[list, int]:
     """Simulate every trial once with releasing disabled and return its decision sequences
     (for the offline sweep of release rules) and the number of drops in trials that must not
@@ -72,22 +79,13 @@ def evaluate_scenarios(
     from letgo.sim.protocol import decision_sequence
 
     never = replace(controller_config, t_th_s=1e9)
+    md = model.to_dict()
+    # One map over all scenarios' trials: no pool drained (or Ray instance started) per file.
+    jobs = [job for sc in scenarios for job in _jobs(sc, md, never, None)]
+    results = map_trials(_run, jobs, executor, progress)
     sequences, drops = [], 0
-    trials = [(sc, t) for sc in scenarios for t in sc.trials]
-    done = 0
-    for sc in scenarios:
-        offset = done
-
-        def report(i: int, n: int, offset: int = offset) -> None:
-            if progress is not None:
-                progress(offset + i, len(trials))
-
-        results = run_scenario(sc, model, never, workers=workers, progress=report)
-        done += len(results)
-        for trial, r in zip(sc.trials, results, strict=True):
-            seq = decision_sequence(
-                trial, r, model.classes, never.release_direction, never.min_pull_N
-            )
-            sequences.append(seq)
-            drops += r.dropped and not seq.must_release
+    for (trial, *_), r in zip(jobs, results, strict=True):
+        seq = decision_sequence(trial, r, model.classes, never.release_direction, never.min_pull_N)
+        sequences.append(seq)
+        drops += r.dropped and not seq.must_release
     return sequences, drops

@@ -9,7 +9,6 @@ and writes plots like the paper's Fig. 10 (forces) and Fig. 11 (posteriors).
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -17,6 +16,7 @@ import numpy as np
 
 from letgo.classifier import GaussianDirectionClassifier, ModelFileError
 from letgo.controller import ControllerConfig
+from letgo.execution import Executor, Progress
 from letgo.plots import plot_forces, plot_posteriors
 from letgo.sim.handover import HandoverSim, TrialResult, run_trial
 from letgo.sim.scenario import Trial, parse_scenario
@@ -46,8 +46,9 @@ def demo_trial() -> Trial:
 
 def default_model(
     config: ControllerConfig,
-    progress: Callable[[int, int], None] | None = None,
+    progress: Progress | None = None,
     retrain: bool = False,
+    executor: Executor | None = None,
 ) -> tuple[GaussianDirectionClassifier, Path, bool]:
     """The cached default model, trained first if missing. Returns (model, path, trained)."""
     path = default_model_path(TRAINING_TRIALS_PER_CLASS, TRAINING_SEED, config)
@@ -57,7 +58,7 @@ def default_model(
         except ModelFileError:
             pass  # a corrupt cache is retrained, never used
     scenario = training_scenario(TRAINING_SEED, TRAINING_TRIALS_PER_CLASS)
-    model = train_model(scenario, config, progress=progress)
+    model = train_model(scenario, config, executor=executor, progress=progress)
     path.parent.mkdir(parents=True, exist_ok=True)
     model.save(path)
     return model, path, True

@@ -10,8 +10,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor
+from collections.abc import Sequence
 from dataclasses import asdict
 from pathlib import Path
 from typing import Any
@@ -22,6 +21,7 @@ from numpy.typing import NDArray
 import letgo
 from letgo.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
 from letgo.controller import ControllerConfig, HandoverController, StepResult
+from letgo.execution import Executor, Progress, map_trials
 from letgo.sim.handover import SimConfig, TrialResult, run_trial
 from letgo.sim.scenario import Scenario, Trial, parse_scenario
 
@@ -109,36 +109,12 @@ def _run_one(
     return training_samples(trial, result)
 
 
-def map_trials(
-    fn: Callable[[Any], Any],
-    jobs: Sequence[Any],
-    workers: int | None = None,
-    progress: Callable[[int, int], None] | None = None,
-) -> list[Any]:
-    """``[fn(j) for j in jobs]`` over a local process pool, results in job order."""
-    workers = workers or max(1, min(len(jobs), os.cpu_count() or 1))
-    if workers == 1:
-        out = []
-        for i, j in enumerate(jobs):
-            out.append(fn(j))
-            if progress:
-                progress(i + 1, len(jobs))
-        return out
-    with ProcessPoolExecutor(workers) as pool:
-        out = []
-        for i, r in enumerate(pool.map(fn, jobs)):
-            out.append(r)
-            if progress:
-                progress(i + 1, len(jobs))
-        return out
-
-
 def train_model(
     scenario: Scenario,
     controller_config: ControllerConfig | None = None,
     sim_config: SimConfig | None = None,
-    workers: int | None = None,
-    progress: Callable[[int, int], None] | None = None,
+    executor: Executor | None = None,
+    progress: Progress | None = None,
 ) -> GaussianDirectionClassifier:
     """Simulate the labelled trials with the core in the loop (no model: it holds and never
     releases) and fit the Gaussians."""
@@ -149,7 +125,7 @@ def train_model(
         (t, i, int(s), ccfg, scfg)
         for i, (t, s) in enumerate(zip(scenario.trials, seeds, strict=True))
     ]
-    parts = map_trials(_run_one, jobs, workers, progress)
+    parts = map_trials(_run_one, jobs, executor, progress)
     X = np.concatenate([p[0] for p in parts])
     y = [label for p in parts for label in p[1]]
     model = GaussianDirectionClassifier(TRAINING_CLASSES).fit(X, y)
@@ -207,8 +183,8 @@ def collect_dataset(
     out_dir: Path,
     controller_config: ControllerConfig | None = None,
     sim_config: SimConfig | None = None,
-    workers: int | None = None,
-    progress: Callable[[int, int], None] | None = None,
+    executor: Executor | None = None,
+    progress: Progress | None = None,
 ) -> Path:
     """Simulate every trial with the core in the loop and no model (as the paper collected
     training data: effort controller on, no classifier) and record each to one MCAP file;
@@ -217,11 +193,12 @@ def collect_dataset(
     ccfg = controller_config or ControllerConfig()
     scfg = sim_config or SimConfig()
     seeds = np.random.SeedSequence(scenario.seed).generate_state(len(scenario.trials))
+    target = out_dir.resolve()  # the jobs may run in processes with another working directory
     jobs = [
-        (t, i, int(s), str(out_dir / f"trial-{i:05d}.mcap"), ccfg, scfg)
+        (t, i, int(s), str(target / f"trial-{i:05d}.mcap"), ccfg, scfg)
         for i, (t, s) in enumerate(zip(scenario.trials, seeds, strict=True))
     ]
-    rows = map_trials(_collect_one, jobs, workers, progress)
+    rows = map_trials(_collect_one, jobs, executor, progress)
     index = out_dir / DATASET_INDEX
     index.write_text(json.dumps({"seed": scenario.seed, "trials": rows}, indent=1))
     return index
@@ -254,14 +231,14 @@ def _samples_from(args: tuple[Path, ControllerConfig]) -> tuple[NDArray, list[st
 def train_from_dataset(
     dataset: Path,
     controller_config: ControllerConfig | None = None,
-    workers: int | None = None,
-    progress: Callable[[int, int], None] | None = None,
+    executor: Executor | None = None,
+    progress: Progress | None = None,
 ) -> GaussianDirectionClassifier:
     """Fit the model from a collected dataset (replaying each recording through the core)."""
     ccfg = controller_config or ControllerConfig()
     index = json.loads((dataset / DATASET_INDEX).read_text())
-    files = [dataset / row["file"] for row in index["trials"]]
-    parts = map_trials(_samples_from, [(f, ccfg) for f in files], workers, progress)
+    files = [dataset.resolve() / row["file"] for row in index["trials"]]  # see collect_dataset
+    parts = map_trials(_samples_from, [(f, ccfg) for f in files], executor, progress)
     X = np.concatenate([p[0] for p in parts])
     y = [label for p in parts for label in p[1]]
     model = GaussianDirectionClassifier(TRAINING_CLASSES).fit(X, y)
