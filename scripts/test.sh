@@ -5,7 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 PYTHON=${PYTHON:-python3}
 [ -x .venv/bin/python ] || "$PYTHON" -m venv .venv
-.venv/bin/python -m pip install -q --disable-pip-version-check -e '.[test]'
+# With the ray extra: the tests run campaigns on a local Ray instance too (--backend ray).
+.venv/bin/python -m pip install -q --disable-pip-version-check -e '.[test,ray]'
 .venv/bin/ruff check src tests tools
 .venv/bin/ruff format --check src tests tools
 .venv/bin/python -m pytest -q "$@"
