@@ -76,7 +76,7 @@ RAY_MISSING = "the ray backend needs Ray: pip install 'letgo[ray]'"
 
 @dataclass(frozen=True)
 class RayExecutor:
-    """One Ray task per job. With ``address`` (``"auto"``, ``"HOST:6379"``, ``"ray://HOST:10001"``)
+    """One Ray task per job. With ``address`` (``"auto"``, ``"HOST:6379"``)
     it joins that cluster and leaves it running; without, it starts a local instance of
     ``workers`` CPUs (default: all) on the loopback interface and shuts it down after the map.
     Inside a Ray session someone else started (``ray.init`` already called) it uses that one."""
