@@ -32,8 +32,8 @@ class Executor(Protocol):
     def map(
         self, fn: Callable[[J], R], jobs: Sequence[J], progress: Progress | None = None
     ) -> list[R]:
-        """``[fn(j) for j in jobs]``, in job order. ``fn`` must be importable by name (a module
-        level function) and jobs picklable: both travel to other processes."""
+        """``[fn(j) for j in jobs]``, in job order. ``fn`` and the jobs must pickle (a module
+        level function, a builtin, a partial of one): they travel to other processes."""
         ...
 
 
