@@ -5,7 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 PYTHON=${PYTHON:-python3}
 [ -x .venv/bin/python ] || "$PYTHON" -m venv .venv
-.venv/bin/python -m pip install -q --disable-pip-version-check -e '.[test]'
+# With the ray extra: the tests run campaigns on a local Ray instance too (--backend ray).
+.venv/bin/python -m pip install -q --disable-pip-version-check -e '.[test,ray]'
 # ROS 1 for the node's tests (Debian packages, .venv-ros); LETGO_NO_ROS=1 skips them. In CI
 # a failure here fails the run: a silently skipped ROS test would hide a broken install.
 if [ "${LETGO_NO_ROS:-0}" != 1 ]; then

@@ -13,7 +13,7 @@ CORE = {
 ABOVE_CORE = (
     "letgo.sim", "letgo.cli", "letgo.bench", "letgo.plots", "letgo.synthetic", "letgo.evaluation",
     "letgo.report", "letgo.recording", "letgo.replay", "letgo.messages", "letgo.sinks",
-    "letgo.live", "letgo.ros1",
+    "letgo.live", "letgo.ros1", "letgo.execution",
 )  # fmt: skip
 MIDDLEWARE = ("rospy", "genpy", "actionlib", "std_msgs", "sensor_msgs", "std_srvs")
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-from collections.abc import Callable
 from contextlib import ExitStack
 from functools import partial
 from pathlib import Path
@@ -13,9 +12,10 @@ import numpy as np
 
 from letgo.classifier import GaussianDirectionClassifier
 from letgo.controller import ControllerConfig
+from letgo.execution import Executor, ProcessExecutor, Progress, map_trials
 from letgo.sim.handover import SimConfig, TrialResult, run_trial
 from letgo.sim.scenario import Scenario
-from letgo.sim.training import map_trials, recording_name
+from letgo.sim.training import recording_name
 from letgo.sinks import Sink, Tee
 
 if TYPE_CHECKING:
@@ -48,13 +48,26 @@ def _run(args: tuple, live: LiveView | None = None) -> TrialResult:
     return result
 
 
+def _jobs(
+    scenario: Scenario,
+    model_dict: dict | None,
+    controller_config: ControllerConfig | None,
+    sim_config: SimConfig | None,
+    record_dir: str | None = None,
+) -> list[tuple]:
+    return [
+        (t, i, s, model_dict, controller_config, sim_config, record_dir)
+        for i, (t, s) in enumerate(zip(scenario.trials, trial_seeds(scenario), strict=True))
+    ]
+
+
 def run_scenario(
     scenario: Scenario,
     model: GaussianDirectionClassifier | None,
     controller_config: ControllerConfig | None = None,
     sim_config: SimConfig | None = None,
-    workers: int | None = None,
-    progress: Callable[[int, int], None] | None = None,
+    executor: Executor | None = None,
+    progress: Progress | None = None,
     record_dir: Path | None = None,
     live: LiveView | None = None,
 ) -> list[TrialResult]:
@@ -62,19 +75,16 @@ def run_scenario(
 
     With ``record_dir``, each trial is recorded to ``record_dir/trial-NNNNN.mcap`` (the format
     of ``letgo collect``). With ``live``, every trial streams to that live view as it runs, in
-    this process, one trial at a time (``workers`` is then 1)."""
+    this process, one trial at a time (``executor`` is then ignored)."""
     md = None if model is None else model.to_dict()
     record = None
     if record_dir is not None:
         record_dir.mkdir(parents=True, exist_ok=True)
-        record = str(record_dir)
-    jobs = [
-        (t, i, s, md, controller_config, sim_config, record)
-        for i, (t, s) in enumerate(zip(scenario.trials, trial_seeds(scenario), strict=True))
-    ]
-    if live is not None:
-        return map_trials(partial(_run, live=live), jobs, 1, progress)
-    return map_trials(_run, jobs, workers, progress)
+        record = str(record_dir.resolve())  # jobs may run in another working directory
+    jobs = _jobs(scenario, md, controller_config, sim_config, record)
+    if live is not None:  # streamed from this process: one trial at a time, here
+        return map_trials(partial(_run, live=live), jobs, ProcessExecutor(1), progress)
+    return map_trials(_run, jobs, executor, progress)
 
 
 def write_results(results: list[TrialResult], out_dir: Path) -> Path:
@@ -90,8 +100,8 @@ def evaluate_scenarios(
     scenarios: list[Scenario],
     model: GaussianDirectionClassifier,
     controller_config: ControllerConfig,
-    workers: int | None = None,
-    progress: Callable[[int, int], None] | None = None,
+    executor: Executor | None = None,
+    progress: Progress | None = None,
 ) -> tuple[list, int]:
     """Simulate every trial once with releasing disabled and return its decision sequences
     (for the offline sweep of release rules) and the number of drops in trials that must not
@@ -102,22 +112,13 @@ def evaluate_scenarios(
     from letgo.sim.protocol import decision_sequence
 
     never = replace(controller_config, t_th_s=1e9)
+    md = model.to_dict()
+    # One map over all scenarios' trials: no pool drained (or Ray instance started) per file.
+    jobs = [job for sc in scenarios for job in _jobs(sc, md, never, None)]
+    results = map_trials(_run, jobs, executor, progress)
     sequences, drops = [], 0
-    trials = [(sc, t) for sc in scenarios for t in sc.trials]
-    done = 0
-    for sc in scenarios:
-        offset = done
-
-        def report(i: int, n: int, offset: int = offset) -> None:
-            if progress is not None:
-                progress(offset + i, len(trials))
-
-        results = run_scenario(sc, model, never, workers=workers, progress=report)
-        done += len(results)
-        for trial, r in zip(sc.trials, results, strict=True):
-            seq = decision_sequence(
-                trial, r, model.classes, never.release_direction, never.min_pull_N
-            )
-            sequences.append(seq)
-            drops += r.dropped and not seq.must_release
+    for (trial, *_), r in zip(jobs, results, strict=True):
+        seq = decision_sequence(trial, r, model.classes, never.release_direction, never.min_pull_N)
+        sequences.append(seq)
+        drops += r.dropped and not seq.must_release
     return sequences, drops
