@@ -136,3 +136,103 @@ def test_replay_of_a_letgo_recording(tmp_path: Path) -> None:
     assert (out / "forces.png").stat().st_size > 0
     assert (out / "posteriors.png").stat().st_size > 0
     assert summary["truncated"] is False
+
+
+BIOTAC_ROS1 = "int16 pac0\nint16 pac1\nint16 pdc\nint16 tac\nint16 tdc\nint16[] electrodes\n"
+EPOCH_NS = 1_797_198_439_123_456_789  # a ROS time in 2026: float seconds resolve ~0.2 us
+
+
+def _bag_from_recording(mcap: Path, bag: Path) -> None:
+    """What `rosbag record /rh/tactile /joint_states` would hold had the simulated hand been
+    real: BiotacAll (the current driver's definition) and JointState with the hold efforts as
+    the measured efforts, stamped in epoch time."""
+    from rosbags.rosbag1 import Writer
+    from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+
+    from letgo.frames import JOINT_NAMES
+    from letgo.recording import read_recording
+
+    rec = read_recording(mcap)
+    store = get_typestore(Stores.ROS1_NOETIC)
+    store.register(get_types_from_msg(BIOTAC_ROS1, "sr_robot_msgs/msg/Biotac"))
+    store.register(
+        get_types_from_msg(
+            "std_msgs/Header header\nsr_robot_msgs/Biotac[5] tactiles\n",
+            "sr_robot_msgs/msg/BiotacAll",
+        )
+    )
+    T = store.types
+    hold = np.asarray(rec.metadata["hold_efforts_Nm"], dtype=np.float64)
+    names = ["rh_" + j for j in JOINT_NAMES]
+    with Writer(bag) as w:
+        tac = w.add_connection("/rh/tactile", "sr_robot_msgs/msg/BiotacAll", typestore=store)
+        js = w.add_connection("/joint_states", "sensor_msgs/msg/JointState", typestore=store)
+        for seq, f in enumerate(rec.frames):
+            ns = EPOCH_NS + round(f.timestamp_s * 1e9)
+            stamp = T["builtin_interfaces/msg/Time"](sec=ns // 10**9, nanosec=ns % 10**9)
+            header = T["std_msgs/msg/Header"](seq=seq, stamp=stamp, frame_id="")
+            joints = T["sensor_msgs/msg/JointState"](
+                header=header, name=names, position=f.joint_positions_rad,
+                velocity=np.zeros(0), effort=hold,
+            )  # fmt: skip
+            w.write(js, ns, store.serialize_ros1(joints, "sensor_msgs/msg/JointState"))
+            sensors = []
+            for slot in ("FF", "MF", "RF", "LF", "TH"):
+                j = {"TH": 0, "FF": 1, "MF": 2}.get(slot)
+                el = f.electrodes_counts[j] if j is not None else np.zeros(19)
+                pdc = int(f.pdc_counts[j]) if j is not None else 0
+                sensors.append(T["sr_robot_msgs/msg/Biotac"](
+                    pac0=0, pac1=0, pdc=pdc, tac=0, tdc=0, electrodes=el.astype(np.int16),
+                ))  # fmt: skip
+            msg = T["sr_robot_msgs/msg/BiotacAll"](header=header, tactiles=sensors)
+            w.write(tac, ns, store.serialize_ros1(msg, "sr_robot_msgs/msg/BiotacAll"))
+
+
+def test_a_stream_bag_runs_the_whole_core_as_its_mcap_does(tmp_path: Path) -> None:
+    from letgo.classifier import GaussianDirectionClassifier
+    from letgo.recording import RecordingWriter
+    from letgo.replay import replay_bag_stream
+    from letgo.sim.handover import run_trial
+    from letgo.sim.scenario import parse_scenario
+
+    scenario = parse_scenario(
+        {"seed": 1, "trials": [{"object": {"shape": "cube", "mass": 0.05}, "perturbations": [
+            {"kind": "pull", "direction": "back", "magnitude": 4.0, "onset": 0.5,
+             "duration": 1.5, "rise": 0.3}]}]}
+    )  # fmt: skip
+    mcap = tmp_path / "trial.mcap"
+    with RecordingWriter(mcap) as writer:
+        run_trial(scenario.trials[0], 0, 1, None, recorder=writer)
+    bag = tmp_path / "trial.bag"
+    _bag_from_recording(mcap, bag)
+    model = GaussianDirectionClassifier.load(
+        Path(__file__).resolve().parents[1] / "docs" / "results" / "model.json"
+    )
+    want = replay_recording(mcap, model, tmp_path / "from_mcap")
+    # The recording's tare is t < -5.5 s and its calibration -5 to 0 s; it starts at -6.1 s.
+    got = replay_bag_stream(bag, model, tmp_path / "from_bag", (0.0, 0.6), (1.1, 6.1))
+    assert got["tactile_topic"] == "/rh/tactile" and got["joints_topic"] == "/joint_states"
+    assert got["hold_efforts"] is True
+    assert got["frames"] == want["frames"] > 250
+    assert got["events"] == want["events"] and got["released"] == want["released"]
+    assert got["release_time"] == pytest.approx(want["release_time"], abs=1e-6)
+    rows = [json.loads(x) for x in (tmp_path / "from_bag" / "decisions.jsonl").open()]
+    ref = [json.loads(x) for x in (tmp_path / "from_mcap" / "decisions.jsonl").open()]
+    assert [r["direction"] for r in rows] == [r["direction"] for r in ref]
+    np.testing.assert_allclose(
+        [r["forces_E_N"]["TH"] for r in rows], [r["forces_E_N"]["TH"] for r in ref], atol=1e-9
+    )
+    # The same through the command line, topics given by flags.
+    from letgo.cli import main
+
+    out = tmp_path / "cli"
+    argv = [
+        "replay", str(bag), "--model", str(Path(__file__).resolve().parents[1] / "docs" /
+        "results" / "model.json"), "--out", str(out), "--tactile-topic", "/rh/tactile",
+        "--joints-topic", "/joint_states", "--tare", "0:0.6", "--calibrate", "1.1:6.1",
+    ]  # fmt: skip
+    assert main(argv) == 0
+    assert (out / "decisions.jsonl").read_text() == (
+        tmp_path / "from_bag" / "decisions.jsonl"
+    ).read_text()
+    assert main([*argv[:-4], "--calibrate", "6:1"]) == 2  # an empty span is refused

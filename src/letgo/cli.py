@@ -306,16 +306,25 @@ def _cmd_train(args: argparse.Namespace) -> int:
 def _cmd_replay(args: argparse.Namespace) -> int:
     from pathlib import Path
 
-    from letgo.replay import ReplayError, replay_bag, replay_recording
+    from letgo.replay import ReplayError, replay_bag, replay_bag_stream, replay_recording
 
     path = Path(args.recording)
     try:
         if path.suffix == ".bag":
-            if args.model:
-                print("--model is ignored for ROS 1 bags (estimator only)", file=sys.stderr)
             if args.foxglove:
                 print("--foxglove streams .mcap replays only", file=sys.stderr)
-            summary = replay_bag(path, Path(args.out))
+            if args.calibrate is None:  # snapshots: the force estimator only
+                if args.model or args.tare:
+                    print("without --calibrate a bag gets the estimator only", file=sys.stderr)
+                summary = replay_bag(path, Path(args.out), args.tactile_topic)
+            else:
+                from letgo.classifier import GaussianDirectionClassifier
+
+                model = GaussianDirectionClassifier.load(args.model) if args.model else None
+                summary = replay_bag_stream(
+                    path, model, Path(args.out), args.tare or (0.0, 0.5), args.calibrate,
+                    args.tactile_topic, args.joints_topic,
+                )  # fmt: skip
         elif path.suffix == ".mcap":
             model = None
             if args.model:
@@ -360,6 +369,15 @@ def _cmd_ros1(args: argparse.Namespace) -> int:
     from letgo.ros1.player import main as play_main
 
     return play_main(args.rest)
+
+
+def _span(text: str) -> tuple[float, float]:
+    """``A:B`` seconds, for ``--tare`` and ``--calibrate``."""
+    try:
+        a, b = (float(x) for x in text.split(":"))
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(f"expected START:END in seconds, got {text!r}") from exc
+    return a, b
 
 
 def _add_live_options(parser: argparse.ArgumentParser, what: str) -> None:
@@ -460,8 +478,19 @@ def build_parser() -> argparse.ArgumentParser:
         "replay", help="replay a letgo .mcap through the core, or a ROS 1 .bag's BioTAC forces"
     )
     replay.add_argument("recording", help="a letgo .mcap recording or a ROS 1 .bag")
-    replay.add_argument("--model", help="a direction model (.mcap only)")
+    replay.add_argument("--model", help="a direction model")
     replay.add_argument("--out", required=True, help="output folder")
+    replay.add_argument("--tactile-topic", help=".bag: the BiotacAll topic (default: by type)")
+    replay.add_argument("--joints-topic", help=".bag: the JointState topic (default: by type)")
+    replay.add_argument(
+        "--tare", type=_span, metavar="A:B",
+        help=".bag: tare on seconds A to B from the first tactile message (default 0:0.5)",
+    )  # fmt: skip
+    replay.add_argument(
+        "--calibrate", type=_span, metavar="C:D",
+        help=".bag recorded at the sensor rate: calibrate on C to D s and run the whole core "
+        "on what follows (without: the force estimator only, for snapshot bags)",
+    )  # fmt: skip
     _add_live_options(replay, "the replay at the recorded timing (.mcap only)")
     replay.add_argument(
         "--speed", type=float, default=1.0, help="with --foxglove: times real time (default 1)"

@@ -6,6 +6,9 @@ the force estimator.
   recorded hold efforts, one step per handover frame), optionally with a direction model, and
   writes the decisions (``decisions.jsonl``) and the Fig. 10/11-like plots; optionally it
   streams the replay to a live view (:func:`stream_replay`, ``letgo replay --foxglove``).
+* :func:`replay_bag_stream` runs the whole core over a ROS 1 bag recorded from a hand at its
+  sensor rate (``BiotacAll`` and ``JointState``, topics by type or by name), with the tare and
+  calibration spans given in seconds.
 * :func:`read_tactile_bag` reads the ``sr_robot_msgs/BiotacAll`` messages of a ROS 1 bag (the
   type is registered from the definition stored in the bag itself, since ``sr_robot_msgs`` is
   installed nowhere), and :func:`replay_bag` runs them through the force estimator (Eq. 3-5)
@@ -30,7 +33,7 @@ from typing import TYPE_CHECKING, Any, Final
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.frames import FINGERS, N_ELECTRODES
+from letgo.frames import FINGERS, JOINT_NAMES, N_ELECTRODES, SensorFrame
 from letgo.messages import BIOTAC_ALL_SLOTS, SLOT_OF_FINGER, contact_force_topic
 
 if TYPE_CHECKING:
@@ -280,6 +283,115 @@ def read_tactile_bag(path: str | Path, topic: str | None = None) -> TactileLog:
     )
 
 
+JOINT_STATE_TYPE: Final = "sensor_msgs/msg/JointState"
+
+
+@dataclass(frozen=True)
+class JointLog:
+    """The ``sensor_msgs/JointState`` messages of one bag: times (s), the core's 15 joint
+    angles (rad) and, if the messages carry them, efforts (N m), in
+    :data:`letgo.frames.JOINT_NAMES` order."""
+
+    topic: str
+    timestamp_s: NDArray[np.float64]
+    positions_rad: NDArray[np.float64]
+    efforts_Nm: NDArray[np.float64] | None
+
+
+def read_joint_bag(path: str | Path, topic: str | None = None, prefix: str = "rh_") -> JointLog:
+    """Read a bag's joint states: ``topic``, or the one ``JointState`` topic naming all of the
+    core's joints (``prefix`` + ``FFJ1`` ...).
+
+    Raises:
+        ReplayError: no such topic, several candidates (named, pick one with a flag), or
+            messages that lack some of the joints.
+    """
+    from rosbags.rosbag1 import Reader
+    from rosbags.typesys import Stores, get_typestore
+
+    store = get_typestore(Stores.ROS1_NOETIC)
+    want = [prefix + j for j in JOINT_NAMES]
+    with Reader(Path(path)) as reader:
+        conns = [
+            c for c in reader.connections
+            if (c.topic == topic if topic else _ros2_name(c.msgtype) == JOINT_STATE_TYPE)
+        ]  # fmt: skip
+        if not conns:
+            what = f"no topic {topic!r}" if topic else f"no {JOINT_STATE_TYPE} topic"
+            raise ReplayError(f"{path}: {what}: the core needs joint angles")
+        by_topic: dict[str, list] = {}
+        for c, stamp, data in reader.messages(conns):
+            by_topic.setdefault(c.topic, []).append(
+                (stamp, store.deserialize_ros1(data, c.msgtype))
+            )
+    complete = {t: m for t, m in by_topic.items() if m and set(want) <= set(m[0][1].name)}
+    if not complete:
+        raise ReplayError(f"{path}: no JointState topic names all of {want}")
+    if len(complete) > 1:
+        raise ReplayError(f"{path}: several JointState topics {sorted(complete)}: choose one")
+    chosen, msgs = next(iter(complete.items()))
+    t, q, tau = [], [], []
+    for stamp, m in msgs:
+        idx = {n: i for i, n in enumerate(m.name)}
+        if not set(want) <= set(idx):
+            raise ReplayError(f"{path}: a {chosen} message lacks some of {want}")
+        sel = [idx[n] for n in want]
+        hs = m.header.stamp
+        t.append((hs.sec * 1_000_000_000 + hs.nanosec or stamp) * 1e-9)
+        q.append(np.asarray(m.position, dtype=float)[sel])
+        tau.append(np.asarray(m.effort, dtype=float)[sel] if len(m.effort) else None)
+    efforts = None if any(x is None for x in tau) else np.array(tau)
+    return JointLog(chosen, np.array(t), np.array(q), efforts)
+
+
+def replay_bag_stream(
+    path: str | Path,
+    model: Any,
+    out_dir: str | Path,
+    tare_s: tuple[float, float],
+    calibration_s: tuple[float, float],
+    tactile_topic: str | None = None,
+    joints_topic: str | None = None,
+) -> dict[str, Any]:
+    """Run the whole core over a ROS 1 bag recorded from a hand at its sensor rate (e.g.
+    ``rosbag record /rh/tactile /joint_states``), as :func:`replay_recording` does for a
+    letgo recording.
+
+    Each tactile message becomes a frame with the latest joint state at or before it. Times
+    are seconds from the first tactile message: tare on ``tare_s = (start, end)``, calibrate
+    on ``calibration_s``, with the mean measured ``JointState.effort`` over it as the hold
+    efforts (none if the messages carry no efforts), and step on every frame after it.
+    Writes ``decisions.jsonl`` and the plots like :func:`replay_recording`.
+    """
+    tactile = read_tactile_bag(path, tactile_topic)
+    joints = read_joint_bag(path, joints_topic)
+    (a, b), (c, d) = tare_s, calibration_s
+    if not (a < b <= c < d):
+        raise ReplayError(f"need tare start < end <= calibration start < end, got {tare_s}, "
+                          f"{calibration_s}")  # fmt: skip
+    t0 = float(tactile.timestamp_s[0])
+    k = np.searchsorted(joints.timestamp_s, tactile.timestamp_s, side="right") - 1
+    frames = [
+        SensorFrame.from_arrays(
+            t - t0 - d, tactile.finger_pdc[i], tactile.finger_electrodes[i], joints.positions_rad[j]
+        )
+        for i, (t, j) in enumerate(zip(tactile.timestamp_s, k, strict=True))
+        if j >= 0 and t - t0 >= a
+    ]
+    hold = None
+    if joints.efforts_Nm is not None:
+        rel = joints.timestamp_s - t0
+        in_calibration = (rel >= c) & (rel < d)
+        if in_calibration.any():
+            hold = joints.efforts_Nm[in_calibration].mean(axis=0)
+    steps = _run_core(frames, b - d, c - d, hold, model, path)
+    summary = _write_outputs(steps, model, Path(out_dir))
+    return {
+        "file": str(path), "tactile_topic": tactile.topic, "joints_topic": joints.topic,
+        "hold_efforts": hold is not None, **summary, "truncated": tactile.truncated,
+    }  # fmt: skip
+
+
 def _wanted(conn_topic: str, msgtype: str, topic: str | None) -> bool:
     if topic is not None:
         return conn_topic == topic
@@ -397,8 +509,6 @@ def replay_recording(
     Raises:
         ReplayError: the recording lacks the metadata needed to tare and calibrate.
     """
-    from letgo.controller import HandoverController
-    from letgo.plots import plot_forces, plot_posteriors
     from letgo.recording import read_recording
 
     rec = read_recording(path)
@@ -406,15 +516,44 @@ def replay_recording(
     missing = [k for k in ("tare_end_s", "calibration_start_s", "hold_efforts_Nm") if k not in meta]
     if missing:
         raise ReplayError(f"{path}: recording metadata lacks {', '.join(missing)}")
+    steps = _run_core(
+        rec.frames, meta["tare_end_s"], meta["calibration_start_s"],
+        np.asarray(meta["hold_efforts_Nm"]), model, path,
+    )  # fmt: skip
+    summary = _write_outputs(steps, model, Path(out_dir))
+    if live is not None:
+        stream_replay(rec, steps, tuple(model.classes) if model is not None else (), live)
+    return {"file": str(rec.path), **summary, "truncated": rec.truncated} | (
+        {} if live is None else {"streamed": True}
+    )
+
+
+def _run_core(
+    frames: Sequence[SensorFrame],
+    tare_end_s: float,
+    calibration_start_s: float,
+    hold_efforts_Nm: NDArray[np.float64] | None,
+    model: Any,
+    path: str | Path,
+) -> list[StepResult]:
+    """Tare on the frames before ``tare_end_s``, calibrate on those from
+    ``calibration_start_s`` to 0, step on every frame from 0 on."""
+    from letgo.controller import HandoverController
+
     ctl = HandoverController(model=model)
-    tare = [f for f in rec.frames if f.timestamp_s < meta["tare_end_s"]]
-    calib = [f for f in rec.frames if meta["calibration_start_s"] <= f.timestamp_s < 0.0]
+    tare = [f for f in frames if f.timestamp_s < tare_end_s]
+    calib = [f for f in frames if calibration_start_s <= f.timestamp_s < 0.0]
     if not tare or not calib:
         raise ReplayError(f"{path}: no tare or calibration frames (cut too early?)")
     ctl.tare(tare)
-    ctl.calibrate(calib, hold_efforts_Nm=np.asarray(meta["hold_efforts_Nm"]))
-    steps = [ctl.step(f) for f in rec.frames if f.timestamp_s >= 0.0]
-    out = Path(out_dir)
+    ctl.calibrate(calib, hold_efforts_Nm=hold_efforts_Nm)
+    return [ctl.step(f) for f in frames if f.timestamp_s >= 0.0]
+
+
+def _write_outputs(steps: Sequence[StepResult], model: Any, out: Path) -> dict[str, Any]:
+    """``decisions.jsonl`` and the Fig. 10/11 plots; the summary of the steps."""
+    from letgo.plots import plot_forces, plot_posteriors
+
     out.mkdir(parents=True, exist_ok=True)
     with (out / "decisions.jsonl").open("w") as fh:
         for r in steps:
@@ -429,23 +568,17 @@ def replay_recording(
             }
             fh.write(json.dumps(row) + "\n")
     plots = [out / "forces.png", out / "posteriors.png"]
-    classes = tuple(model.classes) if model is not None else ()
     if steps:
         plot_forces(steps, plots[0])
-        plot_posteriors(steps, classes, plots[1])
-    if live is not None:
-        stream_replay(rec, steps, classes, live)
+        plot_posteriors(steps, tuple(model.classes) if model is not None else (), plots[1])
     release = next((r.release_time_s for r in steps if r.release_time_s is not None), None)
     fault = next((r.fault for r in steps if r.fault is not None), None)
     return {
-        "file": str(rec.path),
         "frames": len(steps),
         "events": int(sum(r.event for r in steps)),
         "released": bool(steps and steps[-1].released),
         "release_time": release,
-        "truncated": rec.truncated,
         "fault": None if fault is None else str(fault),
         "out": str(out / "decisions.jsonl"),
         "plots": [str(p) for p in plots if p.exists()],
-        **({} if live is None else {"streamed": True}),
     }
