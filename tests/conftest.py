@@ -17,3 +17,23 @@ from letgo.synthetic import (  # noqa: F401  (re-exported for the tests)
 
 REAL_DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "real"
 """The real BioTAC recordings of ``../shared/data/real`` (never copied into the repo)."""
+
+REPO = Path(__file__).resolve().parents[1]
+RESULTS_MODEL = REPO / "docs" / "results" / "model.json"
+"""The committed campaign model (trained on the simulated cube)."""
+
+
+def record_pull(path: Path, direction: str, magnitude_N: float, seed: int = 1) -> Path:
+    """Simulate one pull on the cube (onset 0.5 s, rise 0.3 s, 1.5 s long; no direction model,
+    so nothing is released) and record it as ``letgo collect`` does."""
+    from letgo.recording import RecordingWriter
+    from letgo.sim.handover import run_trial
+    from letgo.sim.scenario import parse_scenario
+
+    pull = {"kind": "pull", "direction": direction, "magnitude": magnitude_N, "onset": 0.5,
+            "duration": 1.5, "rise": 0.3}  # fmt: skip
+    trial = {"object": {"shape": "cube", "mass": 0.05}, "perturbations": [pull]}
+    scenario = parse_scenario({"seed": seed, "trials": [trial]})
+    with RecordingWriter(path) as writer:
+        run_trial(scenario.trials[0], 0, seed, None, recorder=writer)
+    return path

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import REAL_DATA
+from conftest import REAL_DATA, RESULTS_MODEL, record_pull
 from letgo.replay import ReplayError, read_tactile_bag, replay_bag, replay_recording
 
 SHADOW_BAGS = REAL_DATA / "shadow_biotac_bags"
@@ -100,27 +100,7 @@ def test_truncated_bag_reads_partially(tmp_path: Path) -> None:
 
 
 def test_replay_of_a_letgo_recording(tmp_path: Path) -> None:
-    from letgo.recording import RecordingWriter
-    from letgo.sim.handover import run_trial
-    from letgo.sim.scenario import parse_scenario
-
-    scenario = parse_scenario(
-        {
-            "seed": 1,
-            "trials": [
-                {
-                    "object": {"shape": "cube", "mass": 0.05},
-                    "perturbations": [
-                        {"kind": "pull", "direction": "front", "magnitude": 2.0,
-                         "onset": 0.3, "duration": 0.8, "rise": 0.3}
-                    ],
-                }
-            ],
-        }
-    )  # fmt: skip
-    path = tmp_path / "trial.mcap"
-    with RecordingWriter(path) as writer:
-        run_trial(scenario.trials[0], 0, 1, None, recorder=writer)
+    path = record_pull(tmp_path / "trial.mcap", "front", 2.0)
     from letgo.recording import read_recording
 
     n_handover = sum(f.timestamp_s >= 0.0 for f in read_recording(path).frames)
@@ -190,24 +170,12 @@ def _bag_from_recording(mcap: Path, bag: Path) -> None:
 
 def test_a_stream_bag_runs_the_whole_core_as_its_mcap_does(tmp_path: Path) -> None:
     from letgo.classifier import GaussianDirectionClassifier
-    from letgo.recording import RecordingWriter
     from letgo.replay import replay_bag_stream
-    from letgo.sim.handover import run_trial
-    from letgo.sim.scenario import parse_scenario
 
-    scenario = parse_scenario(
-        {"seed": 1, "trials": [{"object": {"shape": "cube", "mass": 0.05}, "perturbations": [
-            {"kind": "pull", "direction": "back", "magnitude": 4.0, "onset": 0.5,
-             "duration": 1.5, "rise": 0.3}]}]}
-    )  # fmt: skip
-    mcap = tmp_path / "trial.mcap"
-    with RecordingWriter(mcap) as writer:
-        run_trial(scenario.trials[0], 0, 1, None, recorder=writer)
+    mcap = record_pull(tmp_path / "trial.mcap", "back", 4.0)
     bag = tmp_path / "trial.bag"
     _bag_from_recording(mcap, bag)
-    model = GaussianDirectionClassifier.load(
-        Path(__file__).resolve().parents[1] / "docs" / "results" / "model.json"
-    )
+    model = GaussianDirectionClassifier.load(RESULTS_MODEL)
     want = replay_recording(mcap, model, tmp_path / "from_mcap")
     # The recording's tare is t < -5.5 s and its calibration -5 to 0 s; it starts at -6.1 s.
     got = replay_bag_stream(bag, model, tmp_path / "from_bag", (0.0, 0.6), (1.1, 6.1))
@@ -227,9 +195,9 @@ def test_a_stream_bag_runs_the_whole_core_as_its_mcap_does(tmp_path: Path) -> No
 
     out = tmp_path / "cli"
     argv = [
-        "replay", str(bag), "--model", str(Path(__file__).resolve().parents[1] / "docs" /
-        "results" / "model.json"), "--out", str(out), "--tactile-topic", "/rh/tactile",
-        "--joints-topic", "/joint_states", "--tare", "0:0.6", "--calibrate", "1.1:6.1",
+        "replay", str(bag), "--model", str(RESULTS_MODEL), "--out", str(out),
+        "--tactile-topic", "/rh/tactile", "--joints-topic", "/joint_states",
+        "--tare", "0:0.6", "--calibrate", "1.1:6.1",
     ]  # fmt: skip
     assert main(argv) == 0
     assert (out / "decisions.jsonl").read_text() == (

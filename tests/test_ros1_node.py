@@ -23,12 +23,12 @@ from typing import Any
 import numpy as np
 import pytest
 
+from conftest import REPO, RESULTS_MODEL, record_pull
 from letgo.classifier import GaussianDirectionClassifier
-from letgo.recording import RecordingWriter, read_recording
+from letgo.recording import read_recording
 from letgo.replay import replay_recording
 
-REPO = Path(__file__).resolve().parents[1]
-MODEL = REPO / "docs" / "results" / "model.json"
+MODEL = RESULTS_MODEL
 PULL_ONSET_S = 0.5
 
 
@@ -100,27 +100,7 @@ def ros_env(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, str]
 @pytest.fixture(scope="module")
 def recording(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """A simulated 4 N backward pull on the cube, recorded as ``letgo collect`` does."""
-    from letgo.sim.handover import run_trial
-    from letgo.sim.scenario import parse_scenario
-
-    scenario = parse_scenario(
-        {
-            "seed": 1,
-            "trials": [
-                {
-                    "object": {"shape": "cube", "mass": 0.05},
-                    "perturbations": [
-                        {"kind": "pull", "direction": "back", "magnitude": 4.0,
-                         "onset": PULL_ONSET_S, "duration": 1.5, "rise": 0.3}
-                    ],
-                }
-            ],
-        }
-    )  # fmt: skip
-    path = tmp_path_factory.mktemp("stream") / "back_pull.mcap"
-    with RecordingWriter(path) as writer:
-        run_trial(scenario.trials[0], 0, 1, None, recorder=writer)
-    return path
+    return record_pull(tmp_path_factory.mktemp("stream") / "back_pull.mcap", "back", 4.0)
 
 
 def _handover(
