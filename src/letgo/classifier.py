@@ -32,7 +32,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from letgo.features import FEATURE_NAMES
+from letgo.features import FEATURE_NAMES, FEATURE_SETS
 
 DEFAULT_CLASSES: tuple[str, ...] = ("back", "front", "up", "down", "joint_grasp")
 """The paper's five events (Sect. 2.5), named from the receiver's viewpoint."""
@@ -173,8 +173,11 @@ class GaussianDirectionClassifier:
 
     @classmethod
     def from_dict(
-        cls, data: Mapping[str, Any], expect_feature_names: Sequence[str] = FEATURE_NAMES
+        cls, data: Mapping[str, Any], expect_feature_names: Sequence[str] | None = None
     ) -> GaussianDirectionClassifier:
+        """A model from :meth:`to_dict`'s content. ``expect_feature_names``: the layout it
+        must have; default any of :data:`letgo.features.FEATURE_SETS`."""
+
         def need(key: str, kind: type | tuple[type, ...]) -> Any:
             if key not in data:
                 raise ModelFileError(f"model file lacks the field {key!r}")
@@ -192,10 +195,15 @@ class GaussianDirectionClassifier:
             )
         classes = need("classes", list)
         names = need("feature_names", list)
-        if tuple(names) != tuple(expect_feature_names):
+        known = (
+            [tuple(expect_feature_names)]
+            if expect_feature_names is not None
+            else list(FEATURE_SETS.values())
+        )
+        if tuple(names) not in known:
             raise ModelFileError(
                 f"model feature layout {names} does not match this letgo's "
-                f"{list(expect_feature_names)}"
+                f"{[list(k) for k in known]}"
             )
         try:
             means = np.asarray(need("means", list), dtype=np.float64)

@@ -43,7 +43,7 @@ from letgo.events import (
 )
 from letgo.faults import Fault, FaultKind, FrameValidator
 from letgo.features import (
-    FEATURE_NAMES,
+    FEATURE_SETS,
     ConstantVelocityKalmanFilter,
     _angle_deviation,
     angle_deviation,
@@ -108,6 +108,26 @@ class ControllerConfig:
             estimated load 0.8 N away from rest, enough to count as a sustained pull (a false
             release); estimates of the absolute load are not trustworthy, only its changes.
         min_sustained_pull_N: see ``count_sustained_pull``.
+        feature_set: which features the classifier sees (:data:`letgo.features.FEATURE_SETS`):
+            ``"angles"`` is the paper's (per-finger force-direction deviations, Sect. 2.4);
+            ``"load"``, beyond the paper, the base-frame load force in newtons relative to rest
+            and its rate, which does not depend on the object's shape. A model must have been
+            trained with the same set.
+        load_kalman_process_psd: ``q`` of the constant-velocity filter of the ``load`` set
+            (N^2/s^3).
+        load_feature_noise_floor_N: floor on the standard deviation of that filter's ``R``.
+        classify_on: when the posterior is updated (Eq. 7-8) and the release rule runs.
+            ``"events"``: the paper's, only on frames whose load-force change exceeds ``f_th``
+            (Algorithm 1, line 14). ``"episode"``, beyond the paper: on every frame of an
+            episode, i.e. while the last load-force change is less than ``quiet_reset_s`` old.
+            A pull changes the load only while it rises, and the Eq. 6 statistic falls below
+            ``f_th`` on many frames of a slow or noisy rise, so on event frames only a pull
+            was often never identified before its episode ended. Episodes still begin only on
+            a load-force change, so a resting or steadily held object is never classified, and
+            a release still happens only on a frame with a load-force change (the frames in
+            between run the ``t_th`` clock): after a 10 N bump the grasp settled within 50 ms
+            at a load offset that the classifier took for ``back``, and the 0.3 s of episode
+            frames that followed would otherwise have released.
         min_pull_N: beyond the paper, a frame counts towards ``t_th`` of ``h*`` only once the
             load force has changed by at least this much since its episode began (newtons:
             each finger's estimate scaled by ``Calibration.force_scale``; 0 disables). The
@@ -141,6 +161,18 @@ class ControllerConfig:
     count_sustained_pull: bool = False
     min_pull_N: float = 0.5
     min_sustained_pull_N: float = 0.5
+    feature_set: str = "angles"
+    load_kalman_process_psd: float = 200.0
+    load_feature_noise_floor_N: float = 0.005
+    classify_on: str = "events"
+
+    def __post_init__(self) -> None:
+        if self.feature_set not in FEATURE_SETS:
+            raise ValueError(
+                f"feature_set {self.feature_set!r} is not one of {sorted(FEATURE_SETS)}"
+            )
+        if self.classify_on not in ("events", "episode"):
+            raise ValueError(f"classify_on {self.classify_on!r} is not 'events' or 'episode'")
 
 
 @dataclass(slots=True)  # not frozen: a frozen __init__ costs microseconds the loop lacks
@@ -154,7 +186,8 @@ class StepResult:
         load_force_B_N: ``(3,)`` ``sum_j ^B f_j``.
         load_change: ``Delta f_L`` of Eq. 6 (NaN while the window fills).
         event: ``load_change > f_th`` (line 14).
-        features: ``(12,)`` the Kalman state ``X`` (layout :data:`letgo.features.FEATURE_NAMES`).
+        features: the Kalman state ``X``: ``(12,)`` for the ``angles`` feature set (layout
+            :data:`letgo.features.FEATURE_NAMES`), ``(6,)`` for ``load``.
         posterior: ``(n_classes,)`` ``p(h | X)``, or None without a model.
         direction: the MAP class of the current episode, or None.
         efforts_Nm: ``(15,)`` joint efforts to command.
@@ -162,6 +195,9 @@ class StepResult:
         pull_N: how far the load force (newtons) has moved since the episode began.
         release_time_s: timestamp of the release, or None.
         fault: the latched fault, or None.
+        classified: whether this frame updated the posterior and the release rule (an event
+            frame, or with ``classify_on="episode"`` any frame of an episode); without a
+            model, whether it would have.
     """
 
     timestamp_s: float
@@ -178,6 +214,7 @@ class StepResult:
     release_time_s: float | None
     fault: Fault | None
     pull_N: float = 0.0
+    classified: bool = False
 
 
 @dataclass
@@ -202,6 +239,7 @@ class _Pipeline:
     prev_load_N: NDArray[np.float64] | None = None
     episode_load_N: NDArray[np.float64] | None = None  # load just before the episode began
     pull_N: float = 0.0
+    load_feature_window: TimeWindow | None = None  # newtons, for the "load" feature set
 
 
 class HandoverController:
@@ -227,8 +265,11 @@ class HandoverController:
         if model is not None:
             if not model.is_fitted:
                 raise ValueError("the direction model is not fitted")
-            if tuple(model.feature_names) != FEATURE_NAMES:
-                raise ValueError("the model's feature layout does not match this controller")
+            if tuple(model.feature_names) != FEATURE_SETS[self.config.feature_set]:
+                raise ValueError(
+                    f"the model's feature layout does not match this controller's feature set "
+                    f"{self.config.feature_set!r}"
+                )
             if self.config.release_direction not in model.classes:
                 raise ValueError(
                     f"release direction {self.config.release_direction!r} is not a model class "
@@ -349,6 +390,15 @@ class HandoverController:
             # feed-forward equals the efforts that held the grasp and taking over is seamless.
             for J, j, f in zip(jacs, self.kinematics.finger_joints, ref_B, strict=True):
                 residual[list(j)] = tau[list(j)] - f @ J
+        # R of the "load" feature set: the window-mean scaled load at rest.
+        lwin = TimeWindow(cfg.window_s, (3,))
+        loads = []
+        for ti, fi in zip(t, f_B, strict=True):
+            lwin.push(float(ti), scale @ fi)
+            loads.append(lwin.mean())
+        R_load = np.cov(np.array(loads), rowvar=False) + np.eye(3) * (
+            cfg.load_feature_noise_floor_N**2
+        )
         self.calibration = Calibration(
             sensor_rest=self.sensor_rest,
             reference_force_B_N=ref_B,
@@ -364,6 +414,7 @@ class HandoverController:
             duration_s=float(t[-1] - t[0]),
             n_frames=len(frames),
             scaled_to_newtons=hold_efforts_Nm is not None,
+            load_feature_noise_cov_N2=R_load,
         )
         self._hold_jacobians = forces[-1][2]
         self.reset()
@@ -390,7 +441,7 @@ class HandoverController:
                 cal.load_change_cov_N2, cfg.load_change_threshold, cfg.window_s
             ),
             feature_window=TimeWindow(cfg.window_s, (3, 3)),
-            kalman=ConstantVelocityKalmanFilter(cal.feature_noise_cov_rad2, cfg.kalman_process_psd),
+            kalman=self._make_filter(),
             bayes=(
                 RecursiveBayes(
                     len(self.model.classes), cfg.posterior_forgetting, cfg.posterior_floor
@@ -403,9 +454,20 @@ class HandoverController:
             rest_load=cal.estimated_force_B_N.sum(axis=0),
             scaled_load_window=TimeWindow(cfg.window_s / 2, (3,)),
             rest_scaled_load=cal.force_scale @ cal.estimated_force_B_N,
+            load_feature_window=TimeWindow(cfg.window_s, (3,)),
         )
         self.fault = None
         self.validator.reset()
+
+    def _make_filter(self) -> ConstantVelocityKalmanFilter:
+        cfg, cal = self.config, self.calibration
+        assert cal is not None
+        if cfg.feature_set == "angles":
+            return ConstantVelocityKalmanFilter(cal.feature_noise_cov_rad2, cfg.kalman_process_psd)
+        R = cal.load_feature_noise_cov_N2
+        if R is None:  # a calibration record from before the load feature set
+            R = np.eye(3) * cfg.load_feature_noise_floor_N**2
+        return ConstantVelocityKalmanFilter(R, cfg.load_kalman_process_psd)
 
     def clear_fault(self) -> None:
         """Re-arm after a fault: windows and filter restart (their data may be stale); the
@@ -455,27 +517,33 @@ class HandoverController:
         load = f_B.sum(axis=0)
         change = p.detector.update(t, load)  # lines 4-5
 
-        p.feature_window.push(t, f_E)  # line 3
-        # Per-finger quantities on Python floats from here: for 3 fingers and 6 angles, math
-        # is several times cheaper than numpy's per-call cost.
-        mean_E = p.feature_window.mean().tolist()
+        load_features = cfg.feature_set == "load"
+        gate = cfg.min_pull_N > 0.0 and cal.scaled_to_newtons
+        if gate or cfg.count_sustained_pull or load_features:
+            p.load_N = cal.force_scale @ f_B  # load force in newtons (per-finger scaled)
         if p.last_t is not None:
             p.kalman.predict(t - p.last_t)  # line 12
-        min_sq, in_contact = cfg.min_contact_force_N**2, True
-        for fx, fy, fz in mean_E:  # a loop: a third of the cost of all() over a generator
-            if not fx * fx + fy * fy + fz * fz >= min_sq:  # "not >=": a NaN is no contact
-                in_contact = False
-                break
-        if in_contact:
-            theta = _angle_deviation(mean_E, cal.rest_angles_rad.tolist())  # lines 6-11
-            p.kalman.update(theta)  # line 13
+        if load_features:  # beyond the paper: ControllerConfig.feature_set
+            assert p.load_feature_window is not None and p.load_N is not None
+            p.load_feature_window.push(t, p.load_N)
+            p.kalman.update((p.load_feature_window.mean() - p.rest_scaled_load).tolist(), False)
+        else:
+            p.feature_window.push(t, f_E)  # line 3
+            # Per-finger quantities on Python floats from here: for 3 fingers and 6 angles,
+            # math is several times cheaper than numpy's per-call cost.
+            mean_E = p.feature_window.mean().tolist()
+            min_sq, in_contact = cfg.min_contact_force_N**2, True
+            for fx, fy, fz in mean_E:  # a loop: a third of the cost of all() over a generator
+                if not fx * fx + fy * fy + fz * fz >= min_sq:  # "not >=": a NaN is no contact
+                    in_contact = False
+                    break
+            if in_contact:
+                theta = _angle_deviation(mean_E, cal.rest_angles_rad.tolist())  # lines 6-11
+                p.kalman.update(theta)  # line 13
         p.last_t = t
         X = p.kalman.x  # a new array each step
 
         event = p.detector.is_event(change)  # line 14
-        gate = cfg.min_pull_N > 0.0 and cal.scaled_to_newtons
-        if gate or cfg.count_sustained_pull:
-            p.load_N = cal.force_scale @ f_B  # load force in newtons (per-finger scaled)
         if cfg.count_sustained_pull:
             assert p.scaled_load_window is not None
             p.scaled_load_window.push(t, p.load_N)
@@ -486,6 +554,11 @@ class HandoverController:
                 p.release.new_episode()
                 p.episode_load_N = p.prev_load_N if p.prev_load_N is not None else p.load_N
             p.last_event_t = t
+        # Line 14, or beyond the paper every frame of an episode (ControllerConfig.classify_on).
+        classify = event or (
+            cfg.classify_on == "episode" and t - p.last_event_t < cfg.quiet_reset_s - 1e-9
+        )
+        if classify:
             if p.bayes is not None and self.model is not None:
                 posterior = p.bayes.update(self.model.log_likelihood(X))  # line 15, Eq. 7-8
                 post = posterior.tolist()
@@ -510,7 +583,9 @@ class HandoverController:
                     d = p.load_N - base  # type: ignore[operator]
                     p.pull_N = math.sqrt(float(d @ d))
                     weak = p.pull_N < cfg.min_pull_N
-                p.release.update(t, RETURNING if returning or weak else p.direction)  # l. 17-21
+                p.release.update(  # lines 17-21
+                    t, RETURNING if returning or weak else p.direction, event
+                )
                 if cfg.count_sustained_pull:
                     assert p.scaled_load_window is not None
                     dev_N = p.scaled_load_window.mean() - p.rest_scaled_load
@@ -547,5 +622,5 @@ class HandoverController:
         p.prev_load_N = p.load_N
         return StepResult(
             t, f_E, f_B, load, change, event, X, p.posterior, p.direction, efforts,
-            p.release.released, p.release.release_time_s, None, p.pull_N,
+            p.release.released, p.release.release_time_s, None, p.pull_N, classify,
         )  # fmt: skip

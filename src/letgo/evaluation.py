@@ -55,6 +55,14 @@ class DecisionSequence:
     release_direction: list[str | None] | None = None
     """What the release rule sees per frame, where the controller gates ``h*`` (e.g. a pull
     too weak for ``ControllerConfig.min_pull_N``); default: ``direction``."""
+    classified: NDArray[np.bool_] | None = None
+    """The frames on which the classifier updated (``StepResult.classified``): with
+    ``ControllerConfig.classify_on="episode"`` also frames without an event; default:
+    ``event``. Episodes still begin at events."""
+
+    def updated(self) -> NDArray[np.bool_]:
+        """Per frame, whether the posterior and the release rule were updated."""
+        return self.event if self.classified is None else self.classified
 
 
 HOLDING_STATES = ("joint_grasp", "relax")
@@ -94,15 +102,18 @@ def first_consistent(
     current: str | None = None
     t_star = 0.0
     last_event = -math.inf
-    for t, ev, d in zip(seq.t_s, seq.event, directions, strict=True):
-        if not ev or d is None or t < from_s:
+    for t, ev, up, d in zip(seq.t_s, seq.event, seq.updated(), directions, strict=True):
+        if not up or d is None or t < from_s:
             continue
-        if t - last_event >= quiet_reset_s:
-            current = None
-        last_event = t
+        if ev:  # episodes begin at load-force changes only, as in the controller
+            if t - last_event >= quiet_reset_s:
+                current = None
+            last_event = t
         if d != current:
             current, t_star = d, t
-        if t - t_star >= t_th_s - 1e-9 and (targets is None or d in targets):
+        # Decisions (like the controller's releases) happen on event frames only; the frames
+        # classified in between (classify_on="episode") run the clock.
+        if ev and t - t_star >= t_th_s - 1e-9 and (targets is None or d in targets):
             return d, float(t)
     return None
 
@@ -129,12 +140,13 @@ def sprt_release(
     threshold = math.log(1.0 / alpha)
     lam = 0.0
     last_event = -math.inf
-    for t, ev, lp in zip(seq.t_s, seq.event, seq.log_posterior, strict=True):
-        if not ev or not np.isfinite(lp).all():
+    for t, ev, up, lp in zip(seq.t_s, seq.event, seq.updated(), seq.log_posterior, strict=True):
+        if not up or not np.isfinite(lp).all():
             continue
-        if t - last_event >= quiet_reset_s:
-            lam = 0.0
-        last_event = t
+        if ev:
+            if t - last_event >= quiet_reset_s:
+                lam = 0.0
+            last_event = t
         lam = max(0.0, lam + (lp[k] - lp[others].max()) / dependence_frames)
         if lam >= threshold:
             return float(t)

@@ -42,6 +42,30 @@ FEATURE_NAMES: tuple[str, ...] = tuple(
 
 N_ANGLES = 6
 
+LOAD_FEATURE_NAMES: tuple[str, ...] = (
+    "load_x", "load_y", "load_z", "dload_x", "dload_y", "dload_z"
+)  # fmt: skip
+"""Layout of the 6-dimensional *load* feature vector (beyond the paper, see
+:data:`FEATURE_SETS`): the Kalman state of the window-mean load force in the base frame
+(newtons, each finger's estimate scaled by ``Calibration.force_scale``) minus its calibrated
+resting value, and its rate (N/s)."""
+
+FEATURE_SETS: dict[str, tuple[str, ...]] = {"angles": FEATURE_NAMES, "load": LOAD_FEATURE_NAMES}
+"""The feature sets a controller can compute (``ControllerConfig.feature_set``).
+
+* ``angles`` — the paper's (Sect. 2.4, Algorithm 1 lines 6-13): per finger the azimuth and
+  elevation deviations of the fingertip force from rest, in the fingertip frame, and their
+  rates.
+* ``load`` — beyond the paper: the base-frame load force ``sum_j s_j ^B f_j`` (the same sum as
+  Eq. 6, in newtons) minus its resting value, and its rate. Why: quasi-statically the fingers'
+  forces on the object balance the receiver's, so the change of their sum points against the
+  receiver's pull whatever the object's shape, while the per-finger angle deviations depend on
+  the contact geometry. Trained on the cube, the angle features classified most pulls on the
+  simulated cylinder and octagonal prism as ``relax`` or not at all (docs/design.md), while
+  the mean direction of the load change during a back or front pull's rise differed between
+  the three objects by at most about 15 degrees.
+"""
+
 
 def wrap_angle(a: NDArray[np.float64] | float) -> NDArray[np.float64]:
     """Wrap to ``[-pi, pi)``."""

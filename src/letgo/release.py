@@ -51,14 +51,22 @@ class ReleaseRule:
         self.direction = None
         self.t_star_s = None
 
-    def update(self, t_s: float, direction: str) -> bool:
-        """Lines 16-21 on an event frame with MAP direction ``direction``; returns released."""
+    def update(self, t_s: float, direction: str, may_release: bool = True) -> bool:
+        """Lines 16-21 on an event frame with MAP direction ``direction``; returns released.
+
+        ``may_release=False`` (beyond the paper, for frames classified between load-force
+        changes, ``ControllerConfig.classify_on="episode"``): the frame runs the clock but
+        cannot release; the release waits for a frame with a change."""
         if self.released:
             return True
         if direction != self.direction or self.t_star_s is None:
             self.direction = direction
             self.t_star_s = t_s
-        if direction == self.target and t_s - self.t_star_s >= self.t_th_s - _TIME_TOL_S:
+        if (
+            may_release
+            and direction == self.target
+            and t_s - self.t_star_s >= self.t_th_s - _TIME_TOL_S
+        ):
             self.released = True
             self.release_time_s = t_s
         return self.released

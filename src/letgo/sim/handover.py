@@ -341,7 +341,7 @@ def run_trial(
     t_end = max(p.end for p in trial.perturbations) + cfg.tail_s
     series: dict[str, list[Any]] = {
         k: [] for k in ("t", "force_E_N", "true_force_N", "load_change", "event", "posterior",
-                        "direction", "pull_N", "object_pos_m", "efforts_Nm")
+                        "direction", "pull_N", "object_pos_m", "efforts_Nm", "classified")
     }  # fmt: skip
     steps: list[StepResult] = []
     release_t: float | None = None
@@ -382,6 +382,7 @@ def run_trial(
             "pull_N": r.pull_N,
             "object_pos_m": sim.data.xpos[sim._obj_body].tolist(),
             "efforts_Nm": r.efforts_Nm.tolist(),
+            "classified": r.classified,
         }
         for key, value in row.items():
             series[key].append(value)

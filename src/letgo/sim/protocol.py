@@ -145,7 +145,10 @@ def decision_sequence(
     last = trial.perturbations[-1]
     must_release = label in ("back", "sequence")
     onset = last.onset if label == "sequence" else trial.perturbations[0].onset
-    directions = [d if e else None for d, e in zip(s["direction"], s["event"], strict=True)]
+    # The frames the classifier updated on: event frames (the paper), or every frame of an
+    # episode (ControllerConfig.classify_on="episode"); series without the flag are the former.
+    classified = s.get("classified") or s["event"]
+    directions = [d if c else None for d, c in zip(s["direction"], classified, strict=True)]
     # The controller's pull gate (ControllerConfig.min_pull_N) as its release rule saw it.
     gated = [
         "<weak>" if d == release_direction and pull < min_pull_N else d
@@ -162,4 +165,5 @@ def decision_sequence(
         classes=classes,
         meta={"object": trial.object.shape, "name": trial.name, "dropped": result.dropped},
         release_direction=gated,
+        classified=np.asarray(classified, dtype=bool),
     )

@@ -22,11 +22,12 @@ from numpy.typing import NDArray
 import letgo
 from letgo.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
 from letgo.controller import ControllerConfig, HandoverController, StepResult
+from letgo.features import FEATURE_SETS
 from letgo.sim.handover import SimConfig, TrialResult, run_trial
 from letgo.sim.scenario import Scenario, Trial, parse_scenario
 
 DIRECTIONAL = ("back", "front", "up", "down")
-TRAINING_SET_VERSION = 3
+TRAINING_SET_VERSION = 4
 """Bumped whenever :func:`training_scenario` or the labelling changes (the cache key)."""
 RELAX = "relax"
 """Beyond the paper's five events: the receiver letting go of a pull. While the forces swing
@@ -92,13 +93,14 @@ def training_samples(
                 if p.onset + p.rise <= t < p.end - p.rise:
                     X.append(r.features)
                     y.append(label)
-            elif r.event and p.onset <= t < p.end - p.rise:
+            elif r.classified and p.onset <= t < p.end - p.rise:
                 X.append(r.features)
                 y.append(label)
-            elif r.event and p.end - p.rise <= t < p.end + RELAX_TAIL_S:
+            elif r.classified and p.end - p.rise <= t < p.end + RELAX_TAIL_S:
                 X.append(r.features)
                 y.append(RELAX)
-    return np.array(X).reshape(-1, 12), y
+    dim = len(steps[0].features) if steps else 12
+    return np.array(X).reshape(-1, dim), y
 
 
 def _run_one(
@@ -152,7 +154,9 @@ def train_model(
     parts = map_trials(_run_one, jobs, workers, progress)
     X = np.concatenate([p[0] for p in parts])
     y = [label for p in parts for label in p[1]]
-    model = GaussianDirectionClassifier(TRAINING_CLASSES).fit(X, y)
+    model = GaussianDirectionClassifier(
+        TRAINING_CLASSES, feature_names=FEATURE_SETS[ccfg.feature_set]
+    ).fit(X, y)
     model.metadata = {
         "letgo_version": letgo.__version__,
         "trained_on": sorted({t.object.shape for t in scenario.trials}),
@@ -264,7 +268,9 @@ def train_from_dataset(
     parts = map_trials(_samples_from, [(f, ccfg) for f in files], workers, progress)
     X = np.concatenate([p[0] for p in parts])
     y = [label for p in parts for label in p[1]]
-    model = GaussianDirectionClassifier(TRAINING_CLASSES).fit(X, y)
+    model = GaussianDirectionClassifier(
+        TRAINING_CLASSES, feature_names=FEATURE_SETS[ccfg.feature_set]
+    ).fit(X, y)
     model.metadata = {
         "letgo_version": letgo.__version__,
         "dataset": str(dataset),
