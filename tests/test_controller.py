@@ -1,4 +1,7 @@
-"""The streaming controller: calibration, the whole of Algorithm 1, and every fault case."""
+"""The streaming controller: calibration, the whole of Algorithm 1, and every fault case.
+
+These run the paper's method (``ControllerConfig.paper()``); ``test_beyond_paper.py`` runs
+the defaults (per-finger force features, classification over the episode)."""
 
 from __future__ import annotations
 
@@ -21,7 +24,7 @@ perturbation = perturbation_frames
 
 def calibrated(model: GaussianDirectionClassifier | None = None, **config) -> HandoverController:
     rng = np.random.default_rng(7)
-    ctl = HandoverController(model=model, config=ControllerConfig(**config))
+    ctl = HandoverController(model=model, config=ControllerConfig.paper(**config))
     ctl.tare(rest_frames(0.0, 1.0, rng))
     ctl.calibrate(grasp_frames(1.0, 5.0, rng))
     return ctl
@@ -210,7 +213,7 @@ def test_wrong_shapes_raise() -> None:
 
 def test_model_must_match_config(model: GaussianDirectionClassifier) -> None:
     with pytest.raises(ValueError, match="release direction"):
-        HandoverController(model=model, config=ControllerConfig(release_direction="sideways"))
+        HandoverController(model=model, config=ControllerConfig.paper(release_direction="sideways"))
 
 
 def test_non_finite_posterior_faults_instead_of_deciding(

@@ -15,14 +15,17 @@ from typing import Any
 import numpy as np
 
 from letgo.classifier import DEFAULT_CLASSES
-from letgo.controller import HandoverController
+from letgo.controller import ControllerConfig, HandoverController
 from letgo.synthetic import DT_S, grasp_frames, perturbation_frames, train_synthetic_model
 
 
-def bench_core(n_frames: int = 10_000, seed: int = 0) -> dict[str, Any]:
-    """Time ``HandoverController.step`` over at least ``n_frames`` frames."""
-    model, tare, calib = train_synthetic_model(seed)
-    ctl = HandoverController(model=model)
+def bench_core(
+    n_frames: int = 10_000, seed: int = 0, config: ControllerConfig | None = None
+) -> dict[str, Any]:
+    """Time ``HandoverController.step`` over at least ``n_frames`` frames (``config``:
+    default ``ControllerConfig()``)."""
+    model, tare, calib = train_synthetic_model(seed, config=config)
+    ctl = HandoverController(model=model, config=config)
     ctl.tare(tare)
     ctl.calibrate(calib)
     rng = np.random.default_rng(seed + 1)

@@ -15,7 +15,7 @@ Two kinds of rest, because Eq. 4 and the rest of the algorithm need different on
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -79,9 +79,10 @@ class Calibration:
         rest_angles_rad: ``(3, 2)`` azimuth/elevation of ``rest_force_E_N`` (feature frame).
         load_change_cov_N2: ``(3, 3)`` covariance of ``<W^1> - <W^2>`` at rest (Eq. 6).
         feature_noise_cov_rad2: ``(6, 6)`` covariance of ``vartheta`` at rest: ``R``.
-        load_feature_noise_cov_N2: ``(3, 3)`` covariance at rest of the window-mean scaled load
-            force (the measurement of the ``load`` feature set): its ``R``. None in records
-            written before that feature set existed.
+        feature_noise_covs: ``R`` of the Kalman filter of each feature set beyond the
+            paper's (``load``: ``(3, 3)`` covariance at rest of the window-mean scaled load in
+            N^2; ``fingers``: ``(9, 9)`` of the normalised per-finger forces); empty in records
+            written before those feature sets existed.
         duration_s: length of the calibration data.
         n_frames: number of frames used.
         scaled_to_newtons: whether ``force_scale`` came from known hold efforts (Eq. 1), so
@@ -101,7 +102,7 @@ class Calibration:
     duration_s: float
     n_frames: int
     scaled_to_newtons: bool = False
-    load_feature_noise_cov_N2: NDArray[np.float64] | None = None
+    feature_noise_covs: dict[str, NDArray[np.float64]] = field(default_factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         out: dict[str, Any] = {"sensor_rest": self.sensor_rest.to_dict()}
@@ -120,8 +121,9 @@ class Calibration:
         out["duration_s"] = self.duration_s
         out["n_frames"] = self.n_frames
         out["scaled_to_newtons"] = self.scaled_to_newtons
-        if self.load_feature_noise_cov_N2 is not None:
-            out["load_feature_noise_cov_N2"] = np.asarray(self.load_feature_noise_cov_N2).tolist()
+        out["feature_noise_covs"] = {
+            k: np.asarray(v).tolist() for k, v in self.feature_noise_covs.items()
+        }
         return out
 
     @classmethod
@@ -141,11 +143,10 @@ class Calibration:
                 duration_s=float(d["duration_s"]),
                 n_frames=int(d["n_frames"]),
                 scaled_to_newtons=bool(d.get("scaled_to_newtons", False)),
-                load_feature_noise_cov_N2=(
-                    None
-                    if d.get("load_feature_noise_cov_N2") is None
-                    else np.asarray(d["load_feature_noise_cov_N2"], float).reshape(3, 3)
-                ),
+                feature_noise_covs={
+                    str(k): np.asarray(v, float)
+                    for k, v in dict(d.get("feature_noise_covs", {})).items()
+                },
             )
         except (KeyError, ValueError, TypeError) as exc:
             raise CalibrationError(f"malformed calibration record: {exc}") from exc

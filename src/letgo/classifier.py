@@ -54,6 +54,14 @@ class GaussianDirectionClassifier:
             (``Sigma + r * tr(Sigma)/d * I``), plus ``min_variance`` absolute: keeps
             covariances invertible when a class has few samples or a constant feature.
         min_variance: absolute variance floor per feature.
+        pooling: beyond the paper, ``lambda`` in [0, 1]: each class's covariance becomes
+            ``(1 - lambda) Sigma^j + lambda Sigma_pooled``, with ``Sigma_pooled`` the
+            sample-weighted mean of the (regularised) class covariances. 0 is the paper's
+            one Gaussian per class with its own covariance; 1 gives every class the same
+            covariance (linear discriminant analysis). Why: trained on the cube only, a
+            feature vector from another object lies outside every class, and with separate
+            covariances the class with the broadest one (in simulation ``relax``) then wins
+            whatever the direction; with a shared covariance the nearest mean wins.
     """
 
     def __init__(
@@ -62,9 +70,13 @@ class GaussianDirectionClassifier:
         regularization: float = 1e-2,
         min_variance: float = 1e-6,
         feature_names: Sequence[str] = FEATURE_NAMES,
+        pooling: float = 0.0,
     ) -> None:
         if len(set(classes)) != len(classes) or len(classes) < 2:
             raise ValueError("need at least two distinct class names")
+        if not 0.0 <= pooling <= 1.0:
+            raise ValueError("pooling must be in [0, 1]")
+        self.pooling = float(pooling)
         self.classes: tuple[str, ...] = tuple(classes)
         self.feature_names: tuple[str, ...] = tuple(feature_names)
         self.regularization = float(regularization)
@@ -103,6 +115,10 @@ class GaussianDirectionClassifier:
         self.means_ = np.array(means)
         self.covariances_ = np.array(covs)
         self.n_samples_ = np.array(counts, dtype=np.int64)
+        if self.pooling > 0.0:
+            weights = self.n_samples_ / self.n_samples_.sum()
+            pooled = np.einsum("c,cij->ij", weights, self.covariances_)
+            self.covariances_ = (1.0 - self.pooling) * self.covariances_ + self.pooling * pooled
         self._prepare()
         return self
 
@@ -160,6 +176,7 @@ class GaussianDirectionClassifier:
             "feature_names": list(self.feature_names),
             "regularization": self.regularization,
             "min_variance": self.min_variance,
+            "pooling": self.pooling,
             "means": self.means_.tolist(),
             "covariances": self.covariances_.tolist(),
             "n_samples": self.n_samples_.tolist(),
@@ -224,6 +241,7 @@ class GaussianDirectionClassifier:
             float(data.get("regularization", 1e-2)),
             float(data.get("min_variance", 1e-6)),
             names,
+            float(data.get("pooling", 0.0)),
         )
         model.means_, model.covariances_, model.n_samples_ = means, covs, counts
         model.metadata = dict(data.get("metadata", {}))

@@ -24,9 +24,11 @@ configuration, no feedback from sensors it cannot trust) and never releases, unt
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -111,11 +113,15 @@ class ControllerConfig:
         feature_set: which features the classifier sees (:data:`letgo.features.FEATURE_SETS`):
             ``"angles"`` is the paper's (per-finger force-direction deviations, Sect. 2.4);
             ``"load"``, beyond the paper, the base-frame load force in newtons relative to rest
-            and its rate, which does not depend on the object's shape. A model must have been
-            trained with the same set.
+            and its rate, which does not depend on the object's shape; ``"fingers"``, beyond
+            the paper, each finger's base-frame force relative to rest, divided by its resting
+            length, and the rates. A model must have been trained with the same set.
         load_kalman_process_psd: ``q`` of the constant-velocity filter of the ``load`` set
             (N^2/s^3).
         load_feature_noise_floor_N: floor on the standard deviation of that filter's ``R``.
+        finger_kalman_process_psd: ``q`` of the filter of the ``fingers`` set (1/s^3).
+        finger_feature_noise_floor: floor on the standard deviation of that filter's ``R``
+            (a fraction of the resting force).
         classify_on: when the posterior is updated (Eq. 7-8) and the release rule runs.
             ``"events"``: the paper's, only on frames whose load-force change exceeds ``f_th``
             (Algorithm 1, line 14). ``"episode"``, beyond the paper: on every frame of an
@@ -123,11 +129,17 @@ class ControllerConfig:
             A pull changes the load only while it rises, and the Eq. 6 statistic falls below
             ``f_th`` on many frames of a slow or noisy rise, so on event frames only a pull
             was often never identified before its episode ended. Episodes still begin only on
-            a load-force change, so a resting or steadily held object is never classified, and
-            a release still happens only on a frame with a load-force change (the frames in
-            between run the ``t_th`` clock): after a 10 N bump the grasp settled within 50 ms
-            at a load offset that the classifier took for ``back``, and the 0.3 s of episode
-            frames that followed would otherwise have released.
+            a load-force change, so a resting or steadily held object is never classified.
+        release_min_event_frames: beyond the paper, a release needs at least this many frames
+            with a load-force change among those on which ``h*`` has held for ``t_th``
+            (:class:`letgo.release.ReleaseRule`). With ``classify_on="events"`` every counted
+            frame is one, so 1 is the paper's rule. In episode mode a 10 N bump's two event
+            frames were followed by a settled load offset that the (load-feature) classifier
+            took for ``back`` for the rest of the episode.
+        covariance_pooling, covariance_regularization: how a model is fitted for this
+            configuration (:class:`letgo.classifier.GaussianDirectionClassifier`
+            ``pooling`` and ``regularization``; used by :func:`letgo.sim.training.train_model`).
+            The paper fits one Gaussian per class (pooling 0).
         min_pull_N: beyond the paper, a frame counts towards ``t_th`` of ``h*`` only once the
             load force has changed by at least this much since its episode began (newtons:
             each finger's estimate scaled by ``Calibration.force_scale``; 0 disables). The
@@ -161,10 +173,46 @@ class ControllerConfig:
     count_sustained_pull: bool = False
     min_pull_N: float = 0.5
     min_sustained_pull_N: float = 0.5
-    feature_set: str = "angles"
+    feature_set: str = "fingers"
     load_kalman_process_psd: float = 200.0
     load_feature_noise_floor_N: float = 0.005
-    classify_on: str = "events"
+    finger_kalman_process_psd: float = 20.0
+    finger_feature_noise_floor: float = 0.002
+    classify_on: str = "episode"
+    release_min_event_frames: int = 2
+    covariance_pooling: float = 1.0
+    covariance_regularization: float = 0.1
+
+    @classmethod
+    def paper(cls, **changes: Any) -> ControllerConfig:
+        """The paper's method where letgo's defaults go beyond it: the angle features
+        (Sect. 2.4), classification on load-force-change frames only (Algorithm 1, line 14),
+        the plain ``t_th`` rule and one Gaussian per class with its own covariance
+        (Sect. 2.5). The other departures (``docs/design.md``) stay."""
+        base: dict[str, Any] = {
+            "feature_set": "angles",
+            "classify_on": "events",
+            "release_min_event_frames": 1,
+            "covariance_pooling": 0.0,
+            "covariance_regularization": 0.01,
+        }
+        return cls(**{**base, **changes})
+
+    def for_model(self, model: GaussianDirectionClassifier) -> ControllerConfig:
+        """This configuration with the feature pipeline ``model`` was trained with (its
+        feature set, and when the model records it, when it was classified): a model's
+        features mean nothing under another pipeline. Everything else is kept."""
+        names = tuple(model.feature_names)
+        feature_set = next((k for k, v in FEATURE_SETS.items() if v == names), None)
+        if feature_set is None:
+            raise ValueError(f"the model's feature layout {list(names)} is not a known set")
+        trained = dict(model.metadata.get("controller_config") or {})
+        # Models from before these switches were trained on event frames only.
+        classify_on = str(trained.get("classify_on", "events"))
+        changes: dict[str, Any] = {"feature_set": feature_set, "classify_on": classify_on}
+        if classify_on == "events" and "release_min_event_frames" not in trained:
+            changes["release_min_event_frames"] = 1
+        return dataclasses.replace(self, **changes)
 
     def __post_init__(self) -> None:
         if self.feature_set not in FEATURE_SETS:
@@ -240,6 +288,7 @@ class _Pipeline:
     episode_load_N: NDArray[np.float64] | None = None  # load just before the episode began
     pull_N: float = 0.0
     load_feature_window: TimeWindow | None = None  # newtons, for the "load" feature set
+    inv_rest_length: NDArray[np.float64] = field(default_factory=lambda: np.ones((3, 1)))
 
 
 class HandoverController:
@@ -399,6 +448,16 @@ class HandoverController:
         R_load = np.cov(np.array(loads), rowvar=False) + np.eye(3) * (
             cfg.load_feature_noise_floor_N**2
         )
+        # R of the "fingers" feature set: the window-mean normalised per-finger forces at rest.
+        fwin = TimeWindow(cfg.window_s, (3, 3))
+        rel = []
+        inv_len = 1.0 / np.linalg.norm(est_B, axis=1, keepdims=True)
+        for ti, fi in zip(t, f_B, strict=True):
+            fwin.push(float(ti), fi)
+            rel.append(((fwin.mean() - est_B) * inv_len).ravel())
+        R_fingers = np.cov(np.array(rel), rowvar=False) + np.eye(9) * (
+            cfg.finger_feature_noise_floor**2
+        )
         self.calibration = Calibration(
             sensor_rest=self.sensor_rest,
             reference_force_B_N=ref_B,
@@ -414,7 +473,7 @@ class HandoverController:
             duration_s=float(t[-1] - t[0]),
             n_frames=len(frames),
             scaled_to_newtons=hold_efforts_Nm is not None,
-            load_feature_noise_cov_N2=R_load,
+            feature_noise_covs={"load": R_load, "fingers": R_fingers},
         )
         self._hold_jacobians = forces[-1][2]
         self.reset()
@@ -449,12 +508,13 @@ class HandoverController:
                 if self.model is not None
                 else None
             ),
-            release=ReleaseRule(cfg.release_direction, cfg.t_th_s),
+            release=ReleaseRule(cfg.release_direction, cfg.t_th_s, cfg.release_min_event_frames),
             hold_jacobians=self._hold_jacobians,
             rest_load=cal.estimated_force_B_N.sum(axis=0),
             scaled_load_window=TimeWindow(cfg.window_s / 2, (3,)),
             rest_scaled_load=cal.force_scale @ cal.estimated_force_B_N,
             load_feature_window=TimeWindow(cfg.window_s, (3,)),
+            inv_rest_length=1.0 / np.linalg.norm(cal.estimated_force_B_N, axis=1, keepdims=True),
         )
         self.fault = None
         self.validator.reset()
@@ -464,10 +524,14 @@ class HandoverController:
         assert cal is not None
         if cfg.feature_set == "angles":
             return ConstantVelocityKalmanFilter(cal.feature_noise_cov_rad2, cfg.kalman_process_psd)
-        R = cal.load_feature_noise_cov_N2
-        if R is None:  # a calibration record from before the load feature set
-            R = np.eye(3) * cfg.load_feature_noise_floor_N**2
-        return ConstantVelocityKalmanFilter(R, cfg.load_kalman_process_psd)
+        R = cal.feature_noise_covs.get(cfg.feature_set)
+        if cfg.feature_set == "load":
+            if R is None:  # a calibration record from before this feature set
+                R = np.eye(3) * cfg.load_feature_noise_floor_N**2
+            return ConstantVelocityKalmanFilter(R, cfg.load_kalman_process_psd)
+        if R is None:
+            R = np.eye(9) * cfg.finger_feature_noise_floor**2
+        return ConstantVelocityKalmanFilter(R, cfg.finger_kalman_process_psd)
 
     def clear_fault(self) -> None:
         """Re-arm after a fault: windows and filter restart (their data may be stale); the
@@ -518,6 +582,7 @@ class HandoverController:
         change = p.detector.update(t, load)  # lines 4-5
 
         load_features = cfg.feature_set == "load"
+        finger_features = cfg.feature_set == "fingers"
         gate = cfg.min_pull_N > 0.0 and cal.scaled_to_newtons
         if gate or cfg.count_sustained_pull or load_features:
             p.load_N = cal.force_scale @ f_B  # load force in newtons (per-finger scaled)
@@ -527,6 +592,10 @@ class HandoverController:
             assert p.load_feature_window is not None and p.load_N is not None
             p.load_feature_window.push(t, p.load_N)
             p.kalman.update((p.load_feature_window.mean() - p.rest_scaled_load).tolist(), False)
+        elif finger_features:  # beyond the paper: ControllerConfig.feature_set
+            p.feature_window.push(t, f_B)
+            rel = (p.feature_window.mean() - cal.estimated_force_B_N) * p.inv_rest_length
+            p.kalman.update(rel.ravel().tolist(), False)
         else:
             p.feature_window.push(t, f_E)  # line 3
             # Per-finger quantities on Python floats from here: for 3 fingers and 6 angles,
@@ -578,11 +647,11 @@ class HandoverController:
                     <= 0.0
                 )
                 weak = False
-                if gate and p.direction == cfg.release_direction:
+                if gate:  # pull_N on every classified frame: the evaluation reads it
                     base = p.episode_load_N if p.episode_load_N is not None else p.load_N
                     d = p.load_N - base  # type: ignore[operator]
                     p.pull_N = math.sqrt(float(d @ d))
-                    weak = p.pull_N < cfg.min_pull_N
+                    weak = p.direction == cfg.release_direction and p.pull_N < cfg.min_pull_N
                 p.release.update(  # lines 17-21
                     t, RETURNING if returning or weak else p.direction, event
                 )

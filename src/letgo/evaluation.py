@@ -60,6 +60,10 @@ class DecisionSequence:
     ``ControllerConfig.classify_on="episode"`` also frames without an event; default:
     ``event``. Episodes still begin at events."""
 
+    min_event_frames: int = 1
+    """``ControllerConfig.release_min_event_frames``: a decision needs this many event frames
+    among those its direction has held on."""
+
     def updated(self) -> NDArray[np.bool_]:
         """Per frame, whether the posterior and the release rule were updated."""
         return self.event if self.classified is None else self.classified
@@ -102,6 +106,8 @@ def first_consistent(
     current: str | None = None
     t_star = 0.0
     last_event = -math.inf
+    n_events = 0
+    m = seq.min_event_frames
     for t, ev, up, d in zip(seq.t_s, seq.event, seq.updated(), directions, strict=True):
         if not up or d is None or t < from_s:
             continue
@@ -110,10 +116,9 @@ def first_consistent(
                 current = None
             last_event = t
         if d != current:
-            current, t_star = d, t
-        # Decisions (like the controller's releases) happen on event frames only; the frames
-        # classified in between (classify_on="episode") run the clock.
-        if ev and t - t_star >= t_th_s - 1e-9 and (targets is None or d in targets):
+            current, t_star, n_events = d, t, 0
+        n_events += bool(ev)
+        if n_events >= m and t - t_star >= t_th_s - 1e-9 and (targets is None or d in targets):
             return d, float(t)
     return None
 

@@ -50,7 +50,19 @@ LOAD_FEATURE_NAMES: tuple[str, ...] = (
 (newtons, each finger's estimate scaled by ``Calibration.force_scale``) minus its calibrated
 resting value, and its rate (N/s)."""
 
-FEATURE_SETS: dict[str, tuple[str, ...]] = {"angles": FEATURE_NAMES, "load": LOAD_FEATURE_NAMES}
+FINGER_FEATURE_NAMES: tuple[str, ...] = tuple(
+    [f"f{a}_{f}" for f in FINGERS for a in "xyz"] + [f"df{a}_{f}" for f in FINGERS for a in "xyz"]
+)
+"""Layout of the 18-dimensional *fingers* feature vector (beyond the paper, see
+:data:`FEATURE_SETS`): per finger the Kalman state of the window-mean base-frame fingertip
+force minus its resting value, divided by the resting force's length (dimensionless), and its
+rate (1/s)."""
+
+FEATURE_SETS: dict[str, tuple[str, ...]] = {
+    "angles": FEATURE_NAMES,
+    "load": LOAD_FEATURE_NAMES,
+    "fingers": FINGER_FEATURE_NAMES,
+}
 """The feature sets a controller can compute (``ControllerConfig.feature_set``).
 
 * ``angles`` — the paper's (Sect. 2.4, Algorithm 1 lines 6-13): per finger the azimuth and
@@ -64,6 +76,12 @@ FEATURE_SETS: dict[str, tuple[str, ...]] = {"angles": FEATURE_NAMES, "load": LOA
   simulated cylinder and octagonal prism as ``relax`` or not at all (docs/design.md), while
   the mean direction of the load change during a back or front pull's rise differed between
   the three objects by at most about 15 degrees.
+* ``fingers`` — beyond the paper: the same base-frame forces per finger, each finger's change
+  divided by its resting force's length. The sum mixes up what tells the classes apart: in
+  simulation an ``up`` pull barely changes the thumb's force while a ``back`` pull changes it
+  by about a fifth, on all three objects alike, but their summed load changes look alike on
+  the octagonal prism. Dividing by the resting length makes the features independent of the
+  sensor's scale and of the grasp force.
 """
 
 

@@ -34,10 +34,16 @@ class ReleaseRule:
 
     target: str = "back"
     t_th_s: float = 0.25
+    min_event_frames: int = 1
+    """Beyond the paper: a release needs at least this many frames with a load-force change
+    among those on which the direction has held (see :meth:`update`). 1 is the paper's rule
+    whenever only event frames are passed."""
 
     def __post_init__(self) -> None:
         if self.t_th_s < 0:
             raise ValueError("t_th must be non-negative")
+        if self.min_event_frames < 0:
+            raise ValueError("min_event_frames must be non-negative")
         self.reset()
 
     def reset(self) -> None:
@@ -45,26 +51,33 @@ class ReleaseRule:
         self.release_time_s: float | None = None
         self.direction: str | None = None
         self.t_star_s: float | None = None
+        self.event_frames = 0
 
     def new_episode(self) -> None:
         """Forget ``dir_{k-1}``: the next event frame restarts the clock."""
         self.direction = None
         self.t_star_s = None
+        self.event_frames = 0
 
-    def update(self, t_s: float, direction: str, may_release: bool = True) -> bool:
-        """Lines 16-21 on an event frame with MAP direction ``direction``; returns released.
+    def update(self, t_s: float, direction: str, event: bool = True) -> bool:
+        """Lines 16-21 on a classified frame with MAP direction ``direction``; returns
+        released.
 
-        ``may_release=False`` (beyond the paper, for frames classified between load-force
-        changes, ``ControllerConfig.classify_on="episode"``): the frame runs the clock but
-        cannot release; the release waits for a frame with a change."""
+        ``event``: whether the frame had a load-force change (Algorithm 1 classifies only
+        those; with ``ControllerConfig.classify_on="episode"`` the frames in between are
+        classified too). The release needs ``min_event_frames`` of them since ``t*``: a bump
+        is over in a few frames and the grasp can settle at an offset that looks like a pull,
+        which a dwell on the frames after it would take for one."""
         if self.released:
             return True
         if direction != self.direction or self.t_star_s is None:
             self.direction = direction
             self.t_star_s = t_s
+            self.event_frames = 0
+        self.event_frames += event
         if (
-            may_release
-            and direction == self.target
+            direction == self.target
+            and self.event_frames >= self.min_event_frames
             and t_s - self.t_star_s >= self.t_th_s - _TIME_TOL_S
         ):
             self.released = True

@@ -10,6 +10,8 @@ simulator.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -17,6 +19,9 @@ from letgo import biotac
 from letgo.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
 from letgo.frames import SensorFrame
 from letgo.kinematics import PINCH_POSE_RAD, joint_vector
+
+if TYPE_CHECKING:
+    from letgo.controller import ControllerConfig
 
 REST_E = np.tile(np.linspace(2600.0, 3300.0, 19), (3, 1))
 """No-contact electrode levels of the synthetic sensors (counts)."""
@@ -92,16 +97,19 @@ def perturbation_frames(
 
 
 def train_synthetic_model(
-    seed: int = 0, trials_per_class: int = 6
+    seed: int = 0, trials_per_class: int = 6, config: ControllerConfig | None = None
 ) -> tuple[GaussianDirectionClassifier, list[SensorFrame], list[SensorFrame]]:
-    """Fit a direction model on synthetic perturbations the way the paper trained (event
-    frames of each push; joint grasp at a fixed rate). Returns the model and the tare and
-    calibration frames used."""
-    from letgo.controller import HandoverController  # above the core: imported late
+    """Fit a direction model on synthetic perturbations the way the paper trained (the
+    classified frames of each push, joint grasp at a fixed rate), for the feature set and
+    fitting choices of ``config`` (default: ``ControllerConfig()``). Returns the model and
+    the tare and calibration frames used."""
+    from letgo.controller import ControllerConfig, HandoverController  # above the core
+    from letgo.features import FEATURE_SETS
 
+    cfg = config or ControllerConfig()
     rng = np.random.default_rng(seed)
     tare, calib = rest_frames(0.0, 1.0, rng), grasp_frames(1.0, 5.0, rng)
-    ctl = HandoverController()
+    ctl = HandoverController(config=cfg)
     ctl.tare(tare)
     ctl.calibrate(calib)
     X, y = [], []
@@ -111,7 +119,13 @@ def train_synthetic_model(
             t0 = 6.0 + DT_S
             frames = perturbation_frames(t0, kind, rng, rise_s=0.3 + 0.05 * trial)
             for r in map(ctl.step, frames):
-                if kind == "joint_grasp" or r.event:
+                if kind == "joint_grasp" or r.classified:
                     X.append(r.features)
                     y.append(kind)
-    return GaussianDirectionClassifier().fit(np.array(X), y), tare, calib
+    model = GaussianDirectionClassifier(
+        DEFAULT_CLASSES,
+        cfg.covariance_regularization,
+        feature_names=FEATURE_SETS[cfg.feature_set],
+        pooling=cfg.covariance_pooling,
+    )
+    return model.fit(np.array(X), y), tare, calib

@@ -40,6 +40,8 @@ def run_scenario(
 ) -> list[TrialResult]:
     """Every trial with the core in the loop; results in trial order."""
     md = None if model is None else model.to_dict()
+    if model is not None:  # the feature pipeline the model was trained with
+        controller_config = (controller_config or ControllerConfig()).for_model(model)
     jobs = [
         (t, i, s, md, controller_config, sim_config)
         for i, (t, s) in enumerate(zip(scenario.trials, trial_seeds(scenario), strict=True))
@@ -71,7 +73,7 @@ def evaluate_scenarios(
 
     from letgo.sim.protocol import decision_sequence
 
-    never = replace(controller_config, t_th_s=1e9)
+    never = replace(controller_config.for_model(model), t_th_s=1e9)
     sequences, drops = [], 0
     trials = [(sc, t) for sc in scenarios for t in sc.trials]
     done = 0
@@ -86,7 +88,12 @@ def evaluate_scenarios(
         done += len(results)
         for trial, r in zip(sc.trials, results, strict=True):
             seq = decision_sequence(
-                trial, r, model.classes, never.release_direction, never.min_pull_N
+                trial,
+                r,
+                model.classes,
+                never.release_direction,
+                never.min_pull_N,
+                never.release_min_event_frames,
             )
             sequences.append(seq)
             drops += r.dropped and not seq.must_release

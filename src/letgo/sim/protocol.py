@@ -133,6 +133,7 @@ def decision_sequence(
     classes: tuple[str, ...],
     release_direction: str = "back",
     min_pull_N: float = 0.0,
+    min_event_frames: int = 1,
 ) -> DecisionSequence:
     """A trial's per-frame decisions and its ground truth."""
     label = trial.label or "unlabelled"
@@ -166,4 +167,5 @@ def decision_sequence(
         meta={"object": trial.object.shape, "name": trial.name, "dropped": result.dropped},
         release_direction=gated,
         classified=np.asarray(classified, dtype=bool),
+        min_event_frames=min_event_frames,
     )

@@ -103,6 +103,16 @@ def training_samples(
     return np.array(X).reshape(-1, dim), y
 
 
+def _classifier(ccfg: ControllerConfig) -> GaussianDirectionClassifier:
+    """An unfitted classifier for the features and fitting choices of ``ccfg``."""
+    return GaussianDirectionClassifier(
+        TRAINING_CLASSES,
+        regularization=ccfg.covariance_regularization,
+        feature_names=FEATURE_SETS[ccfg.feature_set],
+        pooling=ccfg.covariance_pooling,
+    )
+
+
 def _run_one(
     args: tuple[Trial, int, int, ControllerConfig, SimConfig],
 ) -> tuple[NDArray, list[str]]:
@@ -154,9 +164,7 @@ def train_model(
     parts = map_trials(_run_one, jobs, workers, progress)
     X = np.concatenate([p[0] for p in parts])
     y = [label for p in parts for label in p[1]]
-    model = GaussianDirectionClassifier(
-        TRAINING_CLASSES, feature_names=FEATURE_SETS[ccfg.feature_set]
-    ).fit(X, y)
+    model = _classifier(ccfg).fit(X, y)
     model.metadata = {
         "letgo_version": letgo.__version__,
         "trained_on": sorted({t.object.shape for t in scenario.trials}),
@@ -268,9 +276,7 @@ def train_from_dataset(
     parts = map_trials(_samples_from, [(f, ccfg) for f in files], workers, progress)
     X = np.concatenate([p[0] for p in parts])
     y = [label for p in parts for label in p[1]]
-    model = GaussianDirectionClassifier(
-        TRAINING_CLASSES, feature_names=FEATURE_SETS[ccfg.feature_set]
-    ).fit(X, y)
+    model = _classifier(ccfg).fit(X, y)
     model.metadata = {
         "letgo_version": letgo.__version__,
         "dataset": str(dataset),

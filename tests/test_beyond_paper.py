@@ -1,0 +1,196 @@
+"""The defaults that go beyond the paper (docs/design.md, "Accuracy on unseen objects"):
+per-finger force features, classification over the whole episode, a release that needs
+event frames, pooled covariances, and the switch back to the paper's method."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from conftest import grasp_frames, perturbation_frames
+from letgo.calibration import Calibration
+from letgo.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
+from letgo.controller import ControllerConfig, HandoverController
+from letgo.evaluation import DecisionSequence, first_consistent
+from letgo.features import FEATURE_NAMES, FEATURE_SETS, FINGER_FEATURE_NAMES
+from letgo.release import ReleaseRule
+from letgo.synthetic import train_synthetic_model
+
+DT = 0.01
+
+
+@pytest.fixture(scope="module")
+def trained() -> tuple[GaussianDirectionClassifier, list, list]:
+    return train_synthetic_model(3)
+
+
+def controller(model, tare, calib, **changes) -> HandoverController:
+    ctl = HandoverController(model=model, config=ControllerConfig(**changes))
+    ctl.tare(tare)
+    ctl.calibrate(calib)
+    return ctl
+
+
+def test_defaults_are_the_documented_choices_and_paper_restores_the_paper() -> None:
+    cfg, paper = ControllerConfig(), ControllerConfig.paper()
+    assert (cfg.feature_set, cfg.classify_on, cfg.release_min_event_frames) == (
+        "fingers",
+        "episode",
+        2,
+    )
+    assert (paper.feature_set, paper.classify_on, paper.release_min_event_frames) == (
+        "angles",
+        "events",
+        1,
+    )
+    assert paper.covariance_pooling == 0.0
+    assert ControllerConfig.paper(t_th_s=0.15).t_th_s == 0.15
+    with pytest.raises(ValueError, match="feature_set"):
+        ControllerConfig(feature_set="colour")
+    with pytest.raises(ValueError, match="classify_on"):
+        ControllerConfig(classify_on="always")
+
+
+def test_finger_features_are_relative_base_frame_forces(trained) -> None:
+    model, tare, calib = trained
+    assert model.feature_names == FINGER_FEATURE_NAMES
+    ctl = controller(model, tare, calib, t_th_s=10.0)  # never releases: forces stay visible
+    cal = ctl.calibration
+    assert cal is not None and cal.feature_noise_covs["fingers"].shape == (9, 9)
+    # At rest the features are near zero; in a back pull the state's position part is the
+    # window-mean base-frame change per finger over the resting length.
+    rest = [ctl.step(f) for f in grasp_frames(6.0 + DT, 1.0, np.random.default_rng(4))]
+    assert np.abs(rest[-1].features[:9]).max() < 0.05
+    pull = [ctl.step(f) for f in perturbation_frames(7.0 + DT, "back", np.random.default_rng(5))]
+    last = pull[-1]
+    expected = (
+        np.mean([r.tip_force_B_N for r in pull[-5:]], axis=0) - cal.estimated_force_B_N
+    ) / np.linalg.norm(cal.estimated_force_B_N, axis=1, keepdims=True)
+    np.testing.assert_allclose(last.features[:9], expected.ravel(), atol=0.03)
+    assert np.abs(expected).max() > 0.1  # the pull is well above that tolerance
+
+
+def test_back_pull_releases_others_do_not(trained) -> None:
+    model, tare, calib = trained
+    rng = np.random.default_rng(21)
+    for kind in ("front", "up", "down", "joint_grasp"):
+        ctl = controller(model, tare, calib)
+        results = [ctl.step(f) for f in perturbation_frames(6.0 + DT, kind, rng)]
+        assert not any(r.released for r in results), kind
+    ctl = controller(model, tare, calib)
+    results = [ctl.step(f) for f in perturbation_frames(6.0 + DT, "back", rng)]
+    first = next(r for r in results if r.released)
+    first_event = next(r.timestamp_s for r in results if r.event)
+    assert first.release_time_s - first_event >= 0.25 - 1e-9
+
+
+def test_episode_frames_are_classified_between_events_but_not_at_rest(trained) -> None:
+    model, tare, calib = trained
+    ctl = controller(model, tare, calib, t_th_s=10.0)
+    rest = [ctl.step(f) for f in grasp_frames(6.0 + DT, 1.0, np.random.default_rng(6))]
+    assert not any(r.classified for r in rest if not r.event)
+    frames = perturbation_frames(7.0 + DT, "back", np.random.default_rng(7), 0.4, 1.0)
+    results = [ctl.step(f) for f in frames]
+    between = [r for r in results if r.classified and not r.event]
+    assert between, "episode mode classifies frames without a load-force change"
+    events = [r.timestamp_s for r in results if r.event]
+    for r in between:  # only within quiet_reset_s of an earlier event
+        assert any(0 < r.timestamp_s - t < 0.3 for t in events)
+    assert not results[-1].classified  # long after the ramp: the episode is over
+    paper = controller(None, tare, calib, classify_on="events")
+    assert all(r.classified == r.event for r in map(paper.step, frames))
+
+
+def test_release_needs_event_frames_in_the_run() -> None:
+    rule = ReleaseRule("back", 0.05, min_event_frames=2)
+    assert not rule.update(0.00, "back", event=True)
+    for k in range(1, 10):  # a dwell on frames without a change: no release
+        assert not rule.update(k * DT, "back", event=False)
+    assert rule.update(0.10, "back", event=True)
+    rule = ReleaseRule("back", 0.05, min_event_frames=2)
+    rule.update(0.0, "back", True)
+    rule.update(0.01, "front", True)  # a change of direction restarts the count too
+    assert not rule.update(0.07, "back", True)
+    assert rule.update(0.12, "back", True)
+
+
+def test_evaluation_replays_the_same_rule() -> None:
+    n = 40
+    t = np.arange(n) * DT
+    event = np.zeros(n, bool)
+    event[[0, 30]] = True
+    directions = ["back"] * n
+    seq = DecisionSequence(
+        "back", 0.0, True, t, event, directions, np.zeros((n, 2)), ("back", "front"),
+        classified=np.ones(n, bool), min_event_frames=2,
+    )  # fmt: skip
+    d, when = first_consistent(seq, 0.25, 0.5, "back")
+    assert d == "back" and when == pytest.approx(0.30)  # the first event after t_th
+    seq.min_event_frames = 1
+    assert first_consistent(seq, 0.25, 0.5, "back")[1] == pytest.approx(0.25)
+    seq.classified = None  # the paper's: event frames only
+    assert first_consistent(seq, 0.25, 0.5, "back")[1] == pytest.approx(0.30)
+    assert first_consistent(seq, 0.25, 0.3, "back") is None  # 0.3 s quiet: a new episode
+
+
+def test_pooled_covariances_are_shared() -> None:
+    rng = np.random.default_rng(0)
+    X = np.vstack([rng.normal(0, 1, (200, 12)), rng.normal(3, 5, (200, 12))])
+    y = ["back"] * 200 + ["front"] * 200
+    own = GaussianDirectionClassifier(("back", "front")).fit(X, y)
+    shared = GaussianDirectionClassifier(("back", "front"), pooling=1.0).fit(X, y)
+    assert not np.allclose(own.covariances_[0], own.covariances_[1])
+    np.testing.assert_allclose(shared.covariances_[0], shared.covariances_[1])
+    np.testing.assert_allclose(shared.means_, own.means_)
+    back = GaussianDirectionClassifier.from_dict(shared.to_dict())
+    assert back.pooling == 1.0
+    # A point far outside both classes: with its own broad covariance ``front`` takes it
+    # whatever the side; with a shared one the nearer mean wins.
+    far = np.full(12, -8.0)
+    assert own.predict(far[None])[0] == "front"
+    assert shared.predict(far[None])[0] == "back"
+    with pytest.raises(ValueError, match="pooling"):
+        GaussianDirectionClassifier(pooling=1.5)
+
+
+def test_config_follows_the_model(trained) -> None:
+    model, _, _ = trained
+    assert ControllerConfig.paper().for_model(model).feature_set == "fingers"
+    paper_model = GaussianDirectionClassifier(DEFAULT_CLASSES).fit(
+        np.random.default_rng(1).normal(size=(60, 12)), [c for c in DEFAULT_CLASSES] * 12
+    )
+    cfg = ControllerConfig(t_th_s=0.15).for_model(paper_model)  # a model from before
+    assert (cfg.feature_set, cfg.classify_on, cfg.release_min_event_frames) == (
+        "angles",
+        "events",
+        1,
+    )
+    assert cfg.t_th_s == 0.15
+    assert set(FEATURE_SETS) == {"angles", "load", "fingers"}
+    assert FEATURE_SETS["angles"] == FEATURE_NAMES
+    with pytest.raises(ValueError, match="feature set"):
+        HandoverController(model=paper_model)  # default fingers config, angle model
+
+
+@pytest.mark.parametrize("feature_set", ["load", "fingers"])
+def test_other_feature_sets_hold_on_faults_and_roundtrip(feature_set: str) -> None:
+    cfg = ControllerConfig(feature_set=feature_set)
+    model, tare, calib = train_synthetic_model(2, 3, cfg)
+    ctl = HandoverController(model=model, config=cfg)
+    ctl.tare(tare)
+    cal = ctl.calibrate(calib)
+    again = Calibration.from_dict(cal.to_dict())
+    np.testing.assert_allclose(
+        again.feature_noise_covs[feature_set], cal.feature_noise_covs[feature_set]
+    )
+    frames = perturbation_frames(6.0 + DT, "back", np.random.default_rng(9))
+    for f in frames[:10]:
+        ctl.step(f)
+    bad = frames[10]
+    el = bad.electrodes_counts.copy()
+    el[0, 0] = math.nan
+    r = ctl.step(type(bad)(bad.timestamp_s, bad.pdc_counts, el, bad.joint_positions_rad))
+    assert r.fault is not None
+    assert not any(ctl.step(f).released for f in frames[11:])
