@@ -16,6 +16,7 @@ from letgo.controller import ControllerConfig, HandoverController
 from letgo.evaluation import DecisionSequence, first_consistent
 from letgo.features import FEATURE_NAMES, FEATURE_SETS, FINGER_FEATURE_NAMES
 from letgo.release import ReleaseRule
+from letgo.sim.training import pull_direction
 from letgo.synthetic import train_synthetic_model
 
 DT = 0.01
@@ -194,3 +195,37 @@ def test_other_feature_sets_hold_on_faults_and_roundtrip(feature_set: str) -> No
     r = ctl.step(type(bad)(bad.timestamp_s, bad.pdc_counts, el, bad.joint_positions_rad))
     assert r.fault is not None
     assert not any(ctl.step(f).released for f in frames[11:])
+
+
+def test_release_needs_the_load_to_move_the_trained_way(trained) -> None:
+    """``release_max_angle_deg``: h* counts only while the load change since the episode
+    began lies near the model's pull direction (needs a calibration in newtons)."""
+    import copy
+
+    model, tare, calib = trained
+    hold = np.full(15, 0.05)  # any hold efforts: the estimates get scaled to newtons
+
+    def run(direction: np.ndarray | None, **changes) -> list:
+        m = copy.deepcopy(model)
+        m.metadata.pop("pull_direction_B", None)
+        if direction is not None:
+            m.metadata["pull_direction_B"] = direction.tolist()
+        ctl = HandoverController(model=m, config=ControllerConfig(min_pull_N=0.01, **changes))
+        ctl.tare(tare)
+        ctl.calibrate(calib, hold_efforts_Nm=hold)
+        assert ctl.calibration is not None and ctl.calibration.scaled_to_newtons
+        frames = perturbation_frames(6.0 + DT, "back", np.random.default_rng(12), 0.4, 0.6)
+        return [ctl.step(f) for f in frames]
+
+    probe = run(None, t_th_s=10.0, release_max_angle_deg=None)
+    pulled = probe[-1].pull_B_N
+    assert pulled is not None and np.linalg.norm(pulled) > 0.01
+    assert all(r.pull_cos == 1.0 for r in probe)  # no gate: nothing to compare with
+    # As training does: the mean direction of the pull's counted frames.
+    u = np.asarray(pull_direction([r.pull_B_N / r.pull_N for r in probe if r.pull_N > 0.01]))
+    assert any(r.released for r in run(u))
+    assert not any(r.released for r in run(-u))  # the load moved the other way: hold
+    assert not any(r.released for r in run(None))  # no trained direction: hold
+    assert any(r.released for r in run(None, release_max_angle_deg=None))
+    cfg = ControllerConfig().for_model(model)  # the synthetic model records no direction
+    assert cfg.release_max_angle_deg is None

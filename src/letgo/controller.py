@@ -57,6 +57,9 @@ from letgo.kinematics_mj import MujocoHandKinematics
 from letgo.release import ReleaseRule
 from letgo.window import TimeWindow
 
+PULL_DIRECTION_KEY = "pull_direction_B"
+"""Model metadata: unit vector (base frame) of the load change of training pulls of ``h*``."""
+
 RETURNING = "<returning>"
 """What the release rule sees on a frame whose force directions move back towards rest."""
 
@@ -110,6 +113,17 @@ class ControllerConfig:
             estimated load 0.8 N away from rest, enough to count as a sustained pull (a false
             release); estimates of the absolute load are not trustworthy, only its changes.
         min_sustained_pull_N: see ``count_sustained_pull``.
+        release_max_angle_deg: beyond the paper, a frame counts towards ``t_th`` of ``h*``
+            only while the load force's change since the episode began (the ``min_pull_N``
+            vector) lies within this angle of the direction in which ``h*`` pulls moved it in
+            training (the model's ``metadata["pull_direction_B"]``, a unit vector in the base
+            frame). The summed load is the one quantity whose change does not depend on the
+            object's shape (docs/design.md); in simulation, strong up and down pulls on the
+            cylinder and octagonal prism left per-finger forces the classifier had never seen
+            and took for ``back``, while their load moved 45-75 degrees away from where back
+            pulls move it. None disables. With a model that lacks the direction, ``h*`` never
+            counts (``for_model`` disables the gate for such models). Like ``min_pull_N``, it
+            needs a calibration with hold efforts; without them both are off.
         feature_set: which features the classifier sees (:data:`letgo.features.FEATURE_SETS`):
             ``"angles"`` is the paper's (per-finger force-direction deviations, Sect. 2.4);
             ``"load"``, beyond the paper, the base-frame load force in newtons relative to rest
@@ -173,6 +187,7 @@ class ControllerConfig:
     count_sustained_pull: bool = False
     min_pull_N: float = 0.5
     min_sustained_pull_N: float = 0.5
+    release_max_angle_deg: float | None = 40.0
     feature_set: str = "fingers"
     load_kalman_process_psd: float = 200.0
     load_feature_noise_floor_N: float = 0.005
@@ -195,6 +210,7 @@ class ControllerConfig:
             "release_min_event_frames": 1,
             "covariance_pooling": 0.0,
             "covariance_regularization": 0.01,
+            "release_max_angle_deg": None,
         }
         return cls(**{**base, **changes})
 
@@ -212,6 +228,8 @@ class ControllerConfig:
         changes: dict[str, Any] = {"feature_set": feature_set, "classify_on": classify_on}
         if classify_on == "events" and "release_min_event_frames" not in trained:
             changes["release_min_event_frames"] = 1
+        if PULL_DIRECTION_KEY not in model.metadata:
+            changes["release_max_angle_deg"] = None
         return dataclasses.replace(self, **changes)
 
     def __post_init__(self) -> None:
@@ -241,6 +259,9 @@ class StepResult:
         efforts_Nm: ``(15,)`` joint efforts to command.
         released: whether the object is (now or already) released.
         pull_N: how far the load force (newtons) has moved since the episode began.
+        pull_B_N: ``(3,)`` that change itself (base frame, newtons), or None.
+        pull_cos: cosine of its angle to the model's pull direction of ``h*`` (1 when there
+            is no such direction or no change).
         release_time_s: timestamp of the release, or None.
         fault: the latched fault, or None.
         classified: whether this frame updated the posterior and the release rule (an event
@@ -263,6 +284,8 @@ class StepResult:
     fault: Fault | None
     pull_N: float = 0.0
     classified: bool = False
+    pull_B_N: NDArray[np.float64] | None = None
+    pull_cos: float = 1.0
 
 
 @dataclass
@@ -287,6 +310,8 @@ class _Pipeline:
     prev_load_N: NDArray[np.float64] | None = None
     episode_load_N: NDArray[np.float64] | None = None  # load just before the episode began
     pull_N: float = 0.0
+    pull_B_N: NDArray[np.float64] | None = None
+    pull_cos: float = 1.0
     load_feature_window: TimeWindow | None = None  # newtons, for the "load" feature set
     inv_rest_length: NDArray[np.float64] = field(default_factory=lambda: np.ones((3, 1)))
 
@@ -324,6 +349,16 @@ class HandoverController:
                     f"release direction {self.config.release_direction!r} is not a model class "
                     f"{model.classes}"
                 )
+        self._pull_dir: NDArray[np.float64] | None = None
+        self._min_pull_cos = -math.inf
+        if self.config.release_max_angle_deg is not None:
+            u = None if self.model is None else self.model.metadata.get(PULL_DIRECTION_KEY)
+            if u is not None:
+                u = np.asarray(u, dtype=np.float64)
+                if u.shape != (3,) or not np.isfinite(u).all() or np.linalg.norm(u) == 0:
+                    raise ValueError(f"model metadata {PULL_DIRECTION_KEY!r} is not a 3-vector")
+                self._pull_dir = u / np.linalg.norm(u)
+            self._min_pull_cos = math.cos(math.radians(self.config.release_max_angle_deg))
         self.effort_controller = EffortController(
             self.kinematics.finger_joints,
             self.config.force_gain,
@@ -628,6 +663,15 @@ class HandoverController:
             cfg.classify_on == "episode" and t - p.last_event_t < cfg.quiet_reset_s - 1e-9
         )
         if classify:
+            if gate:  # the pull on every classified frame: the evaluation and training read it
+                base = p.episode_load_N if p.episode_load_N is not None else p.load_N
+                d = p.load_N - base  # type: ignore[operator]
+                p.pull_B_N = d
+                p.pull_N = math.sqrt(float(d @ d))
+                if self._pull_dir is not None and p.pull_N > 0.0:
+                    p.pull_cos = float(d @ self._pull_dir) / p.pull_N
+                elif self._pull_dir is None and cfg.release_max_angle_deg is not None:
+                    p.pull_cos = -1.0  # no direction to compare with: h* never counts
             if p.bayes is not None and self.model is not None:
                 posterior = p.bayes.update(self.model.log_likelihood(X))  # line 15, Eq. 7-8
                 post = posterior.tolist()
@@ -646,12 +690,11 @@ class HandoverController:
                     and float((det.newer_mean - p.rest_load) @ (det.newer_mean - det.older_mean))
                     <= 0.0
                 )
-                weak = False
-                if gate:  # pull_N on every classified frame: the evaluation reads it
-                    base = p.episode_load_N if p.episode_load_N is not None else p.load_N
-                    d = p.load_N - base  # type: ignore[operator]
-                    p.pull_N = math.sqrt(float(d @ d))
-                    weak = p.direction == cfg.release_direction and p.pull_N < cfg.min_pull_N
+                weak = (
+                    gate
+                    and p.direction == cfg.release_direction
+                    and (p.pull_N < cfg.min_pull_N or p.pull_cos < self._min_pull_cos)
+                )
                 p.release.update(  # lines 17-21
                     t, RETURNING if returning or weak else p.direction, event
                 )
@@ -691,5 +734,6 @@ class HandoverController:
         p.prev_load_N = p.load_N
         return StepResult(
             t, f_E, f_B, load, change, event, X, p.posterior, p.direction, efforts,
-            p.release.released, p.release.release_time_s, None, p.pull_N, classify,
+            p.release.released, p.release.release_time_s, None, p.pull_N, classify, p.pull_B_N,
+            p.pull_cos,
         )  # fmt: skip

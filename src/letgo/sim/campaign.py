@@ -94,6 +94,7 @@ def evaluate_scenarios(
                 never.release_direction,
                 never.min_pull_N,
                 never.release_min_event_frames,
+                never.release_max_angle_deg,
             )
             sequences.append(seq)
             drops += r.dropped and not seq.must_release

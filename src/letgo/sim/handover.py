@@ -341,7 +341,8 @@ def run_trial(
     t_end = max(p.end for p in trial.perturbations) + cfg.tail_s
     series: dict[str, list[Any]] = {
         k: [] for k in ("t", "force_E_N", "true_force_N", "load_change", "event", "posterior",
-                        "direction", "pull_N", "object_pos_m", "efforts_Nm", "classified")
+                        "direction", "pull_N", "object_pos_m", "efforts_Nm", "classified",
+                        "pull_cos")
     }  # fmt: skip
     steps: list[StepResult] = []
     release_t: float | None = None
@@ -383,6 +384,7 @@ def run_trial(
             "object_pos_m": sim.data.xpos[sim._obj_body].tolist(),
             "efforts_Nm": r.efforts_Nm.tolist(),
             "classified": r.classified,
+            "pull_cos": r.pull_cos,
         }
         for key, value in row.items():
             series[key].append(value)

@@ -11,6 +11,7 @@ on the pull only.
 from __future__ import annotations
 
 import itertools
+import math
 from typing import Any
 
 import numpy as np
@@ -134,6 +135,7 @@ def decision_sequence(
     release_direction: str = "back",
     min_pull_N: float = 0.0,
     min_event_frames: int = 1,
+    max_angle_deg: float | None = None,
 ) -> DecisionSequence:
     """A trial's per-frame decisions and its ground truth."""
     label = trial.label or "unlabelled"
@@ -151,9 +153,11 @@ def decision_sequence(
     classified = s.get("classified") or s["event"]
     directions = [d if c else None for d, c in zip(s["direction"], classified, strict=True)]
     # The controller's pull gate (ControllerConfig.min_pull_N) as its release rule saw it.
+    min_cos = -math.inf if max_angle_deg is None else math.cos(math.radians(max_angle_deg))
+    cosines = s.get("pull_cos") or [1.0] * n
     gated = [
-        "<weak>" if d == release_direction and pull < min_pull_N else d
-        for d, pull in zip(directions, s["pull_N"], strict=True)
+        "<weak>" if d == release_direction and (pull < min_pull_N or c < min_cos) else d
+        for d, pull, c in zip(directions, s["pull_N"], cosines, strict=True)
     ]
     return DecisionSequence(
         label=label,

@@ -21,7 +21,7 @@ from numpy.typing import NDArray
 
 import letgo
 from letgo.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
-from letgo.controller import ControllerConfig, HandoverController, StepResult
+from letgo.controller import PULL_DIRECTION_KEY, ControllerConfig, HandoverController, StepResult
 from letgo.features import FEATURE_SETS
 from letgo.sim.handover import SimConfig, TrialResult, run_trial
 from letgo.sim.scenario import Scenario, Trial, parse_scenario
@@ -113,12 +113,44 @@ def _classifier(ccfg: ControllerConfig) -> GaussianDirectionClassifier:
     )
 
 
+def pull_vectors(
+    trial: Trial, steps: Sequence[StepResult], ccfg: ControllerConfig
+) -> list[NDArray[np.float64]]:
+    """The load-force changes since their episode began (``StepResult.pull_B_N``, newtons) on
+    the frames of a pull of the release direction that :func:`training_samples` labels with
+    it and that pass the ``min_pull_N`` gate: what :func:`pull_direction` averages."""
+    if trial.label != ccfg.release_direction:
+        return []
+    out = []
+    for p in trial.perturbations:
+        for r in steps:
+            if (
+                r.classified
+                and p.onset <= r.timestamp_s < p.end - p.rise
+                and r.pull_B_N is not None
+                and r.pull_N >= max(ccfg.min_pull_N, 1e-9)
+            ):
+                out.append(r.pull_B_N / r.pull_N)
+    return out
+
+
+def pull_direction(vectors: Sequence[NDArray[np.float64]]) -> list[float] | None:
+    """Beyond the paper: the mean direction (unit, base frame) in which the release
+    direction's training pulls moved the load force: ``ControllerConfig.release_max_angle_deg``
+    gates releases on it. None without any such frame."""
+    if not len(vectors):
+        return None
+    m = np.mean(vectors, axis=0)
+    n = float(np.linalg.norm(m))
+    return None if n == 0.0 else (m / n).tolist()
+
+
 def _run_one(
     args: tuple[Trial, int, int, ControllerConfig, SimConfig],
-) -> tuple[NDArray, list[str]]:
+) -> tuple[NDArray, list[str], list[NDArray]]:
     trial, index, seed, ccfg, scfg = args
     result = run_trial(trial, index, seed, None, ccfg, scfg)
-    return training_samples(trial, result)
+    return (*training_samples(trial, result), pull_vectors(trial, result.steps, ccfg))
 
 
 def map_trials(
@@ -165,6 +197,7 @@ def train_model(
     X = np.concatenate([p[0] for p in parts])
     y = [label for p in parts for label in p[1]]
     model = _classifier(ccfg).fit(X, y)
+    direction = pull_direction([v for p in parts for v in p[2]])
     model.metadata = {
         "letgo_version": letgo.__version__,
         "trained_on": sorted({t.object.shape for t in scenario.trials}),
@@ -174,6 +207,8 @@ def train_model(
         "controller_config": asdict(ccfg),
         "sim_config": asdict(scfg),
     }
+    if direction is not None:
+        model.metadata[PULL_DIRECTION_KEY] = direction
     return model
 
 
@@ -258,9 +293,11 @@ def replay_steps(
     return trial, [ctl.step(f) for f in rec.frames if f.timestamp_s >= 0.0]
 
 
-def _samples_from(args: tuple[Path, ControllerConfig]) -> tuple[NDArray, list[str]]:
+def _samples_from(
+    args: tuple[Path, ControllerConfig],
+) -> tuple[NDArray, list[str], list[NDArray]]:
     trial, steps = replay_steps(*args)
-    return training_samples(trial, steps)
+    return (*training_samples(trial, steps), pull_vectors(trial, steps, args[1]))
 
 
 def train_from_dataset(
@@ -277,6 +314,7 @@ def train_from_dataset(
     X = np.concatenate([p[0] for p in parts])
     y = [label for p in parts for label in p[1]]
     model = _classifier(ccfg).fit(X, y)
+    direction = pull_direction([v for p in parts for v in p[2]])
     model.metadata = {
         "letgo_version": letgo.__version__,
         "dataset": str(dataset),
@@ -285,4 +323,6 @@ def train_from_dataset(
         "n_samples_per_class": dict(zip(model.classes, model.n_samples_.tolist(), strict=True)),  # type: ignore[union-attr]
         "controller_config": asdict(ccfg),
     }
+    if direction is not None:
+        model.metadata[PULL_DIRECTION_KEY] = direction
     return model
