@@ -1,7 +1,8 @@
 r"""Perturbation-direction classifier (paper Sect. 2.5, Eq. 7-8; Algorithm 1, lines 15-16).
 
 Each event ``h^j`` (by default: back, front, up, down and joint grasp) has a Gaussian
-likelihood ``p(X | h^j) = N(X; mu^j, Sigma^j)`` over the 12-dimensional Kalman state ``X``,
+likelihood ``p(X | h^j) = N(X; mu^j, Sigma^j)`` over the Kalman state ``X`` (12-dimensional
+for the paper's angle features, 18 for letgo's default per-finger forces),
 fitted from labelled feature arrays (:class:`GaussianDirectionClassifier`, scikit-learn style
 ``fit`` / ``predict_proba``). The posterior is updated recursively (Eq. 7-8), in log space:
 

@@ -1,8 +1,11 @@
 """Training a direction model from simulated trials, the way the paper trained on the real hand
 (Sect. 3): the cube only, 5 to 10 trials per class; for the directional classes the feature
-vectors of the frames where the load-force change exceeds the threshold while the receiver
-acts, for the joint grasp every frame of the steady hold (sampled at a fixed rate, not by the
-event detector).
+vectors of the frames the classifier would update on while the receiver acts (those where
+the load-force change exceeds the threshold, and by default every frame of their episode:
+``ControllerConfig.classify_on``), for the joint grasp every frame of the steady hold (sampled
+at a fixed rate, not by the event detector). The model is fitted with the configuration's
+``covariance_pooling`` and ``covariance_regularization`` and records the mean direction of
+the back pulls' load change (:func:`pull_direction`) for ``release_max_angle_deg``.
 """
 
 from __future__ import annotations
