@@ -229,3 +229,30 @@ def test_release_needs_the_load_to_move_the_trained_way(trained) -> None:
     assert any(r.released for r in run(None, release_max_angle_deg=None))
     cfg = ControllerConfig().for_model(model)  # the synthetic model records no direction
     assert cfg.release_max_angle_deg is None
+
+
+def test_no_release_once_a_finger_has_lost_contact(trained) -> None:
+    from conftest import GRASP_FORCE_E, PUSH_E, make_frame
+
+    model, tare, calib = trained
+    rng = np.random.default_rng(13)
+
+    def frames(lose_thumb: bool) -> list:
+        out = []
+        for k in range(80):
+            f = GRASP_FORCE_E + PUSH_E["back"] * min(1.0, k * DT / 0.4)
+            if lose_thumb and k >= 15:
+                f = f.copy()
+                f[0] = 0.0
+            out.append(make_frame(6.0 + DT * (k + 1), f, rng=rng))
+        return out
+
+    ctl = controller(model, tare, calib)
+    assert any(ctl.step(f).released for f in frames(False))
+    ctl = controller(model, tare, calib)
+    results = [ctl.step(f) for f in frames(True)]
+    assert not any(r.released for r in results)
+    assert not results[-1].in_contact and results[0].in_contact
+    ctl = controller(model, tare, calib, release_needs_contact=False)
+    assert ControllerConfig.paper().release_needs_contact is False
+    assert [ctl.step(f).in_contact for f in frames(True)][-1] is False

@@ -124,6 +124,11 @@ class ControllerConfig:
             pulls move it. None disables. With a model that lacks the direction, ``h*`` never
             counts (``for_model`` disables the gate for such models). Like ``min_pull_N``, it
             needs a calibration with hold efforts; without them both are off.
+        release_needs_contact: beyond the paper, a frame counts towards ``t_th`` of ``h*``
+            only while every fingertip's estimated force is at least ``min_contact_force_N``.
+            In simulation, strong down pulls tore the cylinder out of the thumb's contact and
+            the two remaining fingers' forces were then taken for ``back``; a hand that has
+            lost a contact is no longer holding the object the way the model knows.
         feature_set: which features the classifier sees (:data:`letgo.features.FEATURE_SETS`):
             ``"angles"`` is the paper's (per-finger force-direction deviations, Sect. 2.4);
             ``"load"``, beyond the paper, the base-frame load force in newtons relative to rest
@@ -188,6 +193,7 @@ class ControllerConfig:
     min_pull_N: float = 0.5
     min_sustained_pull_N: float = 0.5
     release_max_angle_deg: float | None = 40.0
+    release_needs_contact: bool = True
     feature_set: str = "fingers"
     load_kalman_process_psd: float = 200.0
     load_feature_noise_floor_N: float = 0.005
@@ -211,6 +217,7 @@ class ControllerConfig:
             "covariance_pooling": 0.0,
             "covariance_regularization": 0.01,
             "release_max_angle_deg": None,
+            "release_needs_contact": False,
         }
         return cls(**{**base, **changes})
 
@@ -230,6 +237,8 @@ class ControllerConfig:
             changes["release_min_event_frames"] = 1
         if PULL_DIRECTION_KEY not in model.metadata:
             changes["release_max_angle_deg"] = None
+        if "classify_on" not in trained:  # from before these switches: run it as it ran then
+            changes["release_needs_contact"] = False
         return dataclasses.replace(self, **changes)
 
     def __post_init__(self) -> None:
@@ -263,6 +272,8 @@ class StepResult:
         pull_B_N: ``(3,)`` that change itself (base frame, newtons), or None.
         pull_cos: cosine of its angle to the model's pull direction of ``h*`` (1 when there
             is no such direction or no change).
+        in_contact: whether every fingertip's estimated force is at least
+            ``min_contact_force_N`` on this frame.
         release_time_s: timestamp of the release, or None.
         fault: the latched fault, or None.
         classified: whether this frame updated the posterior and the release rule (an event
@@ -287,6 +298,7 @@ class StepResult:
     classified: bool = False
     pull_B_N: NDArray[np.float64] | None = None
     pull_cos: float = 1.0
+    in_contact: bool = True
 
 
 @dataclass
@@ -663,6 +675,12 @@ class HandoverController:
         classify = event or (
             cfg.classify_on == "episode" and t - p.last_event_t < cfg.quiet_reset_s - 1e-9
         )
+        touching = True
+        min_sq = cfg.min_contact_force_N**2
+        for fx, fy, fz in f_E.tolist():
+            if not fx * fx + fy * fy + fz * fz >= min_sq:  # "not >=": a NaN is no contact
+                touching = False
+                break
         if classify:
             if gate:  # the pull on every classified frame: the evaluation and training read it
                 base = p.episode_load_N if p.episode_load_N is not None else p.load_N
@@ -695,7 +713,7 @@ class HandoverController:
                     gate
                     and p.direction == cfg.release_direction
                     and (p.pull_N < cfg.min_pull_N or p.pull_cos < self._min_pull_cos)
-                )
+                ) or (cfg.release_needs_contact and not touching)
                 p.release.update(  # lines 17-21
                     t, RETURNING if returning or weak else p.direction, event
                 )
@@ -736,5 +754,5 @@ class HandoverController:
         return StepResult(
             t, f_E, f_B, load, change, event, X, p.posterior, p.direction, efforts,
             p.release.released, p.release.release_time_s, None, p.pull_N, classify, p.pull_B_N,
-            p.pull_cos,
+            p.pull_cos, touching,
         )  # fmt: skip

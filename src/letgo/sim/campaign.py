@@ -95,6 +95,7 @@ def evaluate_scenarios(
                 never.min_pull_N,
                 never.release_min_event_frames,
                 never.release_max_angle_deg,
+                never.release_needs_contact,
             )
             sequences.append(seq)
             drops += r.dropped and not seq.must_release

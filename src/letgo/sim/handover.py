@@ -342,7 +342,7 @@ def run_trial(
     series: dict[str, list[Any]] = {
         k: [] for k in ("t", "force_E_N", "true_force_N", "load_change", "event", "posterior",
                         "direction", "pull_N", "object_pos_m", "efforts_Nm", "classified",
-                        "pull_cos")
+                        "pull_cos", "in_contact")
     }  # fmt: skip
     steps: list[StepResult] = []
     release_t: float | None = None
@@ -385,6 +385,7 @@ def run_trial(
             "efforts_Nm": r.efforts_Nm.tolist(),
             "classified": r.classified,
             "pull_cos": r.pull_cos,
+            "in_contact": r.in_contact,
         }
         for key, value in row.items():
             series[key].append(value)

@@ -136,6 +136,7 @@ def decision_sequence(
     min_pull_N: float = 0.0,
     min_event_frames: int = 1,
     max_angle_deg: float | None = None,
+    needs_contact: bool = False,
 ) -> DecisionSequence:
     """A trial's per-frame decisions and its ground truth."""
     label = trial.label or "unlabelled"
@@ -155,9 +156,13 @@ def decision_sequence(
     # The controller's pull gate (ControllerConfig.min_pull_N) as its release rule saw it.
     min_cos = -math.inf if max_angle_deg is None else math.cos(math.radians(max_angle_deg))
     cosines = s.get("pull_cos") or [1.0] * n
+    contact = s.get("in_contact") or [True] * n
     gated = [
-        "<weak>" if d == release_direction and (pull < min_pull_N or c < min_cos) else d
-        for d, pull, c in zip(directions, s["pull_N"], cosines, strict=True)
+        "<weak>"
+        if d == release_direction
+        and (pull < min_pull_N or c < min_cos or (needs_contact and not touching))
+        else d
+        for d, pull, c, touching in zip(directions, s["pull_N"], cosines, contact, strict=True)
     ]
     return DecisionSequence(
         label=label,
