@@ -1,7 +1,8 @@
 r"""Perturbation-direction classifier (paper Sect. 2.5, Eq. 7-8; Algorithm 1, lines 15-16).
 
 Each event ``h^j`` (by default: back, front, up, down and joint grasp) has a Gaussian
-likelihood ``p(X | h^j) = N(X; mu^j, Sigma^j)`` over the 12-dimensional Kalman state ``X``,
+likelihood ``p(X | h^j) = N(X; mu^j, Sigma^j)`` over the Kalman state ``X`` (12-dimensional
+for the paper's angle features, 18 for letgo's default per-finger forces),
 fitted from labelled feature arrays (:class:`GaussianDirectionClassifier`, scikit-learn style
 ``fit`` / ``predict_proba``). The posterior is updated recursively (Eq. 7-8), in log space:
 
@@ -32,7 +33,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from letgo.features import FEATURE_NAMES
+from letgo.features import FEATURE_NAMES, FEATURE_SETS
 
 DEFAULT_CLASSES: tuple[str, ...] = ("back", "front", "up", "down", "joint_grasp")
 """The paper's five events (Sect. 2.5), named from the receiver's viewpoint."""
@@ -54,6 +55,14 @@ class GaussianDirectionClassifier:
             (``Sigma + r * tr(Sigma)/d * I``), plus ``min_variance`` absolute: keeps
             covariances invertible when a class has few samples or a constant feature.
         min_variance: absolute variance floor per feature.
+        pooling: beyond the paper, ``lambda`` in [0, 1]: each class's covariance becomes
+            ``(1 - lambda) Sigma^j + lambda Sigma_pooled``, with ``Sigma_pooled`` the
+            sample-weighted mean of the (regularised) class covariances. 0 is the paper's
+            one Gaussian per class with its own covariance; 1 gives every class the same
+            covariance (linear discriminant analysis). Why: trained on the cube only, a
+            feature vector from another object lies outside every class, and with separate
+            covariances the class with the broadest one (in simulation ``relax``) then wins
+            whatever the direction; with a shared covariance the nearest mean wins.
     """
 
     def __init__(
@@ -62,9 +71,13 @@ class GaussianDirectionClassifier:
         regularization: float = 1e-2,
         min_variance: float = 1e-6,
         feature_names: Sequence[str] = FEATURE_NAMES,
+        pooling: float = 0.0,
     ) -> None:
         if len(set(classes)) != len(classes) or len(classes) < 2:
             raise ValueError("need at least two distinct class names")
+        if not 0.0 <= pooling <= 1.0:
+            raise ValueError("pooling must be in [0, 1]")
+        self.pooling = float(pooling)
         self.classes: tuple[str, ...] = tuple(classes)
         self.feature_names: tuple[str, ...] = tuple(feature_names)
         self.regularization = float(regularization)
@@ -103,6 +116,10 @@ class GaussianDirectionClassifier:
         self.means_ = np.array(means)
         self.covariances_ = np.array(covs)
         self.n_samples_ = np.array(counts, dtype=np.int64)
+        if self.pooling > 0.0:
+            weights = self.n_samples_ / self.n_samples_.sum()
+            pooled = np.einsum("c,cij->ij", weights, self.covariances_)
+            self.covariances_ = (1.0 - self.pooling) * self.covariances_ + self.pooling * pooled
         self._prepare()
         return self
 
@@ -160,6 +177,7 @@ class GaussianDirectionClassifier:
             "feature_names": list(self.feature_names),
             "regularization": self.regularization,
             "min_variance": self.min_variance,
+            "pooling": self.pooling,
             "means": self.means_.tolist(),
             "covariances": self.covariances_.tolist(),
             "n_samples": self.n_samples_.tolist(),
@@ -173,8 +191,11 @@ class GaussianDirectionClassifier:
 
     @classmethod
     def from_dict(
-        cls, data: Mapping[str, Any], expect_feature_names: Sequence[str] = FEATURE_NAMES
+        cls, data: Mapping[str, Any], expect_feature_names: Sequence[str] | None = None
     ) -> GaussianDirectionClassifier:
+        """A model from :meth:`to_dict`'s content. ``expect_feature_names``: the layout it
+        must have; default any of :data:`letgo.features.FEATURE_SETS`."""
+
         def need(key: str, kind: type | tuple[type, ...]) -> Any:
             if key not in data:
                 raise ModelFileError(f"model file lacks the field {key!r}")
@@ -192,10 +213,15 @@ class GaussianDirectionClassifier:
             )
         classes = need("classes", list)
         names = need("feature_names", list)
-        if tuple(names) != tuple(expect_feature_names):
+        known = (
+            [tuple(expect_feature_names)]
+            if expect_feature_names is not None
+            else list(FEATURE_SETS.values())
+        )
+        if tuple(names) not in known:
             raise ModelFileError(
                 f"model feature layout {names} does not match this letgo's "
-                f"{list(expect_feature_names)}"
+                f"{[list(k) for k in known]}"
             )
         try:
             means = np.asarray(need("means", list), dtype=np.float64)
@@ -216,6 +242,7 @@ class GaussianDirectionClassifier:
             float(data.get("regularization", 1e-2)),
             float(data.get("min_variance", 1e-6)),
             names,
+            float(data.get("pooling", 0.0)),
         )
         model.means_, model.covariances_, model.n_samples_ = means, covs, counts
         model.metadata = dict(data.get("metadata", {}))

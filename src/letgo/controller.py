@@ -24,9 +24,11 @@ configuration, no feedback from sensors it cannot trust) and never releases, unt
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -43,7 +45,7 @@ from letgo.events import (
 )
 from letgo.faults import Fault, FaultKind, FrameValidator
 from letgo.features import (
-    FEATURE_NAMES,
+    FEATURE_SETS,
     ConstantVelocityKalmanFilter,
     _angle_deviation,
     angle_deviation,
@@ -54,6 +56,9 @@ from letgo.kinematics import HandKinematics
 from letgo.kinematics_mj import MujocoHandKinematics
 from letgo.release import ReleaseRule
 from letgo.window import TimeWindow
+
+PULL_DIRECTION_KEY = "pull_direction_B"
+"""Model metadata: unit vector (base frame) of the load change of training pulls of ``h*``."""
 
 RETURNING = "<returning>"
 """What the release rule sees on a frame whose force directions move back towards rest."""
@@ -108,6 +113,52 @@ class ControllerConfig:
             estimated load 0.8 N away from rest, enough to count as a sustained pull (a false
             release); estimates of the absolute load are not trustworthy, only its changes.
         min_sustained_pull_N: see ``count_sustained_pull``.
+        release_max_angle_deg: beyond the paper, a frame counts towards ``t_th`` of ``h*``
+            only while the load force's change since the episode began (the ``min_pull_N``
+            vector) lies within this angle of the direction in which ``h*`` pulls moved it in
+            training (the model's ``metadata["pull_direction_B"]``, a unit vector in the base
+            frame). The summed load is the one quantity whose change does not depend on the
+            object's shape (docs/design.md); in simulation, strong up and down pulls on the
+            cylinder and octagonal prism left per-finger forces the classifier had never seen
+            and took for ``back``, while their load moved 45-75 degrees away from where back
+            pulls move it. None disables. With a model that lacks the direction, ``h*`` never
+            counts (``for_model`` disables the gate for such models). Like ``min_pull_N``, it
+            needs a calibration with hold efforts; without them both are off.
+        release_needs_contact: beyond the paper, a frame counts towards ``t_th`` of ``h*``
+            only while every fingertip's estimated force is at least ``min_contact_force_N``.
+            In simulation, strong down pulls tore the cylinder out of the thumb's contact and
+            the two remaining fingers' forces were then taken for ``back``; a hand that has
+            lost a contact is no longer holding the object the way the model knows.
+        feature_set: which features the classifier sees (:data:`letgo.features.FEATURE_SETS`):
+            ``"angles"`` is the paper's (per-finger force-direction deviations, Sect. 2.4);
+            ``"load"``, beyond the paper, the base-frame load force in newtons relative to rest
+            and its rate, which does not depend on the object's shape; ``"fingers"``, beyond
+            the paper, each finger's base-frame force relative to rest, divided by its resting
+            length, and the rates. A model must have been trained with the same set.
+        load_kalman_process_psd: ``q`` of the constant-velocity filter of the ``load`` set
+            (N^2/s^3).
+        load_feature_noise_floor_N: floor on the standard deviation of that filter's ``R``.
+        finger_kalman_process_psd: ``q`` of the filter of the ``fingers`` set (1/s^3).
+        finger_feature_noise_floor: floor on the standard deviation of that filter's ``R``
+            (a fraction of the resting force).
+        classify_on: when the posterior is updated (Eq. 7-8) and the release rule runs.
+            ``"events"``: the paper's, only on frames whose load-force change exceeds ``f_th``
+            (Algorithm 1, line 14). ``"episode"``, beyond the paper: on every frame of an
+            episode, i.e. while the last load-force change is less than ``quiet_reset_s`` old.
+            A pull changes the load only while it rises, and the Eq. 6 statistic falls below
+            ``f_th`` on many frames of a slow or noisy rise, so on event frames only a pull
+            was often never identified before its episode ended. Episodes still begin only on
+            a load-force change, so a resting or steadily held object is never classified.
+        release_min_event_frames: beyond the paper, a release needs at least this many frames
+            with a load-force change among those on which ``h*`` has held for ``t_th``
+            (:class:`letgo.release.ReleaseRule`). With ``classify_on="events"`` every counted
+            frame is one, so 1 is the paper's rule. In episode mode a 10 N bump's two event
+            frames were followed by a settled load offset that the (load-feature) classifier
+            took for ``back`` for the rest of the episode.
+        covariance_pooling, covariance_regularization: how a model is fitted for this
+            configuration (:class:`letgo.classifier.GaussianDirectionClassifier`
+            ``pooling`` and ``regularization``; used by :func:`letgo.sim.training.train_model`).
+            The paper fits one Gaussian per class (pooling 0).
         min_pull_N: beyond the paper, a frame counts towards ``t_th`` of ``h*`` only once the
             load force has changed by at least this much since its episode began (newtons:
             each finger's estimate scaled by ``Calibration.force_scale``; 0 disables). The
@@ -141,6 +192,62 @@ class ControllerConfig:
     count_sustained_pull: bool = False
     min_pull_N: float = 0.5
     min_sustained_pull_N: float = 0.5
+    release_max_angle_deg: float | None = 40.0
+    release_needs_contact: bool = True
+    feature_set: str = "fingers"
+    load_kalman_process_psd: float = 200.0
+    load_feature_noise_floor_N: float = 0.005
+    finger_kalman_process_psd: float = 20.0
+    finger_feature_noise_floor: float = 0.002
+    classify_on: str = "episode"
+    release_min_event_frames: int = 2
+    covariance_pooling: float = 1.0
+    covariance_regularization: float = 0.1
+
+    @classmethod
+    def paper(cls, **changes: Any) -> ControllerConfig:
+        """The paper's method where letgo's defaults go beyond it: the angle features
+        (Sect. 2.4), classification on load-force-change frames only (Algorithm 1, line 14),
+        the plain ``t_th`` rule and one Gaussian per class with its own covariance
+        (Sect. 2.5). The other departures (``docs/design.md``) stay."""
+        base: dict[str, Any] = {
+            "feature_set": "angles",
+            "classify_on": "events",
+            "release_min_event_frames": 1,
+            "covariance_pooling": 0.0,
+            "covariance_regularization": 0.01,
+            "release_max_angle_deg": None,
+            "release_needs_contact": False,
+        }
+        return cls(**{**base, **changes})
+
+    def for_model(self, model: GaussianDirectionClassifier) -> ControllerConfig:
+        """This configuration with the feature pipeline ``model`` was trained with (its
+        feature set, and when the model records it, when it was classified): a model's
+        features mean nothing under another pipeline. Everything else is kept."""
+        names = tuple(model.feature_names)
+        feature_set = next((k for k, v in FEATURE_SETS.items() if v == names), None)
+        if feature_set is None:
+            raise ValueError(f"the model's feature layout {list(names)} is not a known set")
+        trained = dict(model.metadata.get("controller_config") or {})
+        # Models from before these switches were trained on event frames only.
+        classify_on = str(trained.get("classify_on", "events"))
+        changes: dict[str, Any] = {"feature_set": feature_set, "classify_on": classify_on}
+        if classify_on == "events" and "release_min_event_frames" not in trained:
+            changes["release_min_event_frames"] = 1
+        if PULL_DIRECTION_KEY not in model.metadata:
+            changes["release_max_angle_deg"] = None
+        if "classify_on" not in trained:  # from before these switches: run it as it ran then
+            changes["release_needs_contact"] = False
+        return dataclasses.replace(self, **changes)
+
+    def __post_init__(self) -> None:
+        if self.feature_set not in FEATURE_SETS:
+            raise ValueError(
+                f"feature_set {self.feature_set!r} is not one of {sorted(FEATURE_SETS)}"
+            )
+        if self.classify_on not in ("events", "episode"):
+            raise ValueError(f"classify_on {self.classify_on!r} is not 'events' or 'episode'")
 
 
 @dataclass(slots=True)  # not frozen: a frozen __init__ costs microseconds the loop lacks
@@ -154,14 +261,24 @@ class StepResult:
         load_force_B_N: ``(3,)`` ``sum_j ^B f_j``.
         load_change: ``Delta f_L`` of Eq. 6 (NaN while the window fills).
         event: ``load_change > f_th`` (line 14).
-        features: ``(12,)`` the Kalman state ``X`` (layout :data:`letgo.features.FEATURE_NAMES`).
+        features: the Kalman state ``X``: ``(12,)`` for the ``angles`` feature set (layout
+            :data:`letgo.features.FEATURE_NAMES`), ``(18,)`` for ``fingers``, ``(6,)`` for
+            ``load``.
         posterior: ``(n_classes,)`` ``p(h | X)``, or None without a model.
         direction: the MAP class of the current episode, or None.
         efforts_Nm: ``(15,)`` joint efforts to command.
         released: whether the object is (now or already) released.
         pull_N: how far the load force (newtons) has moved since the episode began.
+        pull_B_N: ``(3,)`` that change itself (base frame, newtons), or None.
+        pull_cos: cosine of its angle to the model's pull direction of ``h*`` (1 when there
+            is no such direction or no change).
+        in_contact: whether every fingertip's estimated force is at least
+            ``min_contact_force_N`` on this frame.
         release_time_s: timestamp of the release, or None.
         fault: the latched fault, or None.
+        classified: whether this frame updated the posterior and the release rule (an event
+            frame, or with ``classify_on="episode"`` any frame of an episode); without a
+            model, whether it would have.
     """
 
     timestamp_s: float
@@ -178,6 +295,10 @@ class StepResult:
     release_time_s: float | None
     fault: Fault | None
     pull_N: float = 0.0
+    classified: bool = False
+    pull_B_N: NDArray[np.float64] | None = None
+    pull_cos: float = 1.0
+    in_contact: bool = True
 
 
 @dataclass
@@ -202,6 +323,10 @@ class _Pipeline:
     prev_load_N: NDArray[np.float64] | None = None
     episode_load_N: NDArray[np.float64] | None = None  # load just before the episode began
     pull_N: float = 0.0
+    pull_B_N: NDArray[np.float64] | None = None
+    pull_cos: float = 1.0
+    load_feature_window: TimeWindow | None = None  # newtons, for the "load" feature set
+    inv_rest_length: NDArray[np.float64] = field(default_factory=lambda: np.ones((3, 1)))
 
 
 class HandoverController:
@@ -227,13 +352,26 @@ class HandoverController:
         if model is not None:
             if not model.is_fitted:
                 raise ValueError("the direction model is not fitted")
-            if tuple(model.feature_names) != FEATURE_NAMES:
-                raise ValueError("the model's feature layout does not match this controller")
+            if tuple(model.feature_names) != FEATURE_SETS[self.config.feature_set]:
+                raise ValueError(
+                    f"the model's feature layout does not match this controller's feature set "
+                    f"{self.config.feature_set!r}"
+                )
             if self.config.release_direction not in model.classes:
                 raise ValueError(
                     f"release direction {self.config.release_direction!r} is not a model class "
                     f"{model.classes}"
                 )
+        self._pull_dir: NDArray[np.float64] | None = None
+        self._min_pull_cos = -math.inf
+        if self.config.release_max_angle_deg is not None:
+            u = None if self.model is None else self.model.metadata.get(PULL_DIRECTION_KEY)
+            if u is not None:
+                u = np.asarray(u, dtype=np.float64)
+                if u.shape != (3,) or not np.isfinite(u).all() or np.linalg.norm(u) == 0:
+                    raise ValueError(f"model metadata {PULL_DIRECTION_KEY!r} is not a 3-vector")
+                self._pull_dir = u / np.linalg.norm(u)
+            self._min_pull_cos = math.cos(math.radians(self.config.release_max_angle_deg))
         self.effort_controller = EffortController(
             self.kinematics.finger_joints,
             self.config.force_gain,
@@ -349,6 +487,25 @@ class HandoverController:
             # feed-forward equals the efforts that held the grasp and taking over is seamless.
             for J, j, f in zip(jacs, self.kinematics.finger_joints, ref_B, strict=True):
                 residual[list(j)] = tau[list(j)] - f @ J
+        # R of the "load" feature set: the window-mean scaled load at rest.
+        lwin = TimeWindow(cfg.window_s, (3,))
+        loads = []
+        for ti, fi in zip(t, f_B, strict=True):
+            lwin.push(float(ti), scale @ fi)
+            loads.append(lwin.mean())
+        R_load = np.cov(np.array(loads), rowvar=False) + np.eye(3) * (
+            cfg.load_feature_noise_floor_N**2
+        )
+        # R of the "fingers" feature set: the window-mean normalised per-finger forces at rest.
+        fwin = TimeWindow(cfg.window_s, (3, 3))
+        rel = []
+        inv_len = 1.0 / np.linalg.norm(est_B, axis=1, keepdims=True)
+        for ti, fi in zip(t, f_B, strict=True):
+            fwin.push(float(ti), fi)
+            rel.append(((fwin.mean() - est_B) * inv_len).ravel())
+        R_fingers = np.cov(np.array(rel), rowvar=False) + np.eye(9) * (
+            cfg.finger_feature_noise_floor**2
+        )
         self.calibration = Calibration(
             sensor_rest=self.sensor_rest,
             reference_force_B_N=ref_B,
@@ -364,6 +521,7 @@ class HandoverController:
             duration_s=float(t[-1] - t[0]),
             n_frames=len(frames),
             scaled_to_newtons=hold_efforts_Nm is not None,
+            feature_noise_covs={"load": R_load, "fingers": R_fingers},
         )
         self._hold_jacobians = forces[-1][2]
         self.reset()
@@ -390,7 +548,7 @@ class HandoverController:
                 cal.load_change_cov_N2, cfg.load_change_threshold, cfg.window_s
             ),
             feature_window=TimeWindow(cfg.window_s, (3, 3)),
-            kalman=ConstantVelocityKalmanFilter(cal.feature_noise_cov_rad2, cfg.kalman_process_psd),
+            kalman=self._make_filter(),
             bayes=(
                 RecursiveBayes(
                     len(self.model.classes), cfg.posterior_forgetting, cfg.posterior_floor
@@ -398,14 +556,30 @@ class HandoverController:
                 if self.model is not None
                 else None
             ),
-            release=ReleaseRule(cfg.release_direction, cfg.t_th_s),
+            release=ReleaseRule(cfg.release_direction, cfg.t_th_s, cfg.release_min_event_frames),
             hold_jacobians=self._hold_jacobians,
             rest_load=cal.estimated_force_B_N.sum(axis=0),
             scaled_load_window=TimeWindow(cfg.window_s / 2, (3,)),
             rest_scaled_load=cal.force_scale @ cal.estimated_force_B_N,
+            load_feature_window=TimeWindow(cfg.window_s, (3,)),
+            inv_rest_length=1.0 / np.linalg.norm(cal.estimated_force_B_N, axis=1, keepdims=True),
         )
         self.fault = None
         self.validator.reset()
+
+    def _make_filter(self) -> ConstantVelocityKalmanFilter:
+        cfg, cal = self.config, self.calibration
+        assert cal is not None
+        if cfg.feature_set == "angles":
+            return ConstantVelocityKalmanFilter(cal.feature_noise_cov_rad2, cfg.kalman_process_psd)
+        R = cal.feature_noise_covs.get(cfg.feature_set)
+        if cfg.feature_set == "load":
+            if R is None:  # a calibration record from before this feature set
+                R = np.eye(3) * cfg.load_feature_noise_floor_N**2
+            return ConstantVelocityKalmanFilter(R, cfg.load_kalman_process_psd)
+        if R is None:
+            R = np.eye(9) * cfg.finger_feature_noise_floor**2
+        return ConstantVelocityKalmanFilter(R, cfg.finger_kalman_process_psd)
 
     def clear_fault(self) -> None:
         """Re-arm after a fault: windows and filter restart (their data may be stale); the
@@ -466,27 +640,38 @@ class HandoverController:
         load = f_B.sum(axis=0)
         change = p.detector.update(t, load)  # lines 4-5
 
-        p.feature_window.push(t, f_E)  # line 3
-        # Per-finger quantities on Python floats from here: for 3 fingers and 6 angles, math
-        # is several times cheaper than numpy's per-call cost.
-        mean_E = p.feature_window.mean().tolist()
+        load_features = cfg.feature_set == "load"
+        finger_features = cfg.feature_set == "fingers"
+        gate = cfg.min_pull_N > 0.0 and cal.scaled_to_newtons
+        if gate or cfg.count_sustained_pull or load_features:
+            p.load_N = cal.force_scale @ f_B  # load force in newtons (per-finger scaled)
         if p.last_t is not None:
             p.kalman.predict(t - p.last_t)  # line 12
-        min_sq, in_contact = cfg.min_contact_force_N**2, True
-        for fx, fy, fz in mean_E:  # a loop: a third of the cost of all() over a generator
-            if not fx * fx + fy * fy + fz * fz >= min_sq:  # "not >=": a NaN is no contact
-                in_contact = False
-                break
-        if in_contact:
-            theta = _angle_deviation(mean_E, cal.rest_angles_rad.tolist())  # lines 6-11
-            p.kalman.update(theta)  # line 13
+        if load_features:  # beyond the paper: ControllerConfig.feature_set
+            assert p.load_feature_window is not None and p.load_N is not None
+            p.load_feature_window.push(t, p.load_N)
+            p.kalman.update((p.load_feature_window.mean() - p.rest_scaled_load).tolist(), False)
+        elif finger_features:  # beyond the paper: ControllerConfig.feature_set
+            p.feature_window.push(t, f_B)
+            rel = (p.feature_window.mean() - cal.estimated_force_B_N) * p.inv_rest_length
+            p.kalman.update(rel.ravel().tolist(), False)
+        else:
+            p.feature_window.push(t, f_E)  # line 3
+            # Per-finger quantities on Python floats from here: for 3 fingers and 6 angles,
+            # math is several times cheaper than numpy's per-call cost.
+            mean_E = p.feature_window.mean().tolist()
+            min_sq, in_contact = cfg.min_contact_force_N**2, True
+            for fx, fy, fz in mean_E:  # a loop: a third of the cost of all() over a generator
+                if not fx * fx + fy * fy + fz * fz >= min_sq:  # "not >=": a NaN is no contact
+                    in_contact = False
+                    break
+            if in_contact:
+                theta = _angle_deviation(mean_E, cal.rest_angles_rad.tolist())  # lines 6-11
+                p.kalman.update(theta)  # line 13
         p.last_t = t
         X = p.kalman.x  # a new array each step
 
         event = p.detector.is_event(change)  # line 14
-        gate = cfg.min_pull_N > 0.0 and cal.scaled_to_newtons
-        if gate or cfg.count_sustained_pull:
-            p.load_N = cal.force_scale @ f_B  # load force in newtons (per-finger scaled)
         if cfg.count_sustained_pull:
             assert p.scaled_load_window is not None
             p.scaled_load_window.push(t, p.load_N)
@@ -497,6 +682,26 @@ class HandoverController:
                 p.release.new_episode()
                 p.episode_load_N = p.prev_load_N if p.prev_load_N is not None else p.load_N
             p.last_event_t = t
+        # Line 14, or beyond the paper every frame of an episode (ControllerConfig.classify_on).
+        classify = event or (
+            cfg.classify_on == "episode" and t - p.last_event_t < cfg.quiet_reset_s - 1e-9
+        )
+        touching = True
+        min_sq = cfg.min_contact_force_N**2
+        for fx, fy, fz in f_E.tolist():
+            if not fx * fx + fy * fy + fz * fz >= min_sq:  # "not >=": a NaN is no contact
+                touching = False
+                break
+        if classify:
+            if gate:  # the pull on every classified frame: the evaluation and training read it
+                base = p.episode_load_N if p.episode_load_N is not None else p.load_N
+                d = p.load_N - base  # type: ignore[operator]
+                p.pull_B_N = d
+                p.pull_N = math.sqrt(float(d @ d))
+                if self._pull_dir is not None and p.pull_N > 0.0:
+                    p.pull_cos = float(d @ self._pull_dir) / p.pull_N
+                elif self._pull_dir is None and cfg.release_max_angle_deg is not None:
+                    p.pull_cos = -1.0  # no direction to compare with: h* never counts
             if p.bayes is not None and self.model is not None:
                 posterior = p.bayes.update(self.model.log_likelihood(X))  # line 15, Eq. 7-8
                 post = posterior.tolist()
@@ -515,13 +720,14 @@ class HandoverController:
                     and float((det.newer_mean - p.rest_load) @ (det.newer_mean - det.older_mean))
                     <= 0.0
                 )
-                weak = False
-                if gate and p.direction == cfg.release_direction:
-                    base = p.episode_load_N if p.episode_load_N is not None else p.load_N
-                    d = p.load_N - base  # type: ignore[operator]
-                    p.pull_N = math.sqrt(float(d @ d))
-                    weak = p.pull_N < cfg.min_pull_N
-                p.release.update(t, RETURNING if returning or weak else p.direction)  # l. 17-21
+                weak = (
+                    gate
+                    and p.direction == cfg.release_direction
+                    and (p.pull_N < cfg.min_pull_N or p.pull_cos < self._min_pull_cos)
+                ) or (cfg.release_needs_contact and not touching)
+                p.release.update(  # lines 17-21
+                    t, RETURNING if returning or weak else p.direction, event
+                )
                 if cfg.count_sustained_pull:
                     assert p.scaled_load_window is not None
                     dev_N = p.scaled_load_window.mean() - p.rest_scaled_load
@@ -558,5 +764,6 @@ class HandoverController:
         p.prev_load_N = p.load_N
         return StepResult(
             t, f_E, f_B, load, change, event, X, p.posterior, p.direction, efforts,
-            p.release.released, p.release.release_time_s, None, p.pull_N,
+            p.release.released, p.release.release_time_s, None, p.pull_N, classify, p.pull_B_N,
+            p.pull_cos, touching,
         )  # fmt: skip

@@ -538,9 +538,12 @@ def _run_core(
 ) -> list[StepResult]:
     """Tare on the frames before ``tare_end_s``, calibrate on those from
     ``calibration_start_s`` to 0, step on every frame from 0 on."""
-    from letgo.controller import HandoverController
+    from letgo.controller import ControllerConfig, HandoverController
 
-    ctl = HandoverController(model=model)
+    config = ControllerConfig()
+    if model is not None:  # the feature pipeline the model was trained with
+        config = config.for_model(model)
+    ctl = HandoverController(model=model, config=config)
     tare = [f for f in frames if f.timestamp_s < tare_end_s]
     calib = [f for f in frames if calibration_start_s <= f.timestamp_s < 0.0]
     if not tare or not calib:

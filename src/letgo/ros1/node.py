@@ -197,6 +197,8 @@ class HandoverNode:
         self._TimeMsg = TimeMsg
         self.record_dir = None if record_dir is None else Path(record_dir)
         base_config = config or ControllerConfig()
+        if model is not None:  # the feature pipeline the model was trained with
+            base_config = base_config.for_model(model)
         self._idle_config = dataclasses.replace(base_config, t_th_s=math.inf)
         self.ctl = HandoverController(model=model, config=self._idle_config)
         self.joints = JointStateMap(params.joint_prefix)

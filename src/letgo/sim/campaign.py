@@ -77,6 +77,8 @@ def run_scenario(
     of ``letgo collect``). With ``live``, every trial streams to that live view as it runs, in
     this process, one trial at a time (``executor`` is then ignored)."""
     md = None if model is None else model.to_dict()
+    if model is not None:  # the feature pipeline the model was trained with
+        controller_config = (controller_config or ControllerConfig()).for_model(model)
     record = None
     if record_dir is not None:
         record_dir.mkdir(parents=True, exist_ok=True)
@@ -111,14 +113,18 @@ def evaluate_scenarios(
 
     from letgo.sim.protocol import decision_sequence
 
-    never = replace(controller_config, t_th_s=1e9)
+    never = replace(controller_config.for_model(model), t_th_s=1e9)
     md = model.to_dict()
     # One map over all scenarios' trials: no pool drained (or Ray instance started) per file.
     jobs = [job for sc in scenarios for job in _jobs(sc, md, never, None)]
     results = map_trials(_run, jobs, executor, progress)
     sequences, drops = [], 0
     for (trial, *_), r in zip(jobs, results, strict=True):
-        seq = decision_sequence(trial, r, model.classes, never.release_direction, never.min_pull_N)
+        seq = decision_sequence(
+            trial, r, model.classes, never.release_direction, never.min_pull_N,
+            never.release_min_event_frames, never.release_max_angle_deg,
+            never.release_needs_contact,
+        )  # fmt: skip
         sequences.append(seq)
         drops += r.dropped and not seq.must_release
     return sequences, drops

@@ -11,6 +11,7 @@ on the pull only.
 from __future__ import annotations
 
 import itertools
+import math
 from typing import Any
 
 import numpy as np
@@ -133,6 +134,9 @@ def decision_sequence(
     classes: tuple[str, ...],
     release_direction: str = "back",
     min_pull_N: float = 0.0,
+    min_event_frames: int = 1,
+    max_angle_deg: float | None = None,
+    needs_contact: bool = False,
 ) -> DecisionSequence:
     """A trial's per-frame decisions and its ground truth."""
     label = trial.label or "unlabelled"
@@ -145,11 +149,20 @@ def decision_sequence(
     last = trial.perturbations[-1]
     must_release = label in ("back", "sequence")
     onset = last.onset if label == "sequence" else trial.perturbations[0].onset
-    directions = [d if e else None for d, e in zip(s["direction"], s["event"], strict=True)]
+    # The frames the classifier updated on: event frames (the paper), or every frame of an
+    # episode (ControllerConfig.classify_on="episode"); series without the flag are the former.
+    classified = s.get("classified") or s["event"]
+    directions = [d if c else None for d, c in zip(s["direction"], classified, strict=True)]
     # The controller's pull gate (ControllerConfig.min_pull_N) as its release rule saw it.
+    min_cos = -math.inf if max_angle_deg is None else math.cos(math.radians(max_angle_deg))
+    cosines = s.get("pull_cos") or [1.0] * n
+    contact = s.get("in_contact") or [True] * n
     gated = [
-        "<weak>" if d == release_direction and pull < min_pull_N else d
-        for d, pull in zip(directions, s["pull_N"], strict=True)
+        "<weak>"
+        if d == release_direction
+        and (pull < min_pull_N or c < min_cos or (needs_contact and not touching))
+        else d
+        for d, pull, c, touching in zip(directions, s["pull_N"], cosines, contact, strict=True)
     ]
     return DecisionSequence(
         label=label,
@@ -162,4 +175,6 @@ def decision_sequence(
         classes=classes,
         meta={"object": trial.object.shape, "name": trial.name, "dropped": result.dropped},
         release_direction=gated,
+        classified=np.asarray(classified, dtype=bool),
+        min_event_frames=min_event_frames,
     )

@@ -1,8 +1,11 @@
 """Training a direction model from simulated trials, the way the paper trained on the real hand
 (Sect. 3): the cube only, 5 to 10 trials per class; for the directional classes the feature
-vectors of the frames where the load-force change exceeds the threshold while the receiver
-acts, for the joint grasp every frame of the steady hold (sampled at a fixed rate, not by the
-event detector).
+vectors of the frames the classifier would update on while the receiver acts (those where
+the load-force change exceeds the threshold, and by default every frame of their episode:
+``ControllerConfig.classify_on``), for the joint grasp every frame of the steady hold (sampled
+at a fixed rate, not by the event detector). The model is fitted with the configuration's
+``covariance_pooling`` and ``covariance_regularization`` and records the mean direction of
+the back pulls' load change (:func:`pull_direction`) for ``release_max_angle_deg``.
 """
 
 from __future__ import annotations
@@ -20,13 +23,14 @@ from numpy.typing import NDArray
 
 import letgo
 from letgo.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
-from letgo.controller import ControllerConfig, HandoverController, StepResult
+from letgo.controller import PULL_DIRECTION_KEY, ControllerConfig, HandoverController, StepResult
 from letgo.execution import Executor, Progress, map_trials
+from letgo.features import FEATURE_SETS
 from letgo.sim.handover import SimConfig, TrialResult, run_trial
 from letgo.sim.scenario import Scenario, Trial, parse_scenario
 
 DIRECTIONAL = ("back", "front", "up", "down")
-TRAINING_SET_VERSION = 3
+TRAINING_SET_VERSION = 4
 """Bumped whenever :func:`training_scenario` or the labelling changes (the cache key)."""
 RELAX = "relax"
 """Beyond the paper's five events: the receiver letting go of a pull. While the forces swing
@@ -92,21 +96,64 @@ def training_samples(
                 if p.onset + p.rise <= t < p.end - p.rise:
                     X.append(r.features)
                     y.append(label)
-            elif r.event and p.onset <= t < p.end - p.rise:
+            elif r.classified and p.onset <= t < p.end - p.rise:
                 X.append(r.features)
                 y.append(label)
-            elif r.event and p.end - p.rise <= t < p.end + RELAX_TAIL_S:
+            elif r.classified and p.end - p.rise <= t < p.end + RELAX_TAIL_S:
                 X.append(r.features)
                 y.append(RELAX)
-    return np.array(X).reshape(-1, 12), y
+    dim = len(steps[0].features) if steps else 12
+    return np.array(X).reshape(-1, dim), y
+
+
+def _classifier(ccfg: ControllerConfig) -> GaussianDirectionClassifier:
+    """An unfitted classifier for the features and fitting choices of ``ccfg``."""
+    return GaussianDirectionClassifier(
+        TRAINING_CLASSES,
+        regularization=ccfg.covariance_regularization,
+        feature_names=FEATURE_SETS[ccfg.feature_set],
+        pooling=ccfg.covariance_pooling,
+    )
+
+
+def pull_vectors(
+    trial: Trial, steps: Sequence[StepResult], ccfg: ControllerConfig
+) -> list[NDArray[np.float64]]:
+    """The load-force changes since their episode began (``StepResult.pull_B_N``, newtons) on
+    the frames of a pull of the release direction that :func:`training_samples` labels with
+    it and that pass the ``min_pull_N`` gate: what :func:`pull_direction` averages."""
+    if trial.label != ccfg.release_direction:
+        return []
+    out = []
+    for p in trial.perturbations:
+        for r in steps:
+            if (
+                r.classified
+                and p.onset <= r.timestamp_s < p.end - p.rise
+                and r.pull_B_N is not None
+                and r.pull_N >= max(ccfg.min_pull_N, 1e-9)
+            ):
+                out.append(r.pull_B_N / r.pull_N)
+    return out
+
+
+def pull_direction(vectors: Sequence[NDArray[np.float64]]) -> list[float] | None:
+    """Beyond the paper: the mean direction (unit, base frame) in which the release
+    direction's training pulls moved the load force: ``ControllerConfig.release_max_angle_deg``
+    gates releases on it. None without any such frame."""
+    if not len(vectors):
+        return None
+    m = np.mean(vectors, axis=0)
+    n = float(np.linalg.norm(m))
+    return None if n == 0.0 else (m / n).tolist()
 
 
 def _run_one(
     args: tuple[Trial, int, int, ControllerConfig, SimConfig],
-) -> tuple[NDArray, list[str]]:
+) -> tuple[NDArray, list[str], list[NDArray]]:
     trial, index, seed, ccfg, scfg = args
     result = run_trial(trial, index, seed, None, ccfg, scfg)
-    return training_samples(trial, result)
+    return (*training_samples(trial, result), pull_vectors(trial, result.steps, ccfg))
 
 
 def train_model(
@@ -128,7 +175,8 @@ def train_model(
     parts = map_trials(_run_one, jobs, executor, progress)
     X = np.concatenate([p[0] for p in parts])
     y = [label for p in parts for label in p[1]]
-    model = GaussianDirectionClassifier(TRAINING_CLASSES).fit(X, y)
+    model = _classifier(ccfg).fit(X, y)
+    direction = pull_direction([v for p in parts for v in p[2]])
     model.metadata = {
         "letgo_version": letgo.__version__,
         "trained_on": sorted({t.object.shape for t in scenario.trials}),
@@ -138,6 +186,8 @@ def train_model(
         "controller_config": asdict(ccfg),
         "sim_config": asdict(scfg),
     }
+    if direction is not None:
+        model.metadata[PULL_DIRECTION_KEY] = direction
     return model
 
 
@@ -240,9 +290,11 @@ def replay_steps(
     return trial, [ctl.step(f) for f in rec.frames if f.timestamp_s >= 0.0]
 
 
-def _samples_from(args: tuple[Path, ControllerConfig]) -> tuple[NDArray, list[str]]:
+def _samples_from(
+    args: tuple[Path, ControllerConfig],
+) -> tuple[NDArray, list[str], list[NDArray]]:
     trial, steps = replay_steps(*args)
-    return training_samples(trial, steps)
+    return (*training_samples(trial, steps), pull_vectors(trial, steps, args[1]))
 
 
 def train_from_dataset(
@@ -258,7 +310,8 @@ def train_from_dataset(
     parts = map_trials(_samples_from, [(f, ccfg) for f in files], executor, progress)
     X = np.concatenate([p[0] for p in parts])
     y = [label for p in parts for label in p[1]]
-    model = GaussianDirectionClassifier(TRAINING_CLASSES).fit(X, y)
+    model = _classifier(ccfg).fit(X, y)
+    direction = pull_direction([v for p in parts for v in p[2]])
     model.metadata = {
         "letgo_version": letgo.__version__,
         "dataset": str(dataset),
@@ -267,4 +320,6 @@ def train_from_dataset(
         "n_samples_per_class": dict(zip(model.classes, model.n_samples_.tolist(), strict=True)),  # type: ignore[union-attr]
         "controller_config": asdict(ccfg),
     }
+    if direction is not None:
+        model.metadata[PULL_DIRECTION_KEY] = direction
     return model
