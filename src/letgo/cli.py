@@ -285,10 +285,11 @@ def _cmd_train(args: argparse.Namespace) -> int:
     from letgo.sim.training import train_from_dataset, train_model
 
     executor = _executor(args)
+    config = ControllerConfig.paper() if args.paper else ControllerConfig()
     if args.dataset:
         bar, update = _progress(f"replaying the recordings of {args.dataset}")
         with bar:
-            model = train_from_dataset(Path(args.dataset), ControllerConfig(), executor, update)
+            model = train_from_dataset(Path(args.dataset), config, executor, update)
         model.save(args.out)
         Console().print(
             f"wrote {args.out}: samples per class {model.metadata['n_samples_per_class']}"
@@ -297,7 +298,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
     scenario = _labelled_scenario(args)
     bar, update = _progress(f"simulating {len(scenario.trials)} training trials")
     with bar:
-        model = train_model(scenario, ControllerConfig(), executor=executor, progress=update)
+        model = train_model(scenario, config, executor=executor, progress=update)
     model.save(args.out)
     Console().print(f"wrote {args.out}: samples per class {model.metadata['n_samples_per_class']}")
     return 0
@@ -457,6 +458,10 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument("--seed", type=int, default=0)
     _add_execution_args(train)
     train.add_argument("--out", required=True)
+    train.add_argument(
+        "--paper", action="store_true",
+        help="the paper's pipeline (angle features, event frames; ControllerConfig.paper())",
+    )  # fmt: skip
     train.set_defaults(func=_cmd_train)
 
     protocol = sub.add_parser("protocol", help="write the evaluation protocol's scenario file")
