@@ -41,7 +41,8 @@ import math
 import threading
 import time
 from collections import deque
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -203,7 +204,7 @@ class HandoverNode:
         self.ctl = HandoverController(model=model, config=self._idle_config)
         self.joints = JointStateMap(params.joint_prefix)
 
-        self._lock = threading.RLock()
+        self._lock = threading.RLock()  # always through _locked()
         self.state = State.IDLE
         self._q: np.ndarray | None = None
         self._effort: np.ndarray | None = None
@@ -266,6 +267,15 @@ class HandoverNode:
         self._timer = rospy.Timer(rospy.Duration(1.0 / params.watchdog_hz), self._watchdog)
 
     # -- state -------------------------------------------------------------------------------
+    @contextmanager
+    def _locked(self) -> Iterator[None]:
+        """The node's lock, taken after the action server's: actionlib calls the goal and
+        preempt callbacks holding its own lock, and the frame thread calls actionlib (result,
+        feedback) holding the node's, so taking them in one order everywhere rules out a
+        deadlock (actionlib's own rule for its locks)."""
+        with self._server.action_server.lock, self._lock:
+            yield
+
     def _set_state(self, state: State) -> None:
         self.state = state
         self._pub_state.publish(self._String(state.value))
@@ -274,7 +284,7 @@ class HandoverNode:
         from std_srvs.srv import TriggerResponse
 
         def handle(_req):
-            with self._lock:
+            with self._locked():
                 ok, message = fn()
             self._rospy.loginfo("letgo: %s", message)
             return TriggerResponse(success=ok, message=message)
@@ -322,7 +332,7 @@ class HandoverNode:
         return r
 
     def _on_goal(self) -> None:
-        with self._lock:
+        with self._locked():
             goal = self._server.accept_new_goal()
             direction = goal.direction or self.params.direction
             t_th = goal.t_th if goal.t_th > 0 else self.params.t_th_s
@@ -357,7 +367,7 @@ class HandoverNode:
         self._rospy.loginfo("letgo: handover armed: %s after %.3f s", direction, t_th)
 
     def _on_preempt(self) -> None:
-        with self._lock:
+        with self._locked():
             self._pending = None
             if self.state is State.HANDOVER:
                 self._disarm()
@@ -386,7 +396,7 @@ class HandoverNode:
         except BridgeError as exc:
             self._rospy.logerr_throttle(1.0, f"letgo: {exc}")
             return
-        with self._lock:
+        with self._locked():
             self._q, self._effort = q, tau
 
     def _frame(self, msg) -> SensorFrame:
@@ -409,7 +419,7 @@ class HandoverNode:
         return SensorFrame.from_arrays((stamp - self._origin).to_sec(), pdc, el, self._q)
 
     def _on_tactile(self, msg) -> None:
-        with self._lock:
+        with self._locked():
             self._last_tactile = time.monotonic()
             if self._q is None:
                 self._rospy.logwarn_throttle(1.0, "letgo: tactile data but no joint states yet")
@@ -519,7 +529,7 @@ class HandoverNode:
         self._end_goal(False, f"fault: {fault.message}")
 
     def _watchdog(self, _event) -> None:
-        with self._lock:
+        with self._locked():
             silent = time.monotonic() - self._last_tactile
             if silent <= self.params.sensor_timeout_s:
                 return
@@ -605,7 +615,7 @@ class HandoverNode:
             self._recorder = None
 
     def shutdown(self) -> None:
-        with self._lock:
+        with self._locked():
             self._timer.shutdown()
             self._close_recording()
             if self.live is not None:
