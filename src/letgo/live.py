@@ -108,14 +108,19 @@ class LiveView(EncodingSink):
         """Whether some client subscribes to some channel now."""
         return any(channel.has_sinks() for channel, _ in self._channels.values())
 
-    def wait_for_subscriber(self, timeout_s: float, poll_s: float = 0.05) -> bool:
+    def wait_for_subscriber(
+        self, timeout_s: float, poll_s: float = 0.05, settle_s: float = 0.25
+    ) -> bool:
         """Wait up to ``timeout_s`` for a client to subscribe (so that a stream about to start
-        is seen from its first message); return whether one did."""
+        is seen from its first message); return whether one did. Then wait ``settle_s`` more:
+        a client subscribes to several channels at once, and the server registers them one by
+        one (a stream started on the first lost the first message of another channel)."""
         deadline = time.monotonic() + timeout_s
         while not self.subscribed():
             if time.monotonic() >= deadline:
                 return False
             time.sleep(poll_s)
+        time.sleep(settle_s)
         return True
 
     def new_session(self) -> None:
@@ -129,6 +134,8 @@ class LiveView(EncodingSink):
         if self._closed:
             return
         self._closed = True
+        if self.subscribed():  # the server sends asynchronously: let the last messages go out
+            time.sleep(0.25)
         for channel, _ in self._channels.values():
             channel.close()
         self._server.stop()
