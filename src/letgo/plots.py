@@ -55,7 +55,7 @@ def plot_forces(
             ax.axvline(a, color="k", lw=0.8)
             ax.axvline(b, color="k", lw=0.8, ls=":")
         if release is not None:
-            ax.axvline(release - t0_s, color="black", lw=1.5, ls="--", label="release")
+            ax.axvline(release - t0_s, color="0.3", lw=3.0, alpha=0.6, label="release")
         ax.set_ylabel(f"{_FINGER_NAMES[FINGERS[j]]}\nforce (N)")
         ax.grid(alpha=0.3)
     for ts, text in annotations:
@@ -88,7 +88,7 @@ def plot_posteriors(
         for c, name in enumerate(classes):
             ax.plot(t, p[:, c], ".", ms=3, label=name)
     if release is not None:
-        ax.axvline(release - t0_s, color="black", lw=1.5, ls="--", label="release")
+        ax.axvline(release - t0_s, color="0.3", lw=3.0, alpha=0.6, label="release")
     ax.set_ylim(-0.02, 1.02)
     ax.set_xlabel("time (s)")
     ax.set_ylabel("posterior")
