@@ -64,6 +64,13 @@ RETURNING = "<returning>"
 """What the release rule sees on a frame whose force directions move back towards rest."""
 
 
+def covered_s(timestamps_s: Sequence[float]) -> float:
+    """Seconds of signal that frames at these times cover: N frames at period T cover N T
+    (the period is the median spacing). Needs at least two frames."""
+    times = np.asarray(timestamps_s, dtype=np.float64)
+    return float(times[-1] - times[0] + np.median(np.diff(times)))
+
+
 class NotCalibratedError(RuntimeError):
     """``step`` called before ``tare`` and ``calibrate``."""
 
@@ -395,9 +402,7 @@ class HandoverController:
                 raise CalibrationError(
                     f"{what} data rejected: {fault.message} at t={fault.timestamp_s}"
                 )
-        # N frames at period T cover N*T seconds of signal.
-        times = np.array([f.timestamp_s for f in frames])
-        span = times[-1] - times[0] + float(np.median(np.diff(times)))
+        span = covered_s([f.timestamp_s for f in frames])
         if span < min_s - 1e-9:
             raise CalibrationError(f"{what} needs at least {min_s} s of frames, got {span:.3f} s")
 

@@ -309,6 +309,8 @@ def read_joint_bag(path: str | Path, topic: str | None = None, prefix: str = "rh
     from rosbags.rosbag1 import Reader
     from rosbags.typesys import Stores, get_typestore
 
+    from letgo.ros1.bridge import BridgeError, JointStateMap
+
     store = get_typestore(Stores.ROS1_NOETIC)
     want = [prefix + j for j in JOINT_NAMES]
     with Reader(Path(path)) as reader:
@@ -330,16 +332,16 @@ def read_joint_bag(path: str | Path, topic: str | None = None, prefix: str = "rh
     if len(complete) > 1:
         raise ReplayError(f"{path}: several JointState topics {sorted(complete)}: choose one")
     chosen, msgs = next(iter(complete.items()))
+    pick = JointStateMap(prefix)
     t, q, tau = [], [], []
     for stamp, m in msgs:
-        idx = {n: i for i, n in enumerate(m.name)}
-        if not set(want) <= set(idx):
-            raise ReplayError(f"{path}: a {chosen} message lacks some of {want}")
-        sel = [idx[n] for n in want]
+        try:
+            q.append(pick.positions_rad(m.name, m.position))
+            tau.append(pick.efforts_Nm(m.name, m.effort))
+        except BridgeError as exc:
+            raise ReplayError(f"{path}: a {chosen} message: {exc}") from exc
         hs = m.header.stamp
         t.append((hs.sec * 1_000_000_000 + hs.nanosec or stamp) * 1e-9)
-        q.append(np.asarray(m.position, dtype=float)[sel])
-        tau.append(np.asarray(m.effort, dtype=float)[sel] if len(m.effort) else None)
     efforts = None if any(x is None for x in tau) else np.array(tau)
     return JointLog(chosen, np.array(t), np.array(q), efforts)
 

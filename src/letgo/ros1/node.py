@@ -51,7 +51,7 @@ import numpy as np
 
 from letgo.calibration import CalibrationError
 from letgo.classifier import GaussianDirectionClassifier
-from letgo.controller import ControllerConfig, HandoverController, StepResult
+from letgo.controller import ControllerConfig, HandoverController, StepResult, covered_s
 from letgo.faults import Fault, FaultKind
 from letgo.frames import FINGERS, JOINT_NAMES, FrameError, SensorFrame
 from letgo.messages import (
@@ -442,8 +442,8 @@ class HandoverNode:
 
     def _collect(self, frame: SensorFrame, duration_s: float, finish) -> None:
         self._buffer.append(frame)
-        times = [f.timestamp_s for f in self._buffer]
-        if len(times) > 1 and times[-1] - times[0] + float(np.median(np.diff(times))) >= (
+        # the controller's own measure, so that what completes here is never refused there
+        if len(self._buffer) > 1 and covered_s([f.timestamp_s for f in self._buffer]) >= (
             duration_s - 1e-9
         ):
             frames, self._buffer = self._buffer, []

@@ -38,11 +38,6 @@ from letgo.messages import (
 from letgo.recording import read_recording
 from letgo.ros1.bridge import DEFAULT_EFFORT_TOPIC, EFFORT_CONTROLLERS
 
-_STATUS = {
-    0: "pending", 1: "active", 2: "preempted", 3: "succeeded", 4: "aborted", 5: "rejected",
-    6: "preempting", 7: "recalling", 8: "recalled", 9: "lost",
-}  # fmt: skip
-
 
 class _Listener:
     """Everything the node publishes, as plain numbers (callbacks run on rospy threads)."""
@@ -159,6 +154,8 @@ def play(
     """
     import actionlib
     import rospy
+    from actionlib.action_client import get_name_of_constant
+    from actionlib_msgs.msg import GoalStatus
     from sensor_msgs.msg import JointState
     from std_srvs.srv import Trigger
 
@@ -220,7 +217,7 @@ def play(
         # (after a cancel the result came long before the last frame)
         r = client.get_result()
         result = {
-            "status": _STATUS.get(client.get_state(), str(client.get_state())),
+            "status": get_name_of_constant(GoalStatus, client.get_state()).lower(),
             "released": bool(r.released) if r is not None else None,
             "release_time_s": (r.release_time.to_sec() - base_s)
             if r is not None and r.released
