@@ -87,3 +87,25 @@ def test_protocol_and_evaluate_write_the_report(tmp_path: Path) -> None:
     assert set(report["confusion_by_tth"]["0.25"]) >= {"back", "front", "twist", "bump"}
     for name in ("report.md", "fig7_identification_time.png", "fig8_accuracy.png"):
         assert (out / name).stat().st_size > 500
+
+
+def test_evaluate_on_a_collected_dataset_equals_simulating_it(tmp_path: Path) -> None:
+    """Releasing disabled, efforts do not depend on the model: replaying the recordings of
+    ``letgo collect`` must give the report a simulation of the same trials gives."""
+    model = train_model(training_scenario(seed=3, trials_per_class=2))
+    model.save(tmp_path / "m.json")
+    proto = tmp_path / "p.yaml"
+    args = ["--per-class", "1", "--shapes", "cube", "--no-sequences", "--seed", "4"]
+    assert main(["protocol", *args, "--out", str(proto)]) == 0
+    assert main(["collect", "--scenario", str(proto), "--out", str(tmp_path / "data")]) == 0
+    reports = []
+    for source in (["--scenarios", str(proto)], ["--dataset", str(tmp_path / "data")]):
+        out = tmp_path / source[0].strip("-")
+        assert (
+            main(["evaluate", "--model", str(tmp_path / "m.json"), *source, "--out", str(out)]) == 0
+        )
+        report = json.loads((out / "report.json").read_text())
+        report.pop("command")
+        reports.append(report)
+    assert reports[0]["n_trials"] == 7
+    assert reports[0] == reports[1]

@@ -224,18 +224,23 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
     from letgo.classifier import GaussianDirectionClassifier
     from letgo.controller import ControllerConfig
     from letgo.report import build_report, write_report
-    from letgo.sim.campaign import evaluate_scenarios
+    from letgo.sim.campaign import evaluate_dataset, evaluate_scenarios
     from letgo.sim.scenario import load_scenario
 
     console = Console()
     executor = _executor(args)
     config = ControllerConfig()
     model = GaussianDirectionClassifier.load(args.model)
-    scenarios = [load_scenario(f) for f in args.scenarios]
-    n = sum(len(s.trials) for s in scenarios)
-    bar, update = _progress(f"simulating {n} trials (posterior sequences)")
-    with bar:
-        sequences, drops = evaluate_scenarios(scenarios, model, config, executor, update)
+    if args.dataset:
+        bar, update = _progress(f"replaying the recordings of {args.dataset}")
+        with bar:
+            sequences, drops = evaluate_dataset(Path(args.dataset), model, config, executor, update)
+    else:
+        scenarios = [load_scenario(f) for f in args.scenarios]
+        n = sum(len(s.trials) for s in scenarios)
+        bar, update = _progress(f"simulating {n} trials (posterior sequences)")
+        with bar:
+            sequences, drops = evaluate_scenarios(scenarios, model, config, executor, update)
     command = "letgo " + " ".join(shlex.quote(a) for a in sys.argv[1:])
     report = build_report(sequences, config.release_direction, config.quiet_reset_s, drops, command)
     for p in write_report(report, model.classes, Path(args.out)):
@@ -474,7 +479,11 @@ def build_parser() -> argparse.ArgumentParser:
 
     ev = sub.add_parser("evaluate", help="accuracy, false releases, identification time vs t_th")
     ev.add_argument("--model", required=True)
-    ev.add_argument("--scenarios", nargs="+", required=True)
+    source = ev.add_mutually_exclusive_group(required=True)
+    source.add_argument("--scenarios", nargs="+", help="simulate these scenario files' trials")
+    source.add_argument(
+        "--dataset", help="replay a collected dataset (letgo collect) instead of simulating"
+    )
     ev.add_argument("--out", required=True)
     _add_execution_args(ev)
     ev.set_defaults(func=_cmd_evaluate)

@@ -210,6 +210,9 @@ class ControllerConfig:
     release_min_event_frames: int = 2
     covariance_pooling: float = 1.0
     covariance_regularization: float = 0.1
+    impact_rate_N_per_s: float | None = None
+    impact_grip_gain: float = 0.5
+    impact_hold_s: float = 0.5
 
     @classmethod
     def paper(cls, **changes: Any) -> ControllerConfig:
@@ -334,6 +337,8 @@ class _Pipeline:
     pull_cos: float = 1.0
     load_feature_window: TimeWindow | None = None  # newtons, for the "load" feature set
     inv_rest_length: NDArray[np.float64] = field(default_factory=lambda: np.ones((3, 1)))
+    prev_t: float | None = None  # the previous frame's time (the impact reflex's rate)
+    impact_until_t: float = -math.inf  # the grip reflex holds its raised forces until then
 
 
 class HandoverController:
@@ -648,7 +653,8 @@ class HandoverController:
         load_features = cfg.feature_set == "load"
         finger_features = cfg.feature_set == "fingers"
         gate = cfg.min_pull_N > 0.0 and cal.scaled_to_newtons
-        if gate or cfg.count_sustained_pull or load_features:
+        reflex = cfg.impact_rate_N_per_s is not None and cal.scaled_to_newtons
+        if gate or reflex or cfg.count_sustained_pull or load_features:
             p.load_N = cal.force_scale @ f_B  # load force in newtons (per-finger scaled)
         if p.last_t is not None:
             p.kalman.predict(t - p.last_t)  # line 12
@@ -757,16 +763,21 @@ class HandoverController:
                 jacobians, cal.reference_force_B_N, None, joint_feedforward_Nm=cal.hold_residual_Nm
             )
         else:
+            f_ref, m_ref = cal.reference_force_B_N, cal.estimated_force_B_N
+            if reflex and p.prev_load_N is not None and p.prev_t is not None and t > p.prev_t:
+                d = p.load_N - p.prev_load_N  # type: ignore[operator]
+                rate = math.sqrt(float(d @ d)) / (t - p.prev_t)
+                if rate > cfg.impact_rate_N_per_s:  # struck: squeeze harder for a while
+                    p.impact_until_t = t + cfg.impact_hold_s
+            if t <= p.impact_until_t:
+                gain = 1.0 + cfg.impact_grip_gain
+                f_ref, m_ref = gain * f_ref, gain * m_ref
             efforts = self.effort_controller.efforts(  # line 23
-                jacobians,
-                cal.reference_force_B_N,
-                f_B,
-                cal.estimated_force_B_N,
-                cal.force_scale,
-                cal.hold_residual_Nm,
+                jacobians, f_ref, f_B, m_ref, cal.force_scale, cal.hold_residual_Nm
             )
         p.hold_jacobians = jacobians
         p.prev_load_N = p.load_N
+        p.prev_t = t
         return StepResult(
             t, f_E, f_B, load, change, event, X, p.posterior, p.direction, efforts,
             p.release.released, p.release.release_time_s, None, p.pull_N, classify, p.pull_B_N,

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 from contextlib import ExitStack
 from functools import partial
 from pathlib import Path
@@ -14,7 +15,7 @@ from letgo.classifier import GaussianDirectionClassifier
 from letgo.controller import ControllerConfig
 from letgo.execution import Executor, ProcessExecutor, Progress, map_trials
 from letgo.sim.handover import SimConfig, TrialResult, run_trial
-from letgo.sim.scenario import Scenario
+from letgo.sim.scenario import Scenario, Trial
 from letgo.sim.training import recording_name
 from letgo.sinks import Sink, Tee
 
@@ -111,15 +112,24 @@ def evaluate_scenarios(
     hand: that is a handover, not a drop)."""
     from dataclasses import replace
 
-    from letgo.sim.protocol import decision_sequence
-
     never = replace(controller_config.for_model(model), t_th_s=1e9)
     md = model.to_dict()
     # One map over all scenarios' trials: no pool drained (or Ray instance started) per file.
     jobs = [job for sc in scenarios for job in _jobs(sc, md, never, None)]
     results = map_trials(_run, jobs, executor, progress)
+    return _sequences([(job[0], r) for job, r in zip(jobs, results, strict=True)], model, never)
+
+
+def _sequences(
+    pairs: list[tuple[Trial, TrialResult]],
+    model: GaussianDirectionClassifier,
+    never: ControllerConfig,
+) -> tuple[list, int]:
+    """The trials' decision sequences and the drops among those that must not release."""
+    from letgo.sim.protocol import decision_sequence
+
     sequences, drops = [], 0
-    for (trial, *_), r in zip(jobs, results, strict=True):
+    for trial, r in pairs:
         seq = decision_sequence(
             trial, r, model.classes, never.release_direction, never.min_pull_N,
             never.release_min_event_frames, never.release_max_angle_deg,
@@ -128,3 +138,60 @@ def evaluate_scenarios(
         sequences.append(seq)
         drops += r.dropped and not seq.must_release
     return sequences, drops
+
+
+def _replayed(args: tuple[str, dict, ControllerConfig, bool]) -> tuple[Trial, TrialResult]:
+    from letgo.sim.training import replay_steps
+
+    path, model_dict, config, dropped = args
+    model = GaussianDirectionClassifier.from_dict(model_dict)
+    trial, steps = replay_steps(Path(path), config, model)
+    series: dict[str, list] = {
+        "t": [r.timestamp_s for r in steps],
+        "event": [r.event for r in steps],
+        "posterior": [None if r.posterior is None else r.posterior.tolist() for r in steps],
+        "direction": [r.direction for r in steps],
+        "pull_N": [r.pull_N for r in steps],
+        "classified": [r.classified for r in steps],
+        "pull_cos": [r.pull_cos for r in steps],
+        "in_contact": [r.in_contact for r in steps],
+    }
+    released = any(r.released for r in steps)
+    result = TrialResult(
+        trial=-1, name=trial.name, label=trial.label, object=trial.object.shape,
+        released=released, release_time=None, dropped=dropped, taken=False,
+        false_release=False, peak_contact_force_N=math.nan, peak_joint_effort_Nm=math.nan,
+        fault=None, series=series,
+    )  # fmt: skip
+    return trial, result
+
+
+def evaluate_dataset(
+    dataset: Path,
+    model: GaussianDirectionClassifier,
+    controller_config: ControllerConfig,
+    executor: Executor | None = None,
+    progress: Progress | None = None,
+) -> tuple[list, int]:
+    """:func:`evaluate_scenarios` on a collected dataset (``letgo collect``) instead of new
+    simulations: each recording is replayed through the core with ``model`` and releasing
+    disabled.
+
+    The same numbers for a fraction of the time: with releasing disabled the efforts do not
+    depend on the model (Eq. 2 and the grip reflex read the forces only), so a recording made
+    without a model holds exactly the frames a simulation with it would produce, and one
+    recorded dataset serves any number of models and release settings. Drops are the ones
+    recorded (``dataset.json``). The recordings must have been collected with the same
+    effort-side settings (``force_gain``, the grip reflex) as ``controller_config``."""
+    from dataclasses import replace
+
+    from letgo.sim.training import DATASET_INDEX
+
+    never = replace(controller_config.for_model(model), t_th_s=1e9)
+    index = json.loads((dataset / DATASET_INDEX).read_text())
+    md = model.to_dict()
+    jobs = [
+        (str(dataset.resolve() / row["file"]), md, never, bool(row["dropped"]))
+        for row in index["trials"]
+    ]
+    return _sequences(map_trials(_replayed, jobs, executor, progress), model, never)

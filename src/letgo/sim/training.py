@@ -272,17 +272,19 @@ def collect_dataset(
 
 
 def replay_steps(
-    path: Path, controller_config: ControllerConfig | None = None
+    path: Path,
+    controller_config: ControllerConfig | None = None,
+    model: GaussianDirectionClassifier | None = None,
 ) -> tuple[Trial, list[StepResult]]:
     """Replay a recording through the core as it ran: tare on its tare frames, calibrate on
     its calibration frames with the recorded hold efforts, then step on every handover frame
-    (no model)."""
+    (with ``model``, or none as the training data were collected)."""
     from letgo.recording import read_recording
 
     rec = read_recording(path)
     meta = rec.metadata
     trial = Trial.model_validate(meta["trial"])
-    ctl = HandoverController(config=controller_config)
+    ctl = HandoverController(model=model, config=controller_config)
     tare = [f for f in rec.frames if f.timestamp_s < meta["tare_end_s"]]
     calib = [f for f in rec.frames if meta["calibration_start_s"] <= f.timestamp_s < 0.0]
     ctl.tare(tare)
