@@ -256,3 +256,39 @@ def test_no_release_once_a_finger_has_lost_contact(trained) -> None:
     ctl = controller(model, tare, calib, release_needs_contact=False)
     assert ControllerConfig.paper().release_needs_contact is False
     assert [ctl.step(f).in_contact for f in frames(True)][-1] is False
+
+
+def test_an_episode_identified_as_another_pull_never_releases_until_a_new_one() -> None:
+    """``lock_on``: up held for t_th, then back for far longer than t_th: no release; after a
+    new episode back releases. The offline rule must agree frame for frame."""
+    stream = [(k * DT, "up") for k in range(30)] + [(0.30 + k * DT, "back") for k in range(40)]
+    rule = ReleaseRule("back", 0.25, lock_on=("front", "up", "down"))
+    assert not any(rule.update(t, d) for t, d in stream)
+    assert rule.locked
+    rule.new_episode()
+    assert not rule.locked
+    assert any(rule.update(1.0 + k * DT, "back") for k in range(30))
+    # Up for less than t_th does not lock: the paper's rule, a restart of the clock.
+    short = [(k * DT, "up") for k in range(20)] + [(0.20 + k * DT, "back") for k in range(30)]
+    rule = ReleaseRule("back", 0.25, lock_on=("up",))
+    assert any(rule.update(t, d) for t, d in short)
+    assert rule.release_time_s == pytest.approx(0.45)
+    assert not ReleaseRule("back", 0.25).lock_on  # the paper's rule by default
+
+    t = np.array([s[0] for s in stream])
+    seq = DecisionSequence(
+        "up", 0.0, False, t, np.ones(len(t), bool), [s[1] for s in stream],
+        np.zeros((len(t), 2)), ("back", "up"), release_lock=("up",),
+    )  # fmt: skip
+    assert first_consistent(seq, 0.25, 0.5, "back", release=True) is None
+    assert first_consistent(seq, 0.25, 0.5, "back") is not None  # identification: unaffected
+    seq.release_lock = ()
+    assert first_consistent(seq, 0.25, 0.5, "back", release=True)[1] == pytest.approx(0.55)
+
+
+def test_the_controller_locks_the_release_on_other_pulls_except_its_own(trained) -> None:
+    assert ControllerConfig().release_lock_directions == ("front", "up", "down")
+    assert ControllerConfig.paper().release_lock_directions == ()
+    model, tare, calib = trained
+    ctl = controller(model, tare, calib, release_direction="up")
+    assert ctl._p.release.lock_on == ("front", "down")  # h* itself never locks

@@ -210,6 +210,7 @@ class ControllerConfig:
     release_min_event_frames: int = 2
     covariance_pooling: float = 1.0
     covariance_regularization: float = 0.1
+    release_lock_directions: tuple[str, ...] = ("front", "up", "down")
     impact_rate_N_per_s: float | None = None
     impact_grip_gain: float = 0.5
     impact_hold_s: float = 0.5
@@ -228,6 +229,7 @@ class ControllerConfig:
             "covariance_regularization": 0.01,
             "release_max_angle_deg": None,
             "release_needs_contact": False,
+            "release_lock_directions": (),
         }
         return cls(**{**base, **changes})
 
@@ -566,7 +568,12 @@ class HandoverController:
                 if self.model is not None
                 else None
             ),
-            release=ReleaseRule(cfg.release_direction, cfg.t_th_s, cfg.release_min_event_frames),
+            release=ReleaseRule(
+                cfg.release_direction,
+                cfg.t_th_s,
+                cfg.release_min_event_frames,
+                tuple(d for d in cfg.release_lock_directions if d != cfg.release_direction),
+            ),
             hold_jacobians=self._hold_jacobians,
             rest_load=cal.estimated_force_B_N.sum(axis=0),
             scaled_load_window=TimeWindow(cfg.window_s / 2, (3,)),

@@ -63,6 +63,9 @@ class DecisionSequence:
     min_event_frames: int = 1
     """``ControllerConfig.release_min_event_frames``: a decision needs this many event frames
     among those its direction has held on."""
+    release_lock: tuple[str, ...] = ()
+    """``ControllerConfig.release_lock_directions`` (without ``h*``): for the release, an
+    episode in which one of these has held for ``t_th`` cannot release."""
 
     def updated(self) -> NDArray[np.bool_]:
         """Per frame, whether the posterior and the release rule were updated."""
@@ -103,22 +106,26 @@ def first_consistent(
     targets = (target,) if isinstance(target, str) else target
     # For the release itself, what the controller's release rule saw (its gates applied).
     directions = seq.release_direction if release and seq.release_direction else seq.direction
+    lock_on = seq.release_lock if release else ()
     current: str | None = None
     t_star = 0.0
     last_event = -math.inf
     n_events = 0
+    locked = False
     m = seq.min_event_frames
     for t, ev, up, d in zip(seq.t_s, seq.event, seq.updated(), directions, strict=True):
         if not up or d is None or t < from_s:
             continue
         if ev:  # episodes begin at load-force changes only, as in the controller
             if t - last_event >= quiet_reset_s:
-                current = None
+                current, locked = None, False
             last_event = t
         if d != current:
             current, t_star, n_events = d, t, 0
         n_events += bool(ev)
-        if n_events >= m and t - t_star >= t_th_s - 1e-9 and (targets is None or d in targets):
+        held = t - t_star >= t_th_s - 1e-9
+        locked = locked or (held and d in lock_on)  # letgo.release.ReleaseRule lock_on
+        if not locked and n_events >= m and held and (targets is None or d in targets):
             return d, float(t)
     return None
 

@@ -14,6 +14,12 @@ Choices (see ``docs/design.md``):
   ``dir_{k-1}``, so the clock restarts on its first frame. Read literally, Algorithm 1 would
   keep ``t*`` from the previous episode and could release on the very first frame of a new one.
 * Once released, the rule stays released until :meth:`reset`.
+* Beyond the paper, ``lock_on``: once a direction among these (the pulls that must not
+  release) has held for ``t_th``, the episode has been identified as no handover, and it
+  cannot release until a new episode begins. In simulation a strong up pull that began to
+  pull the cube out of the fingers swung to ``back`` after it had been identified as ``up``
+  for 0.33 s, and was released; a receiver who wants the object pulls again after the load
+  settles (``ControllerConfig.quiet_reset_s``).
 """
 
 from __future__ import annotations
@@ -38,6 +44,9 @@ class ReleaseRule:
     """Beyond the paper: a release needs at least this many frames with a load-force change
     among those on which the direction has held (see :meth:`update`). 1 is the paper's rule
     whenever only event frames are passed."""
+    lock_on: tuple[str, ...] = ()
+    """Beyond the paper: directions that, once identified (held for ``t_th``), lock the
+    episode against a release (module docstring). Empty is the paper's rule."""
 
     def __post_init__(self) -> None:
         if self.t_th_s < 0:
@@ -52,12 +61,14 @@ class ReleaseRule:
         self.direction: str | None = None
         self.t_star_s: float | None = None
         self.event_frames = 0
+        self.locked = False
 
     def new_episode(self) -> None:
-        """Forget ``dir_{k-1}``: the next event frame restarts the clock."""
+        """Forget ``dir_{k-1}``: the next event frame restarts the clock (and lifts a lock)."""
         self.direction = None
         self.t_star_s = None
         self.event_frames = 0
+        self.locked = False
 
     def update(self, t_s: float, direction: str, event: bool = True) -> bool:
         """Lines 16-21 on a classified frame with MAP direction ``direction``; returns
@@ -75,10 +86,14 @@ class ReleaseRule:
             self.t_star_s = t_s
             self.event_frames = 0
         self.event_frames += event
+        held = t_s - self.t_star_s >= self.t_th_s - _TIME_TOL_S
+        if held and direction in self.lock_on:
+            self.locked = True
         if (
-            direction == self.target
+            not self.locked
+            and direction == self.target
             and self.event_frames >= self.min_event_frames
-            and t_s - self.t_star_s >= self.t_th_s - _TIME_TOL_S
+            and held
         ):
             self.released = True
             self.release_time_s = t_s

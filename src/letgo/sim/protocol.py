@@ -137,6 +137,7 @@ def decision_sequence(
     min_event_frames: int = 1,
     max_angle_deg: float | None = None,
     needs_contact: bool = False,
+    lock_on: tuple[str, ...] = (),
 ) -> DecisionSequence:
     """A trial's per-frame decisions and its ground truth."""
     label = trial.label or "unlabelled"
@@ -177,4 +178,5 @@ def decision_sequence(
         release_direction=gated,
         classified=np.asarray(classified, dtype=bool),
         min_event_frames=min_event_frames,
+        release_lock=tuple(d for d in lock_on if d != release_direction),
     )
