@@ -87,6 +87,12 @@ def test_protocol_and_evaluate_write_the_report(tmp_path: Path) -> None:
     assert set(report["confusion_by_tth"]["0.25"]) >= {"back", "front", "twist", "bump"}
     for name in ("report.md", "fig7_identification_time.png", "fig8_accuracy.png"):
         assert (out / name).stat().st_size > 500
+    by_rise = report["identification_by_rise_at_0.25"]
+    assert sum(b["n"] for b in by_rise["bins"]) == len(by_rise["points"])
+    for rise, late, first in by_rise["points"]:  # t_th is the floor of the identification time
+        assert 0.2 <= rise <= 0.8 and late >= first and late >= 0.25 - 1e-6
+    if by_rise["points"]:
+        assert (out / "fig_identification_vs_rise.png").stat().st_size > 500
 
 
 def test_evaluate_on_a_collected_dataset_equals_simulating_it(tmp_path: Path) -> None:

@@ -3,6 +3,7 @@ and Tables 1-2."""
 
 from __future__ import annotations
 
+import itertools
 import json
 import math
 from collections.abc import Sequence
@@ -15,14 +16,56 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from letgo.evaluation import UNDECIDED, DecisionSequence, sprt_summary, sweep
+from letgo.evaluation import (
+    HOLDING_STATES,
+    UNDECIDED,
+    DecisionSequence,
+    decide,
+    sprt_summary,
+    sweep,
+)
 
 T_TH_VALUES = tuple(round(x, 2) for x in np.arange(0.0, 0.51, 0.05))
 SPRT_ALPHAS = (1e-2, 1e-3, 1e-4)
 
 
+RISE_BINS_S = (0.0, 0.35, 0.5, 0.65, math.inf)
+"""Edges of the pulls' rise-time bins of the identification-time breakdown."""
+
+
 def _key(t: float) -> str:
     return f"{t:.2f}"
+
+
+def identification_by_rise(
+    sequences: Sequence[DecisionSequence], quiet_reset_s: float, t_th_s: float = 0.25
+) -> dict[str, Any]:
+    """Identification times of the correctly identified pulls, by how long the pull took to
+    rise to its full force (``meta["rise_s"]``), at ``t_th_s`` and at ``t_th = 0`` (the time
+    the direction first took over). A slow pull is identified late whatever the rule: the
+    force must first grow out of the joint grasp's range."""
+    rows: list[tuple[float, float, float]] = []
+    for s in sequences:
+        rise = s.meta.get("rise_s")
+        if rise is None or s.label not in s.classes or s.label in HOLDING_STATES:
+            continue
+        late, first = decide(s, t_th_s, quiet_reset_s), decide(s, 0.0, quiet_reset_s)
+        if late is not None and late[0] == s.label and first is not None:
+            rows.append((float(rise), late[1] - s.onset_s, first[1] - s.onset_s))
+    bins = []
+    for lo, hi in itertools.pairwise(RISE_BINS_S):
+        sel = [r for r in rows if lo <= r[0] < hi]
+        bins.append(
+            {
+                "rise_s": [lo, hi],
+                "n": len(sel),
+                "identification_time_mean_s": float(np.mean([r[1] for r in sel]))
+                if sel
+                else math.nan,
+                "first_direction_mean_s": float(np.mean([r[2] for r in sel])) if sel else math.nan,
+            }
+        )
+    return {"t_th_s": t_th_s, "bins": bins, "points": rows}
 
 
 def build_report(
@@ -72,6 +115,7 @@ def build_report(
             _key(r.t_th_s): round(r.release_rate_on_pulls * len(seq)) for r in seq_results
         },
         "per_object_at_0.25": per_object,
+        "identification_by_rise_at_0.25": identification_by_rise(sequences, quiet_reset_s),
         "sprt": [
             sprt_summary(sequences, target, a, dependence_frames, quiet_reset_s)
             for a in SPRT_ALPHAS
@@ -131,6 +175,22 @@ def write_report(report: dict[str, Any], classes: Sequence[str], out: Path) -> l
     figs.append(out / "fig7_identification_time.png")
     fig.savefig(figs[-1], dpi=120)
     plt.close(fig)
+    by_rise = report.get("identification_by_rise_at_0.25")
+    if by_rise and by_rise["points"]:
+        pts = np.array(by_rise["points"])
+        fig, ax = plt.subplots(figsize=(6, 3.5))
+        ax.plot(pts[:, 0], pts[:, 1], ".", alpha=0.5, label="$t_{th}$ = 0.25 s")
+        ax.plot(pts[:, 0], pts[:, 2], ".", alpha=0.5, label="first right direction ($t_{th}$ = 0)")
+        ax.axhline(0.25, color="r", ls=":", label="$t_{th}$ (lower bound)")
+        ax.set_xlabel("pull rise time (s)")
+        ax.set_ylabel("identification time (s)")
+        ax.set_title("Identification time against how fast the pull rises")
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+        fig.tight_layout()
+        figs.append(out / "fig_identification_vs_rise.png")
+        fig.savefig(figs[-1], dpi=120)
+        plt.close(fig)
     md = [
         "# letgo evaluation report",
         "",
@@ -165,6 +225,19 @@ def write_report(report: dict[str, Any], classes: Sequence[str], out: Path) -> l
             f"| {obj} | {r['n_trials']} | {100 * r['accuracy']:.2f} "
             f"| {100 * r['false_release_rate']:.2f} | {r['identification_time_mean_s']:.3f} |"
         )
+    if by_rise:
+        md += ["", "## Identification time by the pull's rise time (t_th = 0.25 s)", "",
+               "Correctly identified pulls; the first right direction is the time at which the "
+               "direction first took over (t_th = 0).", "",
+               "| rise time (s) | pulls | id. time mean (s) | first right direction (s) |",
+               "|---|---|---|---|"]  # fmt: skip
+        for b in by_rise["bins"]:
+            lo, hi = b["rise_s"]
+            span = f"{lo:.2f}-{hi:.2f}" if math.isfinite(hi) else f">= {lo:.2f}"
+            md.append(
+                f"| {span} | {b['n']} | {b['identification_time_mean_s']:.3f} "
+                f"| {b['first_direction_mean_s']:.3f} |"
+            )
     md += ["", "## Sequential test (beyond the paper)", "",
            "| alpha | pulls released (%) | false releases (%) | 95% upper bound (%) | "
            "release time mean (s) | mean + 3 sd (s) |", "|---|---|---|---|---|---|"]  # fmt: skip

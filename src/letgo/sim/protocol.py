@@ -149,7 +149,8 @@ def decision_sequence(
             logp[i] = np.log(np.maximum(p, 1e-300))
     last = trial.perturbations[-1]
     must_release = label in ("back", "sequence")
-    onset = last.onset if label == "sequence" else trial.perturbations[0].onset
+    labelled = last if label == "sequence" else trial.perturbations[0]
+    onset = labelled.onset
     # The frames the classifier updated on: event frames (the paper), or every frame of an
     # episode (ControllerConfig.classify_on="episode"); series without the flag are the former.
     classified = s.get("classified") or s["event"]
@@ -174,7 +175,13 @@ def decision_sequence(
         direction=directions,
         log_posterior=logp,
         classes=classes,
-        meta={"object": trial.object.shape, "name": trial.name, "dropped": result.dropped},
+        meta={
+            "object": trial.object.shape,
+            "name": trial.name,
+            "dropped": result.dropped,
+            "rise_s": labelled.rise,
+            "magnitude": labelled.magnitude,
+        },
         release_direction=gated,
         classified=np.asarray(classified, dtype=bool),
         min_event_frames=min_event_frames,
