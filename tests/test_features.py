@@ -88,3 +88,51 @@ def test_steady_state_shortcut_is_exact() -> None:
         np.testing.assert_allclose(fast.x, slow.x, atol=1e-12)
     assert fast._gains is not None  # the shortcut was taken
     np.testing.assert_allclose(fast.P, slow.P, rtol=1e-9)
+
+
+def test_contact_geometry_augmentation_rotates_and_scales_each_finger() -> None:
+    from letgo.features import FINGER_FEATURE_NAMES, augment_contact_geometry
+
+    rng = np.random.default_rng(0)
+    X = rng.normal(size=(50, len(FINGER_FEATURE_NAMES)))
+    y = ["back"] * 25 + ["up"] * 25
+    Xa, ya = augment_contact_geometry(X, y, copies=3, rotation_deg=45.0, scale_sigma=0.0)
+    assert Xa.shape == (200, 18) and ya == y * 4
+    np.testing.assert_array_equal(Xa[:50], X)  # the measured samples come first, unchanged
+    for copy in range(1, 4):
+        part = Xa[50 * copy : 50 * (copy + 1)]
+        assert not np.allclose(part, X)
+        for off in range(0, 18, 3):  # without scaling: pure rotations of each 3-vector
+            np.testing.assert_allclose(
+                np.linalg.norm(part[:, off : off + 3], axis=1),
+                np.linalg.norm(X[:, off : off + 3], axis=1),
+            )
+        for j in range(3):  # a finger's force change and its rate turn together
+            a, b = part[:, 3 * j : 3 * j + 3], part[:, 9 + 3 * j : 12 + 3 * j]
+            np.testing.assert_allclose(
+                np.einsum("ni,ni->n", a, b), np.einsum("ni,ni->n", X[:, 3 * j : 3 * j + 3],
+                                                        X[:, 9 + 3 * j : 12 + 3 * j]), atol=1e-9
+            )  # fmt: skip
+    scaled, _ = augment_contact_geometry(X, y, 1, 0.0, 0.5, seed=1)
+    ratio = np.linalg.norm(scaled[50:, 0:3], axis=1) / np.linalg.norm(X[:, 0:3], axis=1)
+    np.testing.assert_allclose(
+        ratio, np.linalg.norm(scaled[50:, 9:12], axis=1) / np.linalg.norm(X[:, 9:12], axis=1)
+    )
+    assert ratio.std() > 0.1
+    again, _ = augment_contact_geometry(X, y, 1, 0.0, 0.5, seed=1)
+    np.testing.assert_array_equal(scaled, again)  # seeded
+    with pytest.raises(ValueError, match="fingers"):
+        augment_contact_geometry(X[:, :12], y, 1, 45.0, 0.5)
+
+
+def test_models_of_the_fingers_set_are_trained_on_augmented_samples() -> None:
+    from letgo.controller import ControllerConfig
+    from letgo.sim.training import fit_model
+
+    rng = np.random.default_rng(1)
+    classes = ("back", "front", "up", "down", "joint_grasp", "relax")
+    X = rng.normal(size=(60, 18))
+    y = [classes[k % 6] for k in range(60)]
+    assert fit_model(ControllerConfig(), X, y).n_samples_.sum() == 60 * 5
+    assert fit_model(ControllerConfig(training_augment_copies=0), X, y).n_samples_.sum() == 60
+    assert ControllerConfig.paper().training_augment_copies == 0

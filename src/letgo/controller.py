@@ -211,6 +211,9 @@ class ControllerConfig:
     covariance_pooling: float = 1.0
     covariance_regularization: float = 0.1
     release_lock_directions: tuple[str, ...] = ("front", "up", "down")
+    training_augment_copies: int = 4
+    training_rotation_deg: float = 45.0
+    training_scale_sigma: float = 0.7
     impact_rate_N_per_s: float | None = None
     impact_grip_gain: float = 0.5
     impact_hold_s: float = 0.5
@@ -230,6 +233,7 @@ class ControllerConfig:
             "release_max_angle_deg": None,
             "release_needs_contact": False,
             "release_lock_directions": (),
+            "training_augment_copies": 0,
         }
         return cls(**{**base, **changes})
 

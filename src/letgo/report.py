@@ -107,6 +107,11 @@ def build_report(
         },
         "confusion_by_tth": {k: r.confusion for k, r in by.items()},
         "drops": drops,
+        "dropped_trials": [
+            {"name": s.meta.get("name"), "label": s.label, "magnitude": s.meta.get("magnitude")}
+            for s in sequences
+            if s.meta.get("dropped") and not s.must_release
+        ],
         "sequence_trials": len(seq),
         "sequence_false_releases": {
             _key(r.t_th_s): round(r.false_release_rate * len(seq)) for r in seq_results
@@ -197,7 +202,19 @@ def write_report(report: dict[str, Any], classes: Sequence[str], out: Path) -> l
         f"Command: `{report['command']}`",
         "",
         f"- trials: {report['n_trials']} ({report['n_must_not_release']} must not release)",
-        f"- drops: {report['drops']}",
+        f"- drops: {report['drops']}"
+        + (
+            " ("
+            + ", ".join(
+                f"{d['name']}: {d['label']} of {d['magnitude']:.3g} "
+                + ("N m" if d["label"] == "twist" else "N")
+                for d in report.get("dropped_trials", [])
+                if d["magnitude"] is not None
+            )
+            + ")"
+            if report.get("dropped_trials")
+            else ""
+        ),
         f"- Sect. 3.3 sequences: {report['sequence_trials']}",
         "",
         "## The t_th rule",

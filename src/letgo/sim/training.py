@@ -25,7 +25,7 @@ import letgo
 from letgo.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
 from letgo.controller import PULL_DIRECTION_KEY, ControllerConfig, HandoverController, StepResult
 from letgo.execution import Executor, Progress, map_trials
-from letgo.features import FEATURE_SETS
+from letgo.features import FEATURE_SETS, augment_contact_geometry
 from letgo.sim.handover import SimConfig, TrialResult, run_trial
 from letgo.sim.scenario import Scenario, Trial, parse_scenario
 
@@ -106,6 +106,19 @@ def training_samples(
     return np.array(X).reshape(-1, dim), y
 
 
+def fit_model(
+    ccfg: ControllerConfig, X: NDArray[np.float64], y: Sequence[str]
+) -> GaussianDirectionClassifier:
+    """Fit the classifier of ``ccfg`` on training samples, augmented for the ``fingers`` set
+    (``ControllerConfig.training_augment_copies``)."""
+    if ccfg.feature_set == "fingers" and ccfg.training_augment_copies > 0:
+        X, y = augment_contact_geometry(
+            X, y, ccfg.training_augment_copies, ccfg.training_rotation_deg,
+            ccfg.training_scale_sigma,
+        )  # fmt: skip
+    return _classifier(ccfg).fit(X, y)
+
+
 def _classifier(ccfg: ControllerConfig) -> GaussianDirectionClassifier:
     """An unfitted classifier for the features and fitting choices of ``ccfg``."""
     return GaussianDirectionClassifier(
@@ -175,7 +188,7 @@ def train_model(
     parts = map_trials(_run_one, jobs, executor, progress)
     X = np.concatenate([p[0] for p in parts])
     y = [label for p in parts for label in p[1]]
-    model = _classifier(ccfg).fit(X, y)
+    model = fit_model(ccfg, X, y)
     direction = pull_direction([v for p in parts for v in p[2]])
     model.metadata = {
         "letgo_version": letgo.__version__,
@@ -312,7 +325,7 @@ def train_from_dataset(
     parts = map_trials(_samples_from, [(f, ccfg) for f in files], executor, progress)
     X = np.concatenate([p[0] for p in parts])
     y = [label for p in parts for label in p[1]]
-    model = _classifier(ccfg).fit(X, y)
+    model = fit_model(ccfg, X, y)
     direction = pull_direction([v for p in parts for v in p[2]])
     model.metadata = {
         "letgo_version": letgo.__version__,
