@@ -174,6 +174,28 @@ class ControllerConfig:
             change is measured from the frame before the episode's first event, so the slow
             offsets a grasp takes after earlier perturbations do not count. Needs a
             calibration with hold efforts (estimates in newtons); without them it is off.
+        release_lock_directions: beyond the paper, once one of these directions has been the
+            MAP class for ``t_th``, the episode is no handover and cannot release until a new
+            episode begins (:class:`letgo.release.ReleaseRule` ``lock_on``): the pulls that must
+            not release. ``release_direction`` itself is never locked; with another
+            ``release_direction``, list the other pulls. Empty disables.
+        training_augment_copies, training_rotation_deg, training_scale_sigma: beyond the
+            paper, how a model of the ``fingers`` set is trained
+            (:func:`letgo.features.augment_contact_geometry`): each training sample gets this
+            many replicas with every finger's force change rotated by about
+            ``training_rotation_deg`` and scaled by a log-normal factor of ``sigma``, so that a
+            model trained on the cube carries to other contact geometries. 0 copies disables.
+        impact_rate_N_per_s: beyond the paper, a grip reflex: when the load force (newtons,
+            as for ``min_pull_N``) changes faster than this between two consecutive frames,
+            the object has been struck: the reference forces of Eq. 2 (feed-forward and
+            feedback) are raised by the factor ``1 + impact_grip_gain``, which fades linearly
+            back to 1 over ``impact_hold_s`` (an abrupt return changed the load enough to open
+            an episode, into which a later pull fell). A person squeezes harder when a held
+            object is knocked (grip-load coupling); the paper's controller only restores the
+            resting forces. In simulation the protocol's pulls changed the load by at most
+            about 150 N/s between frames, its 3-10 N, 20 ms bumps by 130-800 N/s. None
+            disables. Needs a calibration with hold efforts; without them it is off.
+        impact_grip_gain, impact_hold_s: see ``impact_rate_N_per_s``.
     """
 
     window_s: float = DEFAULT_WINDOW_S
@@ -780,8 +802,9 @@ class HandoverController:
                 rate = math.sqrt(float(d @ d)) / (t - p.prev_t)
                 if rate > cfg.impact_rate_N_per_s:  # struck: squeeze harder for a while
                     p.impact_until_t = t + cfg.impact_hold_s
-            if t <= p.impact_until_t:
-                gain = 1.0 + cfg.impact_grip_gain
+            if t < p.impact_until_t:  # fading out linearly: a step down is a load change
+                left = (p.impact_until_t - t) / cfg.impact_hold_s
+                gain = 1.0 + cfg.impact_grip_gain * min(left, 1.0)
                 f_ref, m_ref = gain * f_ref, gain * m_ref
             efforts = self.effort_controller.efforts(  # line 23
                 jacobians, f_ref, f_B, m_ref, cal.force_scale, cal.hold_residual_Nm

@@ -1,0 +1,48 @@
+"""The grip reflex (ControllerConfig.impact_rate_N_per_s), in the simulator with real physics:
+a bump raises the squeeze for impact_hold_s, a receiver's pull never does."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from letgo.controller import ControllerConfig
+from letgo.sim.handover import run_trial
+from letgo.sim.scenario import parse_scenario
+
+
+def _trial(perturbation: dict):
+    sc = parse_scenario(
+        {
+            "seed": 3,
+            "trials": [
+                {"object": {"shape": "cube", "mass": 0.06}, "perturbations": [perturbation]}
+            ],
+        }
+    )
+    return sc.trials[0]
+
+
+def _efforts(trial, **changes) -> tuple[np.ndarray, np.ndarray]:
+    r = run_trial(trial, 0, 7, None, ControllerConfig(**changes))
+    return np.asarray(r.series["t"]), np.abs(np.asarray(r.series["efforts_Nm"])).sum(axis=1)
+
+
+def test_a_bump_raises_the_squeeze_for_the_hold_time_and_a_pull_does_not() -> None:
+    bump = _trial({"kind": "impulse", "direction": "back", "magnitude": 6.0, "onset": 0.5,
+                   "duration": 0.02, "rise": 0.0})  # fmt: skip
+    t, off = _efforts(bump)
+    _, on = _efforts(bump, impact_rate_N_per_s=200.0, impact_grip_gain=0.5, impact_hold_s=0.3)
+    before = t < 0.5
+    np.testing.assert_array_equal(on[before], off[before])  # identical until the bump
+    ratio = on / off
+    early, late = (t > 0.52) & (t < 0.6), (t > 0.7) & (t < 0.8)
+    assert np.median(ratio[early]) > 1.25  # close to 1 + gain at first ...
+    assert 1.0 < np.median(ratio[late]) < np.median(ratio[early])  # ... then fading out
+    after = t > 1.2  # the reflex has let go again: the squeeze is back to the calibrated one
+    assert abs(np.median(on[after] / off[after]) - 1.0) < 0.05
+
+    pull = _trial({"kind": "pull", "direction": "back", "magnitude": 3.0, "onset": 0.5,
+                   "duration": 1.6, "rise": 0.3})  # fmt: skip
+    _, off = _efforts(pull)
+    _, on = _efforts(pull, impact_rate_N_per_s=200.0)
+    np.testing.assert_array_equal(on, off)  # never triggered: bit-identical efforts
