@@ -292,3 +292,64 @@ def test_the_controller_locks_the_release_on_other_pulls_except_its_own(trained)
     model, tare, calib = trained
     ctl = controller(model, tare, calib, release_direction="up")
     assert ctl._p.release.lock_on == ("front", "down")  # h* itself never locks
+
+
+def test_sequential_rule_accumulates_evidence_restarts_and_locks() -> None:
+    from letgo.release import SequentialReleaseRule
+
+    classes = ("back", "up", "joint_grasp")
+    strong = [0.0, -10.0, -10.0]  # 10 nats for back per frame: 2 nats per frame with m = 5
+    rule = SequentialReleaseRule("back", classes, alpha=1e-3, dependence_frames=5.0)
+    times = [k * DT for k in range(10)]
+    fired = [rule.update(t, "back", True, strong) for t in times]
+    assert fired.index(True) == 3  # log(1000) = 6.9 nats: the fourth frame
+    rule.reset()
+    rule.update(0.0, "back", True, strong)
+    rule.update(0.01, "<weak>", True, strong)  # a gate stops h*: the evidence starts again
+    assert rule.evidence == 0.0
+    assert not any(rule.update(0.02 + k * DT, "back", True, strong) for k in range(3))
+    locked = SequentialReleaseRule("back", classes, 1e-3, 5.0, lock_on=("up",), t_th_s=0.1)
+    for k in range(11):  # up identified for t_th
+        locked.update(k * DT, "up", True, [-10.0, 0.0, -10.0])
+    assert locked.locked
+    assert not any(locked.update(0.2 + k * DT, "back", True, strong) for k in range(20))
+    locked.new_episode()
+    assert any(locked.update(1.0 + k * DT, "back", True, strong) for k in range(5))
+    with pytest.raises(ValueError, match="alpha"):
+        SequentialReleaseRule("back", classes, alpha=0.0)
+    with pytest.raises(ValueError, match="release_rule"):
+        ControllerConfig(release_rule="coin")
+
+
+def test_the_controller_runs_the_sequential_rule_the_evaluation_replays(trained) -> None:
+    """With ``release_rule="sequential"`` a back pull releases, others do not, and the offline
+    rule over the frames of a never-releasing run releases on the same frame."""
+    from letgo.evaluation import sprt_release
+
+    model, tare, calib = trained
+    rng = np.random.default_rng(22)
+    for kind in ("front", "up", "down", "joint_grasp"):
+        ctl = controller(model, tare, calib, release_rule="sequential")
+        assert not any(ctl.step(f).released for f in perturbation_frames(6.0 + DT, kind, rng))
+    frames = perturbation_frames(6.0 + DT, "back", rng)
+    ctl = controller(model, tare, calib, release_rule="sequential")
+    online = next(r.release_time_s for r in map(ctl.step, frames) if r.released)
+    never = controller(model, tare, calib, t_th_s=1e9)
+    steps = [never.step(f) for f in frames]
+    logp = np.array(
+        [np.log(r.posterior) if r.classified else np.full(len(model.classes), np.nan)
+         for r in steps]
+    )  # fmt: skip
+    directions = [r.direction if r.classified else None for r in steps]
+    seq = DecisionSequence(
+        "back", frames[0].timestamp_s, True, np.array([r.timestamp_s for r in steps]),
+        np.array([r.event for r in steps]), directions, logp, tuple(model.classes),
+        release_direction=[
+            d if d != "back" or r.in_contact else "<weak>"
+            for d, r in zip(directions, steps, strict=True)
+        ],
+        classified=np.array([r.classified for r in steps]),
+        release_lock=("front", "up", "down"),
+    )  # fmt: skip
+    offline = sprt_release(seq, "back", 1e-3, 5.0, ControllerConfig().quiet_reset_s)
+    assert offline == pytest.approx(online, abs=1e-9)

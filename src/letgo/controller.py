@@ -54,7 +54,7 @@ from letgo.features import (
 from letgo.frames import FINGERS, N_JOINTS, SensorFrame
 from letgo.kinematics import HandKinematics
 from letgo.kinematics_mj import MujocoHandKinematics
-from letgo.release import ReleaseRule
+from letgo.release import ReleaseRule, SequentialReleaseRule
 from letgo.window import TimeWindow
 
 PULL_DIRECTION_KEY = "pull_direction_B"
@@ -196,6 +196,12 @@ class ControllerConfig:
             about 150 N/s between frames, its 3-10 N, 20 ms bumps by 130-800 N/s. None
             disables. Needs a calibration with hold efforts; without them it is off.
         impact_grip_gain, impact_hold_s: see ``impact_rate_N_per_s``.
+        release_rule: ``"t_th"``, the paper's dwell-time rule (:class:`letgo.release.
+            ReleaseRule`), or beyond the paper ``"sequential"``: release on the accumulated
+            posterior evidence for ``h*`` (:class:`letgo.release.SequentialReleaseRule`,
+            ``sequential_alpha``, ``sequential_dependence_frames``), with the same gates and
+            lock; ``t_th_s`` is then the identification time of the locking directions.
+        sequential_alpha, sequential_dependence_frames: see ``release_rule``.
     """
 
     window_s: float = DEFAULT_WINDOW_S
@@ -239,6 +245,9 @@ class ControllerConfig:
     impact_rate_N_per_s: float | None = None
     impact_grip_gain: float = 0.5
     impact_hold_s: float = 0.5
+    release_rule: str = "t_th"
+    sequential_alpha: float = 1e-3
+    sequential_dependence_frames: float = 5.0
 
     @classmethod
     def paper(cls, **changes: Any) -> ControllerConfig:
@@ -286,6 +295,8 @@ class ControllerConfig:
             )
         if self.classify_on not in ("events", "episode"):
             raise ValueError(f"classify_on {self.classify_on!r} is not 'events' or 'episode'")
+        if self.release_rule not in ("t_th", "sequential"):
+            raise ValueError(f"release_rule {self.release_rule!r} is not 't_th' or 'sequential'")
 
 
 @dataclass(slots=True)  # not frozen: a frozen __init__ costs microseconds the loop lacks
@@ -347,7 +358,7 @@ class _Pipeline:
     feature_window: TimeWindow
     kalman: ConstantVelocityKalmanFilter
     bayes: RecursiveBayes | None
-    release: ReleaseRule
+    release: ReleaseRule | SequentialReleaseRule
     last_t: float | None = None
     last_event_t: float = -math.inf
     posterior: NDArray[np.float64] | None = None
@@ -402,6 +413,7 @@ class HandoverController:
                     f"release direction {self.config.release_direction!r} is not a model class "
                     f"{model.classes}"
                 )
+        self._sequential = self.config.release_rule == "sequential" and self.model is not None
         self._pull_dir: NDArray[np.float64] | None = None
         self._min_pull_cos = -math.inf
         if self.config.release_max_angle_deg is not None:
@@ -594,12 +606,7 @@ class HandoverController:
                 if self.model is not None
                 else None
             ),
-            release=ReleaseRule(
-                cfg.release_direction,
-                cfg.t_th_s,
-                cfg.release_min_event_frames,
-                tuple(d for d in cfg.release_lock_directions if d != cfg.release_direction),
-            ),
+            release=self._make_release_rule(),
             hold_jacobians=self._hold_jacobians,
             rest_load=cal.estimated_force_B_N.sum(axis=0),
             scaled_load_window=TimeWindow(cfg.window_s / 2, (3,)),
@@ -609,6 +616,18 @@ class HandoverController:
         )
         self.fault = None
         self.validator.reset()
+
+    def _make_release_rule(self) -> ReleaseRule | SequentialReleaseRule:
+        cfg = self.config
+        lock = tuple(d for d in cfg.release_lock_directions if d != cfg.release_direction)
+        if cfg.release_rule == "sequential":
+            if self.model is None:  # no posterior: it never releases, like the t_th rule
+                return ReleaseRule(cfg.release_direction, cfg.t_th_s)
+            return SequentialReleaseRule(
+                cfg.release_direction, tuple(self.model.classes), cfg.sequential_alpha,
+                cfg.sequential_dependence_frames, lock, cfg.t_th_s,
+            )  # fmt: skip
+        return ReleaseRule(cfg.release_direction, cfg.t_th_s, cfg.release_min_event_frames, lock)
 
     def _make_filter(self) -> ConstantVelocityKalmanFilter:
         cfg, cal = self.config, self.calibration
@@ -770,7 +789,10 @@ class HandoverController:
                     and (p.pull_N < cfg.min_pull_N or p.pull_cos < self._min_pull_cos)
                 ) or (cfg.release_needs_contact and not touching)
                 p.release.update(  # lines 17-21
-                    t, RETURNING if returning or weak else p.direction, event
+                    t,
+                    RETURNING if returning or weak else p.direction,
+                    event,
+                    p.bayes.log_posterior if self._sequential else None,
                 )
                 if cfg.count_sustained_pull:
                     assert p.scaled_load_window is not None

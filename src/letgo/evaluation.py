@@ -26,6 +26,8 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy import stats
 
+from letgo.release import SequentialReleaseRule
+
 UNDECIDED = "undecided"
 
 
@@ -136,31 +138,28 @@ def sprt_release(
     alpha: float,
     dependence_frames: float,
     quiet_reset_s: float,
+    t_th_s: float = 0.25,
 ) -> float | None:
-    """Beyond the paper: a sequential test on the likelihoods instead of a dwell time.
-
-    On event frames it accumulates ``Lambda = sum_k [log p(X_k | h*) - max_{j != h*} log
-    p(X_k | h^j)] / m`` within an episode (reset at a new episode, floored at 0 like a CUSUM)
-    and releases when ``Lambda >= log(1 / alpha)``. Consecutive frames share most of their
-    window and filter state, so they are far from independent; dividing by ``m``
-    (``dependence_frames``) counts ``m`` correlated frames as one observation. Under that
-    independence assumption Wald's bound gives a false-release probability of at most
-    ``alpha`` per episode. Returns the release time or None.
-    """
-    k = seq.classes.index(target)
-    others = [j for j in range(len(seq.classes)) if j != k]
-    threshold = math.log(1.0 / alpha)
-    lam = 0.0
+    """Beyond the paper: the sequential rule over a recorded sequence, the release time or
+    None. It drives :class:`letgo.release.SequentialReleaseRule` itself (the rule the
+    controller runs with ``release_rule="sequential"``) on the frames the controller would
+    pass it: the classified frames, with the gated release directions and the sequence's
+    lock, and a new episode at an event after ``quiet_reset_s``."""
+    rule = SequentialReleaseRule(
+        target, seq.classes, alpha, dependence_frames, seq.release_lock, t_th_s
+    )
+    directions = seq.release_direction or seq.direction
     last_event = -math.inf
-    for t, ev, up, lp in zip(seq.t_s, seq.event, seq.updated(), seq.log_posterior, strict=True):
-        if not up or not np.isfinite(lp).all():
+    for t, ev, up, d, lp in zip(
+        seq.t_s, seq.event, seq.updated(), directions, seq.log_posterior, strict=True
+    ):
+        if not up or d is None or not np.isfinite(lp).all():
             continue
         if ev:
             if t - last_event >= quiet_reset_s:
-                lam = 0.0
+                rule.new_episode()
             last_event = t
-        lam = max(0.0, lam + (lp[k] - lp[others].max()) / dependence_frames)
-        if lam >= threshold:
+        if rule.update(float(t), d, bool(ev), lp.tolist()):
             return float(t)
     return None
 
@@ -184,6 +183,8 @@ class SweepResult:
     identification_mean_plus_3sd_s: float
     confusion: dict[str, dict[str, int]]
     release_rate_on_pulls: float
+    release_time_mean_s: float = math.nan
+    """Mean time from the pull's onset to the release, over the pulls released."""
 
 
 def sweep(
@@ -200,7 +201,7 @@ def sweep(
         correct = n_scored = 0
         false_rel = n_no = 0
         pulls_released = n_pulls = 0
-        id_times = []
+        id_times, release_times = [], []
         for s in sequences:
             # Identification counts from the labelled perturbation's onset (as the paper's
             # Fig. 7 does); releases count from the start of the handover.
@@ -219,6 +220,8 @@ def sweep(
                 # Released before the pull began (a sequence's earlier perturbation): false.
                 premature = rel is not None and rel[1] < s.onset_s
                 pulls_released += rel is not None and not premature
+                if rel is not None and not premature:
+                    release_times.append(rel[1] - s.onset_s)
                 n_no += premature
                 false_rel += premature
             else:
@@ -237,6 +240,7 @@ def sweep(
                 else math.nan,
                 confusion=confusion,
                 release_rate_on_pulls=pulls_released / max(n_pulls, 1),
+                release_time_mean_s=float(np.mean(release_times)) if release_times else math.nan,
             )
         )
     return out

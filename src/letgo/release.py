@@ -24,6 +24,8 @@ Choices (see ``docs/design.md``):
 
 from __future__ import annotations
 
+import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 _TIME_TOL_S = 1e-6  # float seconds since 1970 resolve about 0.2 us
@@ -70,7 +72,13 @@ class ReleaseRule:
         self.event_frames = 0
         self.locked = False
 
-    def update(self, t_s: float, direction: str, event: bool = True) -> bool:
+    def update(
+        self,
+        t_s: float,
+        direction: str,
+        event: bool = True,
+        log_posterior: Sequence[float] | None = None,
+    ) -> bool:
         """Lines 16-21 on a classified frame with MAP direction ``direction``; returns
         released.
 
@@ -78,7 +86,8 @@ class ReleaseRule:
         those; with ``ControllerConfig.classify_on="episode"`` the frames in between are
         classified too). The release needs ``min_event_frames`` of them since ``t*``: a bump
         is over in a few frames and the grasp can settle at an offset that looks like a pull,
-        which a dwell on the frames after it would take for one."""
+        which a dwell on the frames after it would take for one. ``log_posterior`` is not
+        used (the signature of :class:`SequentialReleaseRule`)."""
         if self.released:
             return True
         if direction != self.direction or self.t_star_s is None:
@@ -95,6 +104,85 @@ class ReleaseRule:
             and self.event_frames >= self.min_event_frames
             and held
         ):
+            self.released = True
+            self.release_time_s = t_s
+        return self.released
+
+
+@dataclass
+class SequentialReleaseRule:
+    r"""Beyond the paper: release on accumulated evidence instead of a dwell time.
+
+    On each classified frame whose (gated) MAP direction is ``target`` it adds the log ratio
+    of the posterior of ``h*`` to its strongest rival, divided by ``dependence_frames``
+    (``m``), and releases once the sum reaches ``log(1 / alpha)``:
+
+    .. math::
+        \Lambda_k = \max\Big(0,\ \Lambda_{k-1}
+            + \tfrac{1}{m}\big[\log P(h^* | \cdot) - \max_{j \ne h^*} \log P(h^j | \cdot)\big]
+            \Big), \qquad \text{release when } \Lambda_k \ge \log(1/\alpha).
+
+    Consecutive frames share most of their window and filter state, so they are far from
+    independent: dividing by ``m`` counts ``m`` frames as one observation, and under that
+    assumption Wald's bound caps the false-release probability per episode at ``alpha``. A
+    frame on which the direction is not ``target`` (another class, or ``h*`` stopped by a
+    gate of the controller) restarts the sum, as a change of direction restarts the
+    ``t_th`` clock; ``lock_on`` works as in :class:`ReleaseRule`, with ``t_th_s`` as the
+    identification time of the locking directions. How fast and how safe it is against the
+    ``t_th`` rule on the same trials: ``letgo evaluate``'s report (docs/results).
+    """
+
+    target: str
+    classes: tuple[str, ...]
+    alpha: float = 1e-3
+    dependence_frames: float = 5.0
+    lock_on: tuple[str, ...] = ()
+    t_th_s: float = 0.25
+
+    def __post_init__(self) -> None:
+        if not 0.0 < self.alpha < 1.0:
+            raise ValueError("alpha must be in (0, 1)")
+        if self.dependence_frames <= 0.0:
+            raise ValueError("dependence_frames must be positive")
+        if self.target not in self.classes:
+            raise ValueError(f"target {self.target!r} is not among the classes")
+        self._k = self.classes.index(self.target)
+        self._threshold = math.log(1.0 / self.alpha)
+        self.reset()
+
+    def reset(self) -> None:
+        self.released = False
+        self.release_time_s: float | None = None
+        self.new_episode()
+
+    def new_episode(self) -> None:
+        """Evidence, direction and lock start again."""
+        self.evidence = 0.0
+        self.direction: str | None = None
+        self.t_star_s: float | None = None
+        self.locked = False
+
+    def update(
+        self,
+        t_s: float,
+        direction: str,
+        event: bool = True,
+        log_posterior: Sequence[float] | None = None,
+    ) -> bool:
+        """One classified frame: its gated MAP direction and the posterior's logarithm."""
+        if self.released:
+            return True
+        if direction != self.direction or self.t_star_s is None:
+            self.direction, self.t_star_s = direction, t_s
+        if direction in self.lock_on and t_s - self.t_star_s >= self.t_th_s - _TIME_TOL_S:
+            self.locked = True
+        if direction != self.target or log_posterior is None:
+            self.evidence = 0.0
+            return False
+        lp = list(log_posterior)
+        rival = max(v for j, v in enumerate(lp) if j != self._k)
+        self.evidence = max(0.0, self.evidence + (lp[self._k] - rival) / self.dependence_frames)
+        if self.evidence >= self._threshold and not self.locked:
             self.released = True
             self.release_time_s = t_s
         return self.released

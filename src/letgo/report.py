@@ -101,6 +101,7 @@ def build_report(
         "false_release_rate_by_tth": {k: r.false_release_rate for k, r in by.items()},
         "false_release_upper95_by_tth": {k: r.false_release_upper95 for k, r in by.items()},
         "release_rate_on_pulls_by_tth": {k: r.release_rate_on_pulls for k, r in by.items()},
+        "release_time_mean_s_by_tth": {k: r.release_time_mean_s for k, r in by.items()},
         "identification_time_mean_s_by_tth": {k: r.identification_mean_s for k, r in by.items()},
         "identification_time_mean_plus_3sd_s_by_tth": {
             k: r.identification_mean_plus_3sd_s for k, r in by.items()
@@ -220,8 +221,8 @@ def write_report(report: dict[str, Any], classes: Sequence[str], out: Path) -> l
         "## The t_th rule",
         "",
         "| t_th (s) | accuracy (%) | false releases (%) | 95% upper bound (%) | pulls released (%) "
-        "| id. time mean (s) | mean + 3 sd (s) |",
-        "|---|---|---|---|---|---|---|",
+        "| release time mean (s) | id. time mean (s) | mean + 3 sd (s) |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     for k in keys:
         md.append(
@@ -229,6 +230,7 @@ def write_report(report: dict[str, Any], classes: Sequence[str], out: Path) -> l
             f"| {100 * report['false_release_rate_by_tth'][k]:.2f} "
             f"| {100 * report['false_release_upper95_by_tth'][k]:.2f} "
             f"| {100 * report['release_rate_on_pulls_by_tth'][k]:.1f} "
+            f"| {report['release_time_mean_s_by_tth'][k]:.3f} "
             f"| {report['identification_time_mean_s_by_tth'][k]:.3f} "
             f"| {report['identification_time_mean_plus_3sd_s_by_tth'][k]:.3f} |"
         )
@@ -256,6 +258,8 @@ def write_report(report: dict[str, Any], classes: Sequence[str], out: Path) -> l
                 f"| {b['first_direction_mean_s']:.3f} |"
             )
     md += ["", "## Sequential test (beyond the paper)", "",
+           "`ControllerConfig(release_rule=\"sequential\")`: the same gates and lock as the "
+           "t_th rule; release times count from the pull's onset, as in the table above.", "",
            "| alpha | pulls released (%) | false releases (%) | 95% upper bound (%) | "
            "release time mean (s) | mean + 3 sd (s) |", "|---|---|---|---|---|---|"]  # fmt: skip
     for r in report["sprt"]:
