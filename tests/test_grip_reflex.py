@@ -24,14 +24,18 @@ def _trial(perturbation: dict):
 
 def _efforts(trial, **changes) -> tuple[np.ndarray, np.ndarray]:
     r = run_trial(trial, 0, 7, None, ControllerConfig(**changes))
+    _efforts.struck = np.asarray(r.series["struck"])  # type: ignore[attr-defined]
     return np.asarray(r.series["t"]), np.abs(np.asarray(r.series["efforts_Nm"])).sum(axis=1)
 
 
 def test_a_bump_raises_the_squeeze_for_the_hold_time_and_a_pull_does_not() -> None:
     bump = _trial({"kind": "impulse", "direction": "back", "magnitude": 6.0, "onset": 0.5,
                    "duration": 0.02, "rise": 0.0})  # fmt: skip
-    t, off = _efforts(bump)
-    _, on = _efforts(bump, impact_rate_N_per_s=200.0, impact_grip_gain=0.5, impact_hold_s=0.3)
+    t, off = _efforts(bump, impact_rate_N_per_s=None)
+    assert not _efforts.struck.any()  # type: ignore[attr-defined]
+    _, on = _efforts(bump, impact_grip_gain=0.5, impact_hold_s=0.3)  # the default rate: 200 N/s
+    struck = _efforts.struck  # type: ignore[attr-defined]
+    assert struck.any() and not struck[t < 0.5].any() and not struck[t > 1.0].any()
     before = t < 0.5
     np.testing.assert_array_equal(on[before], off[before])  # identical until the bump
     ratio = on / off
@@ -43,6 +47,9 @@ def test_a_bump_raises_the_squeeze_for_the_hold_time_and_a_pull_does_not() -> No
 
     pull = _trial({"kind": "pull", "direction": "back", "magnitude": 3.0, "onset": 0.5,
                    "duration": 1.6, "rise": 0.3})  # fmt: skip
-    _, off = _efforts(pull)
-    _, on = _efforts(pull, impact_rate_N_per_s=200.0)
+    _, off = _efforts(pull, impact_rate_N_per_s=None)
+    _, on = _efforts(pull)
     np.testing.assert_array_equal(on, off)  # never triggered: bit-identical efforts
+    assert not _efforts.struck.any()  # type: ignore[attr-defined]
+    assert ControllerConfig().impact_rate_N_per_s == 200.0
+    assert ControllerConfig.paper().impact_rate_N_per_s is None

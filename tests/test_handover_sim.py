@@ -124,9 +124,13 @@ def test_nothing_but_a_backward_pull_releases(model) -> None:
         assert not r.dropped
 
 
-KNOWN_DROPS = {("cylinder", "impulse down"), ("cylinder", "impulse back")}
-"""A 10 N, 20 ms bump straight down or backwards knocks the round cylinder out of the 2.5 N
-pinch (its contacts are lines the object rolls on); a firmer grasp makes it pop out sooner."""
+KNOWN_DROPS = {("cube", "impulse down")}
+"""A 10 N, 20 ms bump knocks objects out of the fingers within 20 ms, faster than any reaction
+at 100 Hz. With the grip reflex (``ControllerConfig.impact_rate_N_per_s``, the default) the
+cylinder holds at the 2.5 N pinch, which without it dropped under the down and back bumps, but
+the cube now drops under the down bump: the raised squeeze pushes it out. Over these four
+bumps at squeezes of 2.5, 2.0 and 1.7 N on the three objects, 14 of 36 dropped without the
+reflex and 8 with it (docs/design.md)."""
 
 
 @pytest.mark.parametrize("shape", ["cube", "cylinder", "octagonal_prism"])

@@ -190,7 +190,9 @@ class ControllerConfig:
             the object has been struck: the reference forces of Eq. 2 (feed-forward and
             feedback) are raised by the factor ``1 + impact_grip_gain``, which fades linearly
             back to 1 over ``impact_hold_s`` (an abrupt return changed the load enough to open
-            an episode, into which a later pull fell). A person squeezes harder when a held
+            an episode, into which a later pull fell), and meanwhile no frame counts towards
+            a release (the changing squeeze moves the forces like a pull; a struck object is
+            no handover). A person squeezes harder when a held
             object is knocked (grip-load coupling); the paper's controller only restores the
             resting forces. In simulation the protocol's pulls changed the load by at most
             about 150 N/s between frames, its 3-10 N, 20 ms bumps by 130-800 N/s. None
@@ -242,7 +244,7 @@ class ControllerConfig:
     training_augment_copies: int = 4
     training_rotation_deg: float = 45.0
     training_scale_sigma: float = 0.7
-    impact_rate_N_per_s: float | None = None
+    impact_rate_N_per_s: float | None = 200.0
     impact_grip_gain: float = 0.5
     impact_hold_s: float = 0.5
     release_rule: str = "t_th"
@@ -265,6 +267,7 @@ class ControllerConfig:
             "release_needs_contact": False,
             "release_lock_directions": (),
             "training_augment_copies": 0,
+            "impact_rate_N_per_s": None,
         }
         return cls(**{**base, **changes})
 
@@ -323,6 +326,8 @@ class StepResult:
             is no such direction or no change).
         in_contact: whether every fingertip's estimated force is at least
             ``min_contact_force_N`` on this frame.
+        struck: whether the grip reflex is active (an impact less than ``impact_hold_s``
+            ago, ``ControllerConfig.impact_rate_N_per_s``); ``h*`` does not count then.
         release_time_s: timestamp of the release, or None.
         fault: the latched fault, or None.
         classified: whether this frame updated the posterior and the release rule (an event
@@ -348,6 +353,7 @@ class StepResult:
     pull_B_N: NDArray[np.float64] | None = None
     pull_cos: float = 1.0
     in_contact: bool = True
+    struck: bool = False
 
 
 @dataclass
@@ -708,6 +714,11 @@ class HandoverController:
         reflex = cfg.impact_rate_N_per_s is not None and cal.scaled_to_newtons
         if gate or reflex or cfg.count_sustained_pull or load_features:
             p.load_N = cal.force_scale @ f_B  # load force in newtons (per-finger scaled)
+        if reflex and p.prev_load_N is not None and p.prev_t is not None and t > p.prev_t:
+            d = p.load_N - p.prev_load_N  # type: ignore[operator]
+            if math.sqrt(float(d @ d)) > cfg.impact_rate_N_per_s * (t - p.prev_t):  # struck
+                p.impact_until_t = t + cfg.impact_hold_s
+        struck = t < p.impact_until_t
         if p.last_t is not None:
             p.kalman.predict(t - p.last_t)  # line 12
         if load_features:  # beyond the paper: ControllerConfig.feature_set
@@ -784,10 +795,14 @@ class HandoverController:
                     <= 0.0
                 )
                 weak = (
-                    gate
-                    and p.direction == cfg.release_direction
-                    and (p.pull_N < cfg.min_pull_N or p.pull_cos < self._min_pull_cos)
-                ) or (cfg.release_needs_contact and not touching)
+                    (
+                        gate
+                        and p.direction == cfg.release_direction
+                        and (p.pull_N < cfg.min_pull_N or p.pull_cos < self._min_pull_cos)
+                    )
+                    or (cfg.release_needs_contact and not touching)
+                    or struck
+                )
                 p.release.update(  # lines 17-21
                     t,
                     RETURNING if returning or weak else p.direction,
@@ -819,12 +834,7 @@ class HandoverController:
             )
         else:
             f_ref, m_ref = cal.reference_force_B_N, cal.estimated_force_B_N
-            if reflex and p.prev_load_N is not None and p.prev_t is not None and t > p.prev_t:
-                d = p.load_N - p.prev_load_N  # type: ignore[operator]
-                rate = math.sqrt(float(d @ d)) / (t - p.prev_t)
-                if rate > cfg.impact_rate_N_per_s:  # struck: squeeze harder for a while
-                    p.impact_until_t = t + cfg.impact_hold_s
-            if t < p.impact_until_t:  # fading out linearly: a step down is a load change
+            if struck:  # squeeze harder, fading out linearly: a step down is a load change
                 left = (p.impact_until_t - t) / cfg.impact_hold_s
                 gain = 1.0 + cfg.impact_grip_gain * min(left, 1.0)
                 f_ref, m_ref = gain * f_ref, gain * m_ref
@@ -837,5 +847,5 @@ class HandoverController:
         return StepResult(
             t, f_E, f_B, load, change, event, X, p.posterior, p.direction, efforts,
             p.release.released, p.release.release_time_s, None, p.pull_N, classify, p.pull_B_N,
-            p.pull_cos, touching,
+            p.pull_cos, touching, struck,
         )  # fmt: skip

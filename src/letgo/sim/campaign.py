@@ -155,6 +155,7 @@ def _replayed(args: tuple[str, dict, ControllerConfig, bool]) -> tuple[Trial, Tr
         "classified": [r.classified for r in steps],
         "pull_cos": [r.pull_cos for r in steps],
         "in_contact": [r.in_contact for r in steps],
+        "struck": [r.struck for r in steps],
     }
     released = any(r.released for r in steps)
     result = TrialResult(

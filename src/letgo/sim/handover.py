@@ -345,7 +345,7 @@ def run_trial(
     series: dict[str, list[Any]] = {
         k: [] for k in ("t", "force_E_N", "true_force_N", "load_change", "event", "posterior",
                         "direction", "pull_N", "object_pos_m", "efforts_Nm", "classified",
-                        "pull_cos", "in_contact")
+                        "pull_cos", "in_contact", "struck")
     }  # fmt: skip
     steps: list[StepResult] = []
     release_t: float | None = None
@@ -389,6 +389,7 @@ def run_trial(
             "classified": r.classified,
             "pull_cos": r.pull_cos,
             "in_contact": r.in_contact,
+            "struck": r.struck,
         }
         for key, value in row.items():
             series[key].append(value)

@@ -159,12 +159,15 @@ def decision_sequence(
     min_cos = -math.inf if max_angle_deg is None else math.cos(math.radians(max_angle_deg))
     cosines = s.get("pull_cos") or [1.0] * n
     contact = s.get("in_contact") or [True] * n
+    struck = s.get("struck") or [False] * n  # the grip reflex stops h* from counting
     gated = [
         "<weak>"
         if d == release_direction
-        and (pull < min_pull_N or c < min_cos or (needs_contact and not touching))
+        and (pull < min_pull_N or c < min_cos or (needs_contact and not touching) or hit)
         else d
-        for d, pull, c, touching in zip(directions, s["pull_N"], cosines, contact, strict=True)
+        for d, pull, c, touching, hit in zip(
+            directions, s["pull_N"], cosines, contact, struck, strict=True
+        )
     ]
     return DecisionSequence(
         label=label,
