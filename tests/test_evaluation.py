@@ -82,3 +82,19 @@ def test_sprt_needs_evidence_in_proportion_to_alpha() -> None:
     assert fast == pytest.approx(0.01)
     assert sprt_release(seq("front", ["front"] * 100), "back", 1e-2, 5.0, 0.3) is None
     assert UNDECIDED == "undecided" and math.isfinite(slow)
+
+
+def test_the_report_counts_premature_sequence_releases_not_their_rate() -> None:
+    from letgo.report import build_report
+
+    early = seq("sequence", ["back"] * 40 + [None] * 50 + ["back"] * 40, onset=0.9, must=True)
+    clean = [
+        seq("sequence", ["front"] * 40 + [None] * 50 + ["back"] * 40, onset=0.9, must=True)
+        for _ in range(2)
+    ]
+    (r,) = sweep([early, *clean], [0.25], "back", quiet_reset_s=0.3)
+    assert r.premature_releases == 1 and r.release_rate_on_pulls == 2 / 3
+    report = build_report([early, *clean], "back", 0.3, 0, "test")
+    assert report["sequence_trials"] == 3
+    assert report["sequence_false_releases"]["0.25"] == 1  # not 1.0 * 3 sequences
+    assert report["sequence_releases_on_pull"]["0.25"] == 2

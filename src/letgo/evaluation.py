@@ -185,6 +185,9 @@ class SweepResult:
     release_rate_on_pulls: float
     release_time_mean_s: float = math.nan
     """Mean time from the pull's onset to the release, over the pulls released."""
+    premature_releases: int = 0
+    """Trials that must release on their pull (Sect. 3.3 sequences) but released before it;
+    they count among the false releases."""
 
 
 def sweep(
@@ -202,6 +205,7 @@ def sweep(
         false_rel = n_no = 0
         pulls_released = n_pulls = 0
         id_times, release_times = [], []
+        n_premature = 0
         for s in sequences:
             # Identification counts from the labelled perturbation's onset (as the paper's
             # Fig. 7 does); releases count from the start of the handover.
@@ -224,6 +228,7 @@ def sweep(
                     release_times.append(rel[1] - s.onset_s)
                 n_no += premature
                 false_rel += premature
+                n_premature += premature
             else:
                 n_no += 1
                 false_rel += rel is not None
@@ -241,6 +246,7 @@ def sweep(
                 confusion=confusion,
                 release_rate_on_pulls=pulls_released / max(n_pulls, 1),
                 release_time_mean_s=float(np.mean(release_times)) if release_times else math.nan,
+                premature_releases=n_premature,
             )
         )
     return out

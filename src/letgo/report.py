@@ -114,9 +114,7 @@ def build_report(
             if s.meta.get("dropped") and not s.must_release
         ],
         "sequence_trials": len(seq),
-        "sequence_false_releases": {
-            _key(r.t_th_s): round(r.false_release_rate * len(seq)) for r in seq_results
-        },
+        "sequence_false_releases": {_key(r.t_th_s): r.premature_releases for r in seq_results},
         "sequence_releases_on_pull": {
             _key(r.t_th_s): round(r.release_rate_on_pulls * len(seq)) for r in seq_results
         },
