@@ -115,3 +115,24 @@ def test_evaluate_on_a_collected_dataset_equals_simulating_it(tmp_path: Path) ->
         reports.append(report)
     assert reports[0]["n_trials"] == 7
     assert reports[0] == reports[1]
+
+
+def test_evaluate_paper_runs_the_papers_method_throughout(tmp_path: Path) -> None:
+    from letgo.controller import ControllerConfig
+    from letgo.sim.campaign import evaluate_scenarios
+    from letgo.sim.protocol import protocol_scenario
+
+    model = train_model(training_scenario(seed=2, trials_per_class=2), ControllerConfig.paper())
+    model.save(tmp_path / "m.json")
+    scenario = protocol_scenario(5, ("cube",), 1, sequences=False)
+    paper, _ = evaluate_scenarios([scenario], model, ControllerConfig.paper())
+    ours, _ = evaluate_scenarios([scenario], model, ControllerConfig())
+    assert all(s.release_lock == () for s in paper)  # no letgo release lock
+    assert all(s.release_lock == ("front", "up", "down") for s in ours)
+    proto = tmp_path / "p.yaml"
+    assert main(["protocol", "--per-class", "1", "--shapes", "cube", "--no-sequences",
+                 "--out", str(proto)]) == 0  # fmt: skip
+    out = tmp_path / "eval"
+    args = ["evaluate", "--paper", "--model", str(tmp_path / "m.json"), "--scenarios", str(proto)]
+    assert main([*args, "--out", str(out)]) == 0
+    assert "--paper" in json.loads((out / "report.json").read_text())["command"]

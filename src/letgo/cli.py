@@ -229,7 +229,9 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
 
     console = Console()
     executor = _executor(args)
-    config = ControllerConfig()
+    # The model's feature pipeline is applied on top (ControllerConfig.for_model); --paper
+    # also runs the paper's release rule and controller (no letgo safeguards, no reflex).
+    config = ControllerConfig.paper() if args.paper else ControllerConfig()
     model = GaussianDirectionClassifier.load(args.model)
     if args.dataset:
         bar, update = _progress(f"replaying the recordings of {args.dataset}")
@@ -241,7 +243,7 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
         bar, update = _progress(f"simulating {n} trials (posterior sequences)")
         with bar:
             sequences, drops = evaluate_scenarios(scenarios, model, config, executor, update)
-    command = "letgo " + " ".join(shlex.quote(a) for a in sys.argv[1:])
+    command = "letgo " + " ".join(shlex.quote(a) for a in args.argv)
     report = build_report(sequences, config.release_direction, config.quiet_reset_s, drops, command)
     for p in write_report(report, model.classes, Path(args.out)):
         console.print(f"wrote {p}")
@@ -484,6 +486,11 @@ def build_parser() -> argparse.ArgumentParser:
     source.add_argument(
         "--dataset", help="replay a collected dataset (letgo collect) instead of simulating"
     )
+    ev.add_argument(
+        "--paper", action="store_true",
+        help="the paper's method throughout (ControllerConfig.paper()); by default a model "
+        "runs with its own feature pipeline and letgo's release safeguards and grip reflex",
+    )  # fmt: skip
     ev.add_argument("--out", required=True)
     _add_execution_args(ev)
     ev.set_defaults(func=_cmd_evaluate)
@@ -525,6 +532,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    args.argv = list(sys.argv[1:] if argv is None else argv)  # as given: reports record it
     try:
         return int(args.func(args))
     except BackendError as exc:
