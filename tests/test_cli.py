@@ -136,3 +136,23 @@ def test_evaluate_paper_runs_the_papers_method_throughout(tmp_path: Path) -> Non
     args = ["evaluate", "--paper", "--model", str(tmp_path / "m.json"), "--scenarios", str(proto)]
     assert main([*args, "--out", str(out)]) == 0
     assert "--paper" in json.loads((out / "report.json").read_text())["command"]
+
+
+def test_a_dataset_is_refused_under_other_effort_settings(tmp_path: Path, capsys) -> None:
+    """A dataset collected with the paper's controller (no grip reflex) has other physics than
+    letgo's defaults would give: evaluating it with them is refused, with --paper it runs."""
+    from letgo.controller import ControllerConfig
+
+    model = train_model(training_scenario(seed=2, trials_per_class=2), ControllerConfig.paper())
+    model.save(tmp_path / "m.json")
+    proto = tmp_path / "p.yaml"
+    args = ["--per-class", "1", "--shapes", "cube", "--no-sequences"]
+    assert main(["protocol", *args, "--out", str(proto)]) == 0
+    data = tmp_path / "data"
+    assert main(["collect", "--paper", "--scenario", str(proto), "--out", str(data)]) == 0
+    recorded = json.loads((data / "dataset.json").read_text())["controller_config"]
+    assert recorded["impact_rate_N_per_s"] is None
+    ev = ["evaluate", "--model", str(tmp_path / "m.json"), "--dataset", str(data)]
+    assert main([*ev, "--out", str(tmp_path / "a")]) == 2
+    assert "impact_rate_N_per_s" in capsys.readouterr().err
+    assert main([*ev, "--paper", "--out", str(tmp_path / "b")]) == 0

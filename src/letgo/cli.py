@@ -235,8 +235,14 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
     model = GaussianDirectionClassifier.load(args.model)
     if args.dataset:
         bar, update = _progress(f"replaying the recordings of {args.dataset}")
-        with bar:
-            sequences, drops = evaluate_dataset(Path(args.dataset), model, config, executor, update)
+        try:
+            with bar:
+                sequences, drops = evaluate_dataset(
+                    Path(args.dataset), model, config, executor, update
+                )
+        except ValueError as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            return 2
     else:
         scenarios = [load_scenario(f) for f in args.scenarios]
         n = sum(len(s.trials) for s in scenarios)
@@ -272,13 +278,17 @@ def _cmd_collect(args: argparse.Namespace) -> int:
 
     from rich.console import Console
 
+    from letgo.controller import ControllerConfig
     from letgo.sim.training import collect_dataset
 
     executor = _executor(args)
     scenario = _labelled_scenario(args)
+    config = ControllerConfig.paper() if args.paper else ControllerConfig()
     bar, update = _progress(f"recording {len(scenario.trials)} trials")
     with bar:
-        index = collect_dataset(scenario, Path(args.out), executor=executor, progress=update)
+        index = collect_dataset(
+            scenario, Path(args.out), config, executor=executor, progress=update
+        )
     Console().print(f"wrote {len(scenario.trials)} recordings and {index}")
     return 0
 
@@ -454,6 +464,10 @@ def build_parser() -> argparse.ArgumentParser:
     collect.add_argument("--seed", type=int, default=0)
     _add_execution_args(collect)
     collect.add_argument("--out", required=True, help="dataset folder")
+    collect.add_argument(
+        "--paper", action="store_true",
+        help="with the paper's controller (no grip reflex), for evaluate --paper --dataset",
+    )  # fmt: skip
     collect.set_defaults(func=_cmd_collect)
 
     train = sub.add_parser(

@@ -167,6 +167,40 @@ def _replayed(args: tuple[str, dict, ControllerConfig, bool]) -> tuple[Trial, Tr
     return trial, result
 
 
+EFFORT_SETTINGS = (
+    "force_gain", "effort_limits_Nm", "impact_rate_N_per_s", "impact_grip_gain", "impact_hold_s",
+)  # fmt: skip
+"""The ``ControllerConfig`` fields the efforts depend on while nothing is released: a dataset
+replayed under other values would not hold the frames a simulation would give."""
+
+
+def check_effort_settings(
+    recorded: dict | None, config: ControllerConfig, dataset: Path | str = "the dataset"
+) -> None:
+    """Raise ``ValueError`` when ``config`` differs from the settings a dataset was collected
+    with in a field the physics depends on (:data:`EFFORT_SETTINGS`); warn when the dataset
+    does not record them (collected before letgo recorded them)."""
+    import warnings
+    from dataclasses import asdict
+
+    if recorded is None:
+        warnings.warn(
+            f"{dataset} does not record the controller settings it was collected with; "
+            "the report assumes they match the evaluation's",
+            stacklevel=3,
+        )
+        return
+    now = json.loads(json.dumps(asdict(config)))  # tuples as lists, as the file has them
+    differ = [k for k in EFFORT_SETTINGS if k in recorded and recorded[k] != now[k]]
+    if differ:
+        detail = ", ".join(f"{k}: collected {recorded[k]!r}, now {now[k]!r}" for k in differ)
+        raise ValueError(
+            f"{dataset} was collected with other effort settings ({detail}): its physics is "
+            "not what this configuration would give; collect again or evaluate with "
+            "--scenarios"
+        )
+
+
 def evaluate_dataset(
     dataset: Path,
     model: GaussianDirectionClassifier,
@@ -190,6 +224,7 @@ def evaluate_dataset(
 
     never = replace(controller_config.for_model(model), t_th_s=1e9)
     index = json.loads((dataset / DATASET_INDEX).read_text())
+    check_effort_settings(index.get("controller_config"), never, dataset)
     md = model.to_dict()
     jobs = [
         (str(dataset.resolve() / row["file"]), md, never, bool(row["dropped"]))

@@ -268,7 +268,8 @@ def collect_dataset(
 ) -> Path:
     """Simulate every trial with the core in the loop and no model (as the paper collected
     training data: effort controller on, no classifier) and record each to one MCAP file;
-    ``dataset.json`` indexes them with their labels."""
+    ``dataset.json`` indexes them with their labels and records the controller settings
+    they were collected with (the efforts, and so the physics, depend on some of them)."""
     out_dir.mkdir(parents=True, exist_ok=True)
     ccfg = controller_config or ControllerConfig()
     scfg = sim_config or SimConfig()
@@ -280,7 +281,11 @@ def collect_dataset(
     ]
     rows = map_trials(_collect_one, jobs, executor, progress)
     index = out_dir / DATASET_INDEX
-    index.write_text(json.dumps({"seed": scenario.seed, "trials": rows}, indent=1))
+    index.write_text(
+        json.dumps(
+            {"seed": scenario.seed, "controller_config": asdict(ccfg), "trials": rows}, indent=1
+        )
+    )
     return index
 
 
