@@ -78,3 +78,19 @@ def test_node_parameters_are_checked() -> None:
         NodeParams(effort_controllers={"ffj0": ("FFJ9",)})
     with pytest.raises(ValueError, match="15"):
         NodeParams(hold_efforts_Nm=(1.0, 2.0))
+
+
+def test_the_controller_parameter_overrides_letgos_config_and_refuses_unknown_names() -> None:
+    from letgo.ros1.node import controller_config_from
+
+    assert controller_config_from(None) == controller_config_from({})
+    cfg = controller_config_from(
+        {"release_rule": "sequential", "impact_rate_N_per_s": None,
+         "release_lock_directions": ["up"]}
+    )  # fmt: skip
+    assert cfg.release_rule == "sequential" and cfg.impact_rate_N_per_s is None
+    assert cfg.release_lock_directions == ("up",)
+    with pytest.raises(ValueError, match="t_th"):
+        controller_config_from({"t_th": 0.2})  # the field is t_th_s: never silently ignored
+    with pytest.raises(ValueError, match="release_rule"):
+        controller_config_from({"release_rule": "coin"})

@@ -41,7 +41,7 @@ import math
 import threading
 import time
 from collections import deque
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
@@ -155,6 +155,19 @@ class NodeParams:
                 value = {str(k): tuple(v) for k, v in value.items()}
             values[f.name] = value
         return cls(**values)
+
+
+def controller_config_from(overrides: Mapping[str, Any] | None) -> ControllerConfig:
+    """letgo's ``ControllerConfig`` with the ``~controller`` parameter's overrides, a mapping
+    of field names to values (``_controller:="{release_rule: sequential}"``, or a dict in a
+    launch file); lists become tuples. An unknown name is refused, never ignored."""
+    overrides = dict(overrides or {})
+    fields = {f.name for f in dataclasses.fields(ControllerConfig)}
+    unknown = sorted(set(overrides) - fields)
+    if unknown:
+        raise ValueError(f"parameter controller: unknown ControllerConfig fields {unknown}")
+    values = {k: tuple(v) if isinstance(v, list) else v for k, v in overrides.items()}
+    return ControllerConfig(**values)
 
 
 class HandoverNode:
@@ -641,7 +654,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         model = GaussianDirectionClassifier.load(args.model)
     rospy.init_node("letgo")
     port = args.foxglove_port if args.foxglove else None
-    node = HandoverNode(NodeParams.from_ros(), model, record_dir=args.record, foxglove_port=port)
+    config = controller_config_from(rospy.get_param("~controller", {}))
+    node = HandoverNode(
+        NodeParams.from_ros(), model, config, record_dir=args.record, foxglove_port=port
+    )
     rospy.on_shutdown(node.shutdown)
     rospy.loginfo("letgo: node up (%s)", "model loaded" if model else "no model: hold only")
     rospy.spin()
