@@ -353,3 +353,6 @@ def test_the_controller_runs_the_sequential_rule_the_evaluation_replays(trained)
     )  # fmt: skip
     offline = sprt_release(seq, "back", 1e-3, 5.0, ControllerConfig().quiet_reset_s)
     assert offline == pytest.approx(online, abs=1e-9)
+    # t_th = inf holds whatever the rule (the ROS node's state while no goal is active).
+    idle = controller(model, tare, calib, release_rule="sequential", t_th_s=math.inf)
+    assert not any(idle.step(f).released for f in frames)

@@ -128,8 +128,10 @@ class SequentialReleaseRule:
     frame on which the direction is not ``target`` (another class, or ``h*`` stopped by a
     gate of the controller) restarts the sum, as a change of direction restarts the
     ``t_th`` clock; ``lock_on`` works as in :class:`ReleaseRule`, with ``t_th_s`` as the
-    identification time of the locking directions. How fast and how safe it is against the
-    ``t_th`` rule on the same trials: ``letgo evaluate``'s report (docs/results).
+    identification time of the locking directions; ``t_th_s = inf`` disables releasing, as it
+    does for :class:`ReleaseRule` (the ROS node holds that way while no handover is asked
+    for). How fast and how safe it is against the ``t_th`` rule on the same trials:
+    ``letgo evaluate``'s report (docs/results).
     """
 
     target: str
@@ -182,7 +184,7 @@ class SequentialReleaseRule:
         lp = list(log_posterior)
         rival = max(v for j, v in enumerate(lp) if j != self._k)
         self.evidence = max(0.0, self.evidence + (lp[self._k] - rival) / self.dependence_frames)
-        if self.evidence >= self._threshold and not self.locked:
+        if self.evidence >= self._threshold and not self.locked and math.isfinite(self.t_th_s):
             self.released = True
             self.release_time_s = t_s
         return self.released

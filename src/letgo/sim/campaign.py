@@ -112,7 +112,7 @@ def evaluate_scenarios(
     hand: that is a handover, not a drop)."""
     from dataclasses import replace
 
-    never = replace(controller_config.for_model(model), t_th_s=1e9)
+    never = replace(controller_config.for_model(model), t_th_s=1e9, release_rule="t_th")
     md = model.to_dict()
     # One map over all scenarios' trials: no pool drained (or Ray instance started) per file.
     jobs = [job for sc in scenarios for job in _jobs(sc, md, never, None)]
@@ -222,7 +222,7 @@ def evaluate_dataset(
 
     from letgo.sim.training import DATASET_INDEX
 
-    never = replace(controller_config.for_model(model), t_th_s=1e9)
+    never = replace(controller_config.for_model(model), t_th_s=1e9, release_rule="t_th")
     index = json.loads((dataset / DATASET_INDEX).read_text())
     check_effort_settings(index.get("controller_config"), never, dataset)
     md = model.to_dict()
