@@ -192,11 +192,11 @@ class ControllerConfig:
             back to 1 over ``impact_hold_s`` (an abrupt return changed the load enough to open
             an episode, into which a later pull fell), and meanwhile no frame counts towards
             a release (the changing squeeze moves the forces like a pull; a struck object is
-            no handover). A person squeezes harder when a held
-            object is knocked (grip-load coupling); the paper's controller only restores the
-            resting forces. In simulation the protocol's pulls changed the load by at most
-            about 150 N/s between frames, its 3-10 N, 20 ms bumps by 130-800 N/s. None
-            disables. Needs a calibration with hold efforts; without them it is off.
+            no handover). A person squeezes harder when a held object is knocked (grip-load
+            coupling); the paper's controller only restores the resting forces. In
+            simulation the protocol's pulls changed the load by at most about 150 N/s between
+            frames, its 3-10 N, 20 ms bumps by 130-800 N/s. None disables. Needs a
+            calibration with hold efforts; without them it is off.
         impact_grip_gain, impact_hold_s: see ``impact_rate_N_per_s``.
         release_rule: ``"t_th"``, the paper's dwell-time rule (:class:`letgo.release.
             ReleaseRule`), or beyond the paper ``"sequential"``: release on the accumulated
@@ -382,7 +382,6 @@ class _Pipeline:
     pull_cos: float = 1.0
     load_feature_window: TimeWindow | None = None  # newtons, for the "load" feature set
     inv_rest_length: NDArray[np.float64] = field(default_factory=lambda: np.ones((3, 1)))
-    prev_t: float | None = None  # the previous frame's time (the impact reflex's rate)
     impact_until_t: float = -math.inf  # the grip reflex holds its raised forces until then
 
 
@@ -714,9 +713,10 @@ class HandoverController:
         reflex = cfg.impact_rate_N_per_s is not None and cal.scaled_to_newtons
         if gate or reflex or cfg.count_sustained_pull or load_features:
             p.load_N = cal.force_scale @ f_B  # load force in newtons (per-finger scaled)
-        if reflex and p.prev_load_N is not None and p.prev_t is not None and t > p.prev_t:
+        # The impact reflex's rate: p.last_t is still the previous frame's time here.
+        if reflex and p.prev_load_N is not None and p.last_t is not None and t > p.last_t:
             d = p.load_N - p.prev_load_N  # type: ignore[operator]
-            if math.sqrt(float(d @ d)) > cfg.impact_rate_N_per_s * (t - p.prev_t):  # struck
+            if math.sqrt(float(d @ d)) > cfg.impact_rate_N_per_s * (t - p.last_t):  # struck
                 p.impact_until_t = t + cfg.impact_hold_s
         struck = t < p.impact_until_t
         if p.last_t is not None:
@@ -843,7 +843,6 @@ class HandoverController:
             )
         p.hold_jacobians = jacobians
         p.prev_load_N = p.load_N
-        p.prev_t = t
         return StepResult(
             t, f_E, f_B, load, change, event, X, p.posterior, p.direction, efforts,
             p.release.released, p.release.release_time_s, None, p.pull_N, classify, p.pull_B_N,
