@@ -14,7 +14,7 @@ import numpy as np
 from letgo.classifier import GaussianDirectionClassifier
 from letgo.controller import ControllerConfig
 from letgo.execution import Executor, ProcessExecutor, Progress, map_trials
-from letgo.sim.handover import SimConfig, TrialResult, run_trial
+from letgo.sim.handover import SimConfig, TrialResult, decision_fields, run_trial
 from letgo.sim.scenario import Scenario, Trial
 from letgo.sim.training import recording_name
 from letgo.sinks import Sink, Tee
@@ -146,17 +146,10 @@ def _replayed(args: tuple[str, dict, ControllerConfig, bool]) -> tuple[Trial, Tr
     path, model_dict, config, dropped = args
     model = GaussianDirectionClassifier.from_dict(model_dict)
     trial, steps = replay_steps(Path(path), config, model)
-    series: dict[str, list] = {
-        "t": [r.timestamp_s for r in steps],
-        "event": [r.event for r in steps],
-        "posterior": [None if r.posterior is None else r.posterior.tolist() for r in steps],
-        "direction": [r.direction for r in steps],
-        "pull_N": [r.pull_N for r in steps],
-        "classified": [r.classified for r in steps],
-        "pull_cos": [r.pull_cos for r in steps],
-        "in_contact": [r.in_contact for r in steps],
-        "struck": [r.struck for r in steps],
-    }
+    if not steps:
+        raise ValueError(f"{path}: the recording has no handover frames to evaluate")
+    rows = [decision_fields(r) for r in steps]
+    series: dict[str, list] = {k: [row[k] for row in rows] for k in rows[0]}
     released = any(r.released for r in steps)
     result = TrialResult(
         trial=-1, name=trial.name, label=trial.label, object=trial.object.shape,

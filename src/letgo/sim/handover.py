@@ -118,6 +118,22 @@ class TrialResult:
         return d
 
 
+def decision_fields(r: StepResult) -> dict[str, Any]:
+    """A step's per-frame decision quantities, as a :class:`TrialResult`'s series keeps them
+    (what :func:`letgo.sim.protocol.decision_sequence` reads)."""
+    return {
+        "t": r.timestamp_s,
+        "event": r.event,
+        "posterior": None if r.posterior is None else r.posterior.tolist(),
+        "direction": r.direction,
+        "pull_N": r.pull_N,
+        "classified": r.classified,
+        "pull_cos": r.pull_cos,
+        "in_contact": r.in_contact,
+        "struck": r.struck,
+    }
+
+
 def object_spec_for(trial: Trial):
     """The trial's object: the stored grasp's geometry with the trial's mass and friction.
 
@@ -376,20 +392,12 @@ def run_trial(
         if not r.released:
             peak_effort = max(peak_effort, float(np.abs(r.efforts_Nm).max()))
         row = {
-            "t": t,
+            **decision_fields(r),
             "force_E_N": r.tip_force_E_N.tolist(),
             "true_force_N": true_f.tolist(),
             "load_change": None if math.isnan(r.load_change) else r.load_change,
-            "event": r.event,
-            "posterior": None if r.posterior is None else r.posterior.tolist(),
-            "direction": r.direction,
-            "pull_N": r.pull_N,
             "object_pos_m": sim.data.xpos[sim._obj_body].tolist(),
             "efforts_Nm": r.efforts_Nm.tolist(),
-            "classified": r.classified,
-            "pull_cos": r.pull_cos,
-            "in_contact": r.in_contact,
-            "struck": r.struck,
         }
         for key, value in row.items():
             series[key].append(value)
