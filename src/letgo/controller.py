@@ -271,6 +271,10 @@ class ControllerConfig:
         }
         return cls(**{**base, **changes})
 
+    def locked_directions(self) -> tuple[str, ...]:
+        """``release_lock_directions`` without ``release_direction``, which never locks."""
+        return tuple(d for d in self.release_lock_directions if d != self.release_direction)
+
     def for_model(self, model: GaussianDirectionClassifier) -> ControllerConfig:
         """This configuration with the feature pipeline ``model`` was trained with (its
         feature set, and when the model records it, when it was classified): a model's
@@ -624,7 +628,7 @@ class HandoverController:
 
     def _make_release_rule(self) -> ReleaseRule | SequentialReleaseRule:
         cfg = self.config
-        lock = tuple(d for d in cfg.release_lock_directions if d != cfg.release_direction)
+        lock = cfg.locked_directions()
         if cfg.release_rule == "sequential":
             if self.model is None:  # no posterior: it never releases, like the t_th rule
                 return ReleaseRule(cfg.release_direction, cfg.t_th_s)

@@ -133,7 +133,7 @@ def _sequences(
         seq = decision_sequence(
             trial, r, model.classes, never.release_direction, never.min_pull_N,
             never.release_min_event_frames, never.release_max_angle_deg,
-            never.release_needs_contact, tuple(never.release_lock_directions),
+            never.release_needs_contact, never.locked_directions(),
         )  # fmt: skip
         sequences.append(seq)
         drops += r.dropped and not seq.must_release

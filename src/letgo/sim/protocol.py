@@ -188,5 +188,5 @@ def decision_sequence(
         release_direction=gated,
         classified=np.asarray(classified, dtype=bool),
         min_event_frames=min_event_frames,
-        release_lock=tuple(d for d in lock_on if d != release_direction),
+        release_lock=tuple(lock_on),  # ControllerConfig.locked_directions(): without h*
     )
