@@ -286,12 +286,46 @@ def test_an_episode_identified_as_another_pull_never_releases_until_a_new_one() 
     assert first_consistent(seq, 0.25, 0.5, "back", release=True)[1] == pytest.approx(0.55)
 
 
+def test_a_shorter_lock_dwell_locks_an_up_pull_held_for_less_than_t_th() -> None:
+    """``lock_after_s``: up held 0.19 s, less than t_th, then back: the paper's dwell releases
+    (above), a 0.15 s lock dwell holds, in the rule, the sequential rule and offline alike."""
+    from letgo.release import SequentialReleaseRule
+
+    short = [(k * DT, "up") for k in range(20)] + [(0.20 + k * DT, "back") for k in range(40)]
+    rule = ReleaseRule("back", 0.25, lock_on=("up",), lock_after_s=0.15)
+    assert not any(rule.update(t, d) for t, d in short)
+    assert rule.locked
+    lax = ReleaseRule("back", 0.25, lock_on=("up",), lock_after_s=0.2)
+    assert any(lax.update(t, d) for t, d in short)  # 0.19 s < 0.2 s: no lock
+    strong = [-0.1, -10.0]  # log posterior (back, up) on the back frames
+    seq_rule = SequentialReleaseRule("back", ("back", "up"), 1e-3, 5.0, ("up",), 0.25, 0.15)
+    assert not any(
+        seq_rule.update(t, d, True, strong if d == "back" else strong[::-1]) for t, d in short
+    )
+    t = np.array([s[0] for s in short])
+    seq = DecisionSequence(
+        "up", 0.0, False, t, np.ones(len(t), bool), [s[1] for s in short],
+        np.zeros((len(t), 2)), ("back", "up"), release_lock=("up",), release_lock_after_s=0.15,
+    )  # fmt: skip
+    assert first_consistent(seq, 0.25, 0.5, "back", release=True) is None
+    seq.release_lock_after_s = None  # t_th: up never held long enough to lock
+    assert first_consistent(seq, 0.25, 0.5, "back", release=True)[1] == pytest.approx(0.45)
+    for bad in (-0.1, math.nan):
+        with pytest.raises(ValueError, match="lock_after_s"):
+            ReleaseRule("back", 0.25, lock_on=("up",), lock_after_s=bad)
+        with pytest.raises(ValueError, match="lock_after_s"):
+            SequentialReleaseRule("back", ("back", "up"), lock_on=("up",), lock_after_s=bad)
+
+
 def test_the_controller_locks_the_release_on_other_pulls_except_its_own(trained) -> None:
     assert ControllerConfig().release_lock_directions == ("front", "up", "down")
     assert ControllerConfig.paper().release_lock_directions == ()
     model, tare, calib = trained
     ctl = controller(model, tare, calib, release_direction="up")
     assert ctl._p.release.lock_on == ("front", "down")  # h* itself never locks
+    assert ctl._p.release.lock_after_s == ControllerConfig().release_lock_after_s
+    ctl = controller(model, tare, calib, release_rule="sequential", release_lock_after_s=0.1)
+    assert ctl._p.release.lock_after_s == 0.1
 
 
 def test_sequential_rule_accumulates_evidence_restarts_and_locks() -> None:

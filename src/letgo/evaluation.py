@@ -26,7 +26,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy import stats
 
-from letgo.release import SequentialReleaseRule
+from letgo.release import ReleaseRule, SequentialReleaseRule
 
 UNDECIDED = "undecided"
 
@@ -66,6 +66,9 @@ class DecisionSequence:
     """``ControllerConfig.release_min_event_frames``: a decision needs this many event frames
     among those its direction has held on."""
     release_lock: tuple[str, ...] = ()
+    release_lock_after_s: float | None = None
+    """``ControllerConfig.release_lock_after_s``: how long a lock direction must hold to lock
+    (None: ``t_th``)."""
     """``ControllerConfig.release_lock_directions`` (without ``h*``): for the release, an
     episode in which one of these has held for ``t_th`` cannot release."""
 
@@ -104,31 +107,55 @@ def first_consistent(
     frames for ``t_th_s`` (restarting at each change of direction and each new episode), as
     Algorithm 1 lines 16-21 do. With ``target`` only that direction decides (the release).
     ``target`` may be a tuple of classes. Frames before ``from_s`` are ignored. With
-    ``release`` the sequence's ``release_direction`` is used."""
+    ``release`` the controller's own rule decides (:class:`letgo.release.ReleaseRule`, with
+    the sequence's lock) on the sequence's gated ``release_direction``."""
+    if release:
+        if not isinstance(target, str):
+            raise ValueError("a release has one target direction")
+        return _rule_release(seq, target, t_th_s, quiet_reset_s, from_s)
     targets = (target,) if isinstance(target, str) else target
-    # For the release itself, what the controller's release rule saw (its gates applied).
-    directions = seq.release_direction if release and seq.release_direction else seq.direction
-    lock_on = seq.release_lock if release else ()
     current: str | None = None
     t_star = 0.0
     last_event = -math.inf
     n_events = 0
-    locked = False
     m = seq.min_event_frames
-    for t, ev, up, d in zip(seq.t_s, seq.event, seq.updated(), directions, strict=True):
+    for t, ev, up, d in zip(seq.t_s, seq.event, seq.updated(), seq.direction, strict=True):
         if not up or d is None or t < from_s:
             continue
         if ev:  # episodes begin at load-force changes only, as in the controller
             if t - last_event >= quiet_reset_s:
-                current, locked = None, False
+                current = None
             last_event = t
         if d != current:
             current, t_star, n_events = d, t, 0
         n_events += bool(ev)
         held = t - t_star >= t_th_s - 1e-9
-        locked = locked or (held and d in lock_on)  # letgo.release.ReleaseRule lock_on
-        if not locked and n_events >= m and held and (targets is None or d in targets):
+        if n_events >= m and held and (targets is None or d in targets):
             return d, float(t)
+    return None
+
+
+def _rule_release(
+    seq: DecisionSequence, target: str, t_th_s: float, quiet_reset_s: float, from_s: float
+) -> tuple[str, float] | None:
+    """The release over a recorded sequence: it drives :class:`letgo.release.ReleaseRule`
+    itself (the controller's rule, with its event-frame count and lock) on the frames the
+    controller would pass it, with the gated release directions and a new episode at an
+    event after ``quiet_reset_s``."""
+    rule = ReleaseRule(
+        target, t_th_s, seq.min_event_frames, seq.release_lock, seq.release_lock_after_s
+    )
+    directions = seq.release_direction or seq.direction
+    last_event = -math.inf
+    for t, ev, up, d in zip(seq.t_s, seq.event, seq.updated(), directions, strict=True):
+        if not up or d is None or t < from_s:
+            continue
+        if ev:
+            if t - last_event >= quiet_reset_s:
+                rule.new_episode()
+            last_event = t
+        if rule.update(float(t), d, bool(ev)):
+            return target, float(t)
     return None
 
 
@@ -146,7 +173,13 @@ def sprt_release(
     pass it: the classified frames, with the gated release directions and the sequence's
     lock, and a new episode at an event after ``quiet_reset_s``."""
     rule = SequentialReleaseRule(
-        target, seq.classes, alpha, dependence_frames, seq.release_lock, t_th_s
+        target,
+        seq.classes,
+        alpha,
+        dependence_frames,
+        seq.release_lock,
+        t_th_s,
+        seq.release_lock_after_s,
     )
     directions = seq.release_direction or seq.direction
     last_event = -math.inf

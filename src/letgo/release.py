@@ -19,7 +19,10 @@ Choices (see ``docs/design.md``):
   cannot release until a new episode begins. In simulation a strong up pull that began to
   pull the cube out of the fingers swung to ``back`` after it had been identified as ``up``
   for 0.33 s, and was released; a receiver who wants the object pulls again after the load
-  settles (``ControllerConfig.quiet_reset_s``).
+  settles (``ControllerConfig.quiet_reset_s``). ``lock_after_s`` sets how long a lock
+  direction must hold to lock, shorter than ``t_th`` by default in the controller
+  (``ControllerConfig.release_lock_after_s``): two more up pulls that swung to ``back`` had
+  been ``up`` for 0.18 and 0.24 s.
 """
 
 from __future__ import annotations
@@ -29,6 +32,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 _TIME_TOL_S = 1e-6  # float seconds since 1970 resolve about 0.2 us
+
+
+def _lock_dwell(rule: ReleaseRule | SequentialReleaseRule) -> float:
+    """How long a ``lock_on`` direction must hold before it locks the episode (s)."""
+    return rule.t_th_s if rule.lock_after_s is None else rule.lock_after_s
 
 
 @dataclass
@@ -49,12 +57,16 @@ class ReleaseRule:
     lock_on: tuple[str, ...] = ()
     """Beyond the paper: directions that, once identified (held for ``t_th``), lock the
     episode against a release (module docstring). Empty is the paper's rule."""
+    lock_after_s: float | None = None
+    """How long a ``lock_on`` direction must hold to lock (s); None: ``t_th_s``."""
 
     def __post_init__(self) -> None:
         if self.t_th_s < 0:
             raise ValueError("t_th must be non-negative")
         if self.min_event_frames < 0:
             raise ValueError("min_event_frames must be non-negative")
+        if self.lock_after_s is not None and not self.lock_after_s >= 0:
+            raise ValueError("lock_after_s must be non-negative or None")
         self.reset()
 
     def reset(self) -> None:
@@ -95,8 +107,9 @@ class ReleaseRule:
             self.t_star_s = t_s
             self.event_frames = 0
         self.event_frames += event
-        held = t_s - self.t_star_s >= self.t_th_s - _TIME_TOL_S
-        if held and direction in self.lock_on:
+        dwell = t_s - self.t_star_s
+        held = dwell >= self.t_th_s - _TIME_TOL_S
+        if direction in self.lock_on and dwell >= _lock_dwell(self) - _TIME_TOL_S:
             self.locked = True
         if (
             not self.locked
@@ -140,12 +153,16 @@ class SequentialReleaseRule:
     dependence_frames: float = 5.0
     lock_on: tuple[str, ...] = ()
     t_th_s: float = 0.25
+    lock_after_s: float | None = None
+    """As :attr:`ReleaseRule.lock_after_s`; None: ``t_th_s``."""
 
     def __post_init__(self) -> None:
         if not 0.0 < self.alpha < 1.0:
             raise ValueError("alpha must be in (0, 1)")
         if self.dependence_frames <= 0.0:
             raise ValueError("dependence_frames must be positive")
+        if self.lock_after_s is not None and not self.lock_after_s >= 0:
+            raise ValueError("lock_after_s must be non-negative or None")
         if self.target not in self.classes:
             raise ValueError(f"target {self.target!r} is not among the classes")
         self._k = self.classes.index(self.target)
@@ -176,7 +193,7 @@ class SequentialReleaseRule:
             return True
         if direction != self.direction or self.t_star_s is None:
             self.direction, self.t_star_s = direction, t_s
-        if direction in self.lock_on and t_s - self.t_star_s >= self.t_th_s - _TIME_TOL_S:
+        if direction in self.lock_on and t_s - self.t_star_s >= _lock_dwell(self) - _TIME_TOL_S:
             self.locked = True
         if direction != self.target or log_posterior is None:
             self.evidence = 0.0

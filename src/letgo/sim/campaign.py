@@ -133,7 +133,7 @@ def _sequences(
         seq = decision_sequence(
             trial, r, model.classes, never.release_direction, never.min_pull_N,
             never.release_min_event_frames, never.release_max_angle_deg,
-            never.release_needs_contact, never.locked_directions(),
+            never.release_needs_contact, never.locked_directions(), never.release_lock_after_s,
         )  # fmt: skip
         sequences.append(seq)
         drops += r.dropped and not seq.must_release

@@ -138,6 +138,7 @@ def decision_sequence(
     max_angle_deg: float | None = None,
     needs_contact: bool = False,
     lock_on: tuple[str, ...] = (),
+    lock_after_s: float | None = None,
 ) -> DecisionSequence:
     """A trial's per-frame decisions and its ground truth."""
     label = trial.label or "unlabelled"
@@ -189,4 +190,5 @@ def decision_sequence(
         classified=np.asarray(classified, dtype=bool),
         min_event_frames=min_event_frames,
         release_lock=tuple(lock_on),  # ControllerConfig.locked_directions(): without h*
+        release_lock_after_s=lock_after_s,
     )
