@@ -156,3 +156,18 @@ def test_a_dataset_is_refused_under_other_effort_settings(tmp_path: Path, capsys
     assert main([*ev, "--out", str(tmp_path / "a")]) == 2
     assert "impact_rate_N_per_s" in capsys.readouterr().err
     assert main([*ev, "--paper", "--out", str(tmp_path / "b")]) == 0
+    # --set: letgo's defaults without the reflex match the dataset's physics too, and the
+    # report records the settings that ran; unknown names and bad values are refused.
+    out = tmp_path / "c"
+    assert main([*ev, "--set", "impact_rate_N_per_s=null", "--set", "t_th_s=0.2",
+                 "--set", "release_lock_directions=[up]", "--out", str(out)]) == 0  # fmt: skip
+    ran = json.loads((out / "report.json").read_text())["controller_config"]
+    assert ran["impact_rate_N_per_s"] is None and ran["t_th_s"] == 0.2
+    assert ran["release_lock_directions"] == ["up"] and ran["feature_set"] == "angles"
+    capsys.readouterr()
+    assert main([*ev, "--set", "t_th=0.2", "--out", str(tmp_path / "d")]) == 2
+    assert "t_th" in capsys.readouterr().err  # never silently ignored
+    assert main([*ev, "--set", "release_rule=coin", "--out", str(tmp_path / "d")]) == 2
+    assert "release_rule" in capsys.readouterr().err
+    assert main([*ev, "--set", "t_th_s", "--out", str(tmp_path / "d")]) == 2
+    assert "NAME=VALUE" in capsys.readouterr().err

@@ -78,6 +78,34 @@ def _start_live_view(args: argparse.Namespace):
     return view
 
 
+class _ConfigError(ValueError):
+    """A ``--set`` the controller's configuration refuses."""
+
+
+def _config(args: argparse.Namespace):
+    """The controller configuration of a command: letgo's defaults, or with ``--paper`` the
+    paper's method, then every ``--set NAME=VALUE`` (values read as YAML: ``0.2``, ``null``,
+    ``[up, down]``, ``sequential``)."""
+    import yaml
+
+    from letgo.controller import ControllerConfig
+
+    base = ControllerConfig.paper() if getattr(args, "paper", False) else ControllerConfig()
+    overrides = {}
+    for item in getattr(args, "set", None) or []:
+        name, sep, value = item.partition("=")
+        if not sep or not name.strip():
+            raise _ConfigError(f"--set expects NAME=VALUE, got {item!r}")
+        try:
+            overrides[name.strip()] = yaml.safe_load(value)
+        except yaml.YAMLError as exc:
+            raise _ConfigError(f"--set {name.strip()}: {value!r} is not a value") from exc
+    try:
+        return base.with_overrides(overrides)
+    except (TypeError, ValueError) as exc:
+        raise _ConfigError(f"--set: {exc}") from exc
+
+
 def _executor(args: argparse.Namespace) -> Executor:
     """Where the command's trials run (``--backend``, ``--workers``, ``--ray-address``)."""
     return make_executor(args.backend, args.workers, args.ray_address)
@@ -103,11 +131,10 @@ def _cmd_demo(args: argparse.Namespace) -> int:
         os.environ.setdefault("MUJOCO_GL", "egl")
     from rich.console import Console
 
-    from letgo.controller import ControllerConfig
     from letgo.sim.demo import default_model, run_demo
 
     console = Console()
-    config = ControllerConfig()
+    config = _config(args)
     executor = _executor(args)
     if args.model:
         model = _load_model(args.model, config, executor)
@@ -141,7 +168,6 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
 
     from rich.console import Console
 
-    from letgo.controller import ControllerConfig
     from letgo.sim.campaign import run_scenario, write_results
     from letgo.sim.scenario import ScenarioError, load_scenario
 
@@ -152,7 +178,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     except ScenarioError as exc:
         console.print(f"[red]{exc}[/red]")
         return 2
-    config = ControllerConfig()
+    config = _config(args)
     model = _load_model(args.model, config, executor)
     record = Path(args.record) if args.record else None
     live = None
@@ -216,13 +242,13 @@ def _cmd_protocol(args: argparse.Namespace) -> int:
 
 
 def _cmd_evaluate(args: argparse.Namespace) -> int:
+    import dataclasses
     import shlex
     from pathlib import Path
 
     from rich.console import Console
 
     from letgo.classifier import GaussianDirectionClassifier
-    from letgo.controller import ControllerConfig
     from letgo.report import build_report, write_report
     from letgo.sim.campaign import evaluate_dataset, evaluate_scenarios
     from letgo.sim.scenario import load_scenario
@@ -231,7 +257,7 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
     executor = _executor(args)
     # The model's feature pipeline is applied on top (ControllerConfig.for_model); --paper
     # also runs the paper's release rule and controller (no letgo safeguards, no reflex).
-    config = ControllerConfig.paper() if args.paper else ControllerConfig()
+    config = _config(args)
     model = GaussianDirectionClassifier.load(args.model)
     if args.dataset:
         bar, update = _progress(f"replaying the recordings of {args.dataset}")
@@ -251,6 +277,9 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
             sequences, drops = evaluate_scenarios(scenarios, model, config, executor, update)
     command = "letgo " + " ".join(shlex.quote(a) for a in args.argv)
     report = build_report(sequences, config.release_direction, config.quiet_reset_s, drops, command)
+    # The settings the trials ran with (the model's feature pipeline applied): a report must
+    # say what produced it.
+    report["controller_config"] = dataclasses.asdict(config.for_model(model))
     for p in write_report(report, model.classes, Path(args.out)):
         console.print(f"wrote {p}")
     k = "0.25"
@@ -278,12 +307,11 @@ def _cmd_collect(args: argparse.Namespace) -> int:
 
     from rich.console import Console
 
-    from letgo.controller import ControllerConfig
     from letgo.sim.training import collect_dataset
 
     executor = _executor(args)
     scenario = _labelled_scenario(args)
-    config = ControllerConfig.paper() if args.paper else ControllerConfig()
+    config = _config(args)
     bar, update = _progress(f"recording {len(scenario.trials)} trials")
     with bar:
         index = collect_dataset(
@@ -298,11 +326,10 @@ def _cmd_train(args: argparse.Namespace) -> int:
 
     from rich.console import Console
 
-    from letgo.controller import ControllerConfig
     from letgo.sim.training import train_from_dataset, train_model
 
     executor = _executor(args)
-    config = ControllerConfig.paper() if args.paper else ControllerConfig()
+    config = _config(args)
     if args.dataset:
         bar, update = _progress(f"replaying the recordings of {args.dataset}")
         with bar:
@@ -411,6 +438,14 @@ def _add_live_options(parser: argparse.ArgumentParser, what: str) -> None:
     )  # fmt: skip
 
 
+def _add_config_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--set", action="append", metavar="NAME=VALUE", default=[],
+        help="override a ControllerConfig field (repeatable; YAML values, e.g. t_th_s=0.2, "
+        "release_rule=sequential, impact_rate_N_per_s=null)",
+    )  # fmt: skip
+
+
 def _add_execution_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--workers", type=int, default=None, help="processes or CPUs (default: cores)")
     p.add_argument(
@@ -441,6 +476,7 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument("--video", action="store_true", help="also render an animated GIF")
     demo.add_argument("--retrain", action="store_true", help="retrain the default model")
     _add_execution_args(demo)
+    _add_config_args(demo)
     demo.set_defaults(func=_cmd_demo)
 
     sim = sub.add_parser("simulate", help="run a scenario file's trials with the core in the loop")
@@ -448,6 +484,7 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--model", help="a model file (default: the cached default model)")
     sim.add_argument("--out", required=True, help="output folder (results.jsonl)")
     _add_execution_args(sim)
+    _add_config_args(sim)
     sim.add_argument("--record", metavar="DIR", help="also record each trial as MCAP into DIR")
     _add_live_options(sim, "each trial as it is simulated (one at a time)")
     sim.set_defaults(func=_cmd_simulate)
@@ -463,6 +500,7 @@ def build_parser() -> argparse.ArgumentParser:
     collect.add_argument("--per-class", type=int, default=8)
     collect.add_argument("--seed", type=int, default=0)
     _add_execution_args(collect)
+    _add_config_args(collect)
     collect.add_argument("--out", required=True, help="dataset folder")
     collect.add_argument(
         "--paper", action="store_true",
@@ -478,6 +516,7 @@ def build_parser() -> argparse.ArgumentParser:
     train.add_argument("--per-class", type=int, default=8)
     train.add_argument("--seed", type=int, default=0)
     _add_execution_args(train)
+    _add_config_args(train)
     train.add_argument("--out", required=True)
     train.add_argument(
         "--paper", action="store_true",
@@ -507,6 +546,7 @@ def build_parser() -> argparse.ArgumentParser:
     )  # fmt: skip
     ev.add_argument("--out", required=True)
     _add_execution_args(ev)
+    _add_config_args(ev)
     ev.set_defaults(func=_cmd_evaluate)
 
     replay = sub.add_parser(
@@ -549,7 +589,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args.argv = list(sys.argv[1:] if argv is None else argv)  # as given: reports record it
     try:
         return int(args.func(args))
-    except BackendError as exc:
+    except (BackendError, _ConfigError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
 

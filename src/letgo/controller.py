@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -278,6 +278,19 @@ class ControllerConfig:
             "impact_rate_N_per_s": None,
         }
         return cls(**{**base, **changes})
+
+    def with_overrides(self, overrides: Mapping[str, Any] | None) -> ControllerConfig:
+        """This configuration with some fields replaced, from a mapping of field names to
+        values (the ROS node's ``~controller`` parameter, ``letgo ... --set NAME=VALUE``);
+        lists become tuples. An unknown name is refused, never ignored, and the result is
+        checked as the constructor checks it."""
+        overrides = dict(overrides or {})
+        fields = {f.name for f in dataclasses.fields(ControllerConfig)}
+        unknown = sorted(set(overrides) - fields)
+        if unknown:
+            raise ValueError(f"unknown ControllerConfig fields {unknown}")
+        values = {k: tuple(v) if isinstance(v, list) else v for k, v in overrides.items()}
+        return dataclasses.replace(self, **values)
 
     def locked_directions(self) -> tuple[str, ...]:
         """``release_lock_directions`` without ``release_direction``, which never locks."""

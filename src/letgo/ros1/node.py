@@ -161,13 +161,10 @@ def controller_config_from(overrides: Mapping[str, Any] | None) -> ControllerCon
     """letgo's ``ControllerConfig`` with the ``~controller`` parameter's overrides, a mapping
     of field names to values (``_controller:="{release_rule: sequential}"``, or a dict in a
     launch file); lists become tuples. An unknown name is refused, never ignored."""
-    overrides = dict(overrides or {})
-    fields = {f.name for f in dataclasses.fields(ControllerConfig)}
-    unknown = sorted(set(overrides) - fields)
-    if unknown:
-        raise ValueError(f"parameter controller: unknown ControllerConfig fields {unknown}")
-    values = {k: tuple(v) if isinstance(v, list) else v for k, v in overrides.items()}
-    return ControllerConfig(**values)
+    try:
+        return ControllerConfig().with_overrides(overrides)
+    except ValueError as exc:
+        raise ValueError(f"parameter controller: {exc}") from exc
 
 
 class HandoverNode:
