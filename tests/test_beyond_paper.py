@@ -317,6 +317,37 @@ def test_a_shorter_lock_dwell_locks_an_up_pull_held_for_less_than_t_th() -> None
             SequentialReleaseRule("back", ("back", "up"), lock_on=("up",), lock_after_s=bad)
 
 
+def test_a_struck_frame_locks_the_episode_until_a_new_one() -> None:
+    """While the grip reflex is active the controller passes ``STRUCK``: the episode can no
+    longer release, even once the reflex has ended and ``back`` holds for far longer than
+    t_th (a bump can leave the object settled at an offset that reads as a pull); a new
+    episode can. The same in the rule, the sequential rule and offline."""
+    from letgo.release import STRUCK, SequentialReleaseRule
+
+    stream = (
+        [(k * DT, "back") for k in range(5)]
+        + [(0.05 + k * DT, STRUCK) for k in range(3)]
+        + [(0.08 + k * DT, "back") for k in range(60)]
+    )
+    rule = ReleaseRule("back", 0.25)
+    assert not any(rule.update(t, d) for t, d in stream)
+    rule.new_episode()
+    assert any(rule.update(1.0 + k * DT, "back") for k in range(30))
+    evidence = [-0.5, -3.0]  # 0.5 per frame: 14 frames reach log(1000)
+    seq_rule = SequentialReleaseRule("back", ("back", "up"), 1e-3, 5.0)
+    assert not any(seq_rule.update(t, d, True, evidence) for t, d in stream)
+    seq_rule.new_episode()
+    assert any(seq_rule.update(1.0 + k * DT, "back", True, evidence) for k in range(20))
+    t = np.array([x[0] for x in stream])
+    seq = DecisionSequence(
+        "bump", 0.0, False, t, np.ones(len(t), bool), ["back"] * len(t),
+        np.zeros((len(t), 2)), ("back", "up"), release_direction=[x[1] for x in stream],
+    )  # fmt: skip
+    assert first_consistent(seq, 0.25, 0.5, "back", release=True) is None
+    seq.release_direction = ["back"] * len(t)  # without the reflex's frames: released
+    assert first_consistent(seq, 0.25, 0.5, "back", release=True) is not None
+
+
 def test_the_controller_locks_the_release_on_other_pulls_except_its_own(trained) -> None:
     assert ControllerConfig().release_lock_directions == ("front", "up", "down")
     assert ControllerConfig.paper().release_lock_directions == ()

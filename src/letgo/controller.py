@@ -54,7 +54,7 @@ from letgo.features import (
 from letgo.frames import FINGERS, N_JOINTS, SensorFrame
 from letgo.kinematics import HandKinematics
 from letgo.kinematics_mj import MujocoHandKinematics
-from letgo.release import ReleaseRule, SequentialReleaseRule
+from letgo.release import STRUCK, ReleaseRule, SequentialReleaseRule
 from letgo.window import TimeWindow
 
 PULL_DIRECTION_KEY = "pull_direction_B"
@@ -197,10 +197,12 @@ class ControllerConfig:
             the object has been struck: the reference forces of Eq. 2 (feed-forward and
             feedback) are raised by the factor ``1 + impact_grip_gain``, which fades linearly
             back to 1 over ``impact_hold_s`` (an abrupt return changed the load enough to open
-            an episode, into which a later pull fell), and meanwhile no frame counts towards
-            a release (the changing squeeze moves the forces like a pull; a struck object is
-            no handover). A person squeezes harder when a held object is knocked (grip-load
-            coupling); the paper's controller only restores the resting forces. In
+            an episode, into which a later pull fell), and the episode is locked against a
+            release until a new one begins (the changing squeeze moves the forces like a
+            pull, and a bump can leave the object settled at an offset that reads as one; a
+            struck object is no handover; ``letgo.release.STRUCK``). A person squeezes
+            harder when a held object is knocked (grip-load coupling); the paper's
+            controller only restores the resting forces. In
             simulation the protocol's pulls changed the load by at most about 150 N/s between
             frames, its 3-10 N, 20 ms bumps by 130-800 N/s. None disables. Needs a
             calibration with hold efforts; without them it is off.
@@ -823,17 +825,13 @@ class HandoverController:
                     <= 0.0
                 )
                 weak = (
-                    (
-                        gate
-                        and p.direction == cfg.release_direction
-                        and (p.pull_N < cfg.min_pull_N or p.pull_cos < self._min_pull_cos)
-                    )
-                    or (cfg.release_needs_contact and not touching)
-                    or struck
-                )
+                    gate
+                    and p.direction == cfg.release_direction
+                    and (p.pull_N < cfg.min_pull_N or p.pull_cos < self._min_pull_cos)
+                ) or (cfg.release_needs_contact and not touching)
                 p.release.update(  # lines 17-21
                     t,
-                    RETURNING if returning or weak else p.direction,
+                    STRUCK if struck else RETURNING if returning or weak else p.direction,
                     event,
                     p.bayes.log_posterior if self._sequential else None,
                 )

@@ -23,6 +23,10 @@ Choices (see ``docs/design.md``):
   direction must hold to lock, shorter than ``t_th`` by default in the controller
   (``ControllerConfig.release_lock_after_s``): two more up pulls that swung to ``back`` had
   been ``up`` for 0.18 and 0.24 s.
+* Beyond the paper, :data:`STRUCK`: the controller passes it instead of the MAP direction
+  while its grip reflex is active, and it locks the episode at once. A bump can leave the
+  object settled in the fingers at an offset that the classifier reads as a weak pull; in
+  simulation one such offset, 0.25 s after the reflex ended, was released.
 """
 
 from __future__ import annotations
@@ -32,6 +36,10 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 _TIME_TOL_S = 1e-6  # float seconds since 1970 resolve about 0.2 us
+
+STRUCK = "<struck>"
+"""The direction the controller passes while its grip reflex is active: it locks the episode
+at once (module docstring)."""
 
 
 def _lock_dwell(rule: ReleaseRule | SequentialReleaseRule) -> float:
@@ -109,7 +117,9 @@ class ReleaseRule:
         self.event_frames += event
         dwell = t_s - self.t_star_s
         held = dwell >= self.t_th_s - _TIME_TOL_S
-        if direction in self.lock_on and dwell >= _lock_dwell(self) - _TIME_TOL_S:
+        if direction == STRUCK or (
+            direction in self.lock_on and dwell >= _lock_dwell(self) - _TIME_TOL_S
+        ):
             self.locked = True
         if (
             not self.locked
@@ -193,7 +203,9 @@ class SequentialReleaseRule:
             return True
         if direction != self.direction or self.t_star_s is None:
             self.direction, self.t_star_s = direction, t_s
-        if direction in self.lock_on and t_s - self.t_star_s >= _lock_dwell(self) - _TIME_TOL_S:
+        if direction == STRUCK or (
+            direction in self.lock_on and t_s - self.t_star_s >= _lock_dwell(self) - _TIME_TOL_S
+        ):
             self.locked = True
         if direction != self.target or log_posterior is None:
             self.evidence = 0.0

@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from letgo.evaluation import DecisionSequence
+from letgo.release import STRUCK
 from letgo.sim.handover import TrialResult
 from letgo.sim.scenario import Scenario, Trial, parse_scenario
 
@@ -162,9 +163,11 @@ def decision_sequence(
     contact = s.get("in_contact") or [True] * n
     struck = s.get("struck") or [False] * n  # the grip reflex stops h* from counting
     gated = [
-        "<weak>"
+        STRUCK
+        if hit and d is not None
+        else "<weak>"
         if d == release_direction
-        and (pull < min_pull_N or c < min_cos or (needs_contact and not touching) or hit)
+        and (pull < min_pull_N or c < min_cos or (needs_contact and not touching))
         else d
         for d, pull, c, touching, hit in zip(
             directions, s["pull_N"], cosines, contact, struck, strict=True
