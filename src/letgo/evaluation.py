@@ -66,11 +66,11 @@ class DecisionSequence:
     """``ControllerConfig.release_min_event_frames``: a decision needs this many event frames
     among those its direction has held on."""
     release_lock: tuple[str, ...] = ()
+    """``ControllerConfig.release_lock_directions`` (without ``h*``): for the release, an
+    episode in which one of these has held for ``release_lock_after_s`` cannot release."""
     release_lock_after_s: float | None = None
     """``ControllerConfig.release_lock_after_s``: how long a lock direction must hold to lock
     (None: ``t_th``)."""
-    """``ControllerConfig.release_lock_directions`` (without ``h*``): for the release, an
-    episode in which one of these has held for ``t_th`` cannot release."""
 
     def updated(self) -> NDArray[np.bool_]:
         """Per frame, whether the posterior and the release rule were updated."""

@@ -25,8 +25,9 @@ Choices (see ``docs/design.md``):
   been ``up`` for 0.18 and 0.24 s.
 * Beyond the paper, :data:`STRUCK`: the controller passes it instead of the MAP direction
   while its grip reflex is active, and it locks the episode at once. A bump can leave the
-  object settled in the fingers at an offset that the classifier reads as a weak pull; in
-  simulation one such offset, 0.25 s after the reflex ended, was released.
+  object settled in the fingers at an offset that a classifier can read as a weak pull; in
+  simulation, with a candidate classifier that favoured weak pulls, one such offset was
+  released 0.25 s after the reflex ended.
 """
 
 from __future__ import annotations
@@ -63,8 +64,8 @@ class ReleaseRule:
     among those on which the direction has held (see :meth:`update`). 1 is the paper's rule
     whenever only event frames are passed."""
     lock_on: tuple[str, ...] = ()
-    """Beyond the paper: directions that, once identified (held for ``t_th``), lock the
-    episode against a release (module docstring). Empty is the paper's rule."""
+    """Beyond the paper: directions that, once identified (held for ``lock_after_s``), lock
+    the episode against a release (module docstring). Empty is the paper's rule."""
     lock_after_s: float | None = None
     """How long a ``lock_on`` direction must hold to lock (s); None: ``t_th_s``."""
 
