@@ -59,6 +59,11 @@ def test_sweep_counts_accuracy_false_releases_and_times() -> None:
     assert hi.confusion["front"] == {"front": 2}
     assert hi.release_rate_on_pulls == 1.0
     assert lo.false_release_upper95 > lo.false_release_rate
+    assert hi.identification_from_detection_mean_s == pytest.approx(hi.identification_mean_s)
+    # A pull whose load change is first detected 0.1 s after its onset: 0.1 s apart.
+    (late,) = sweep([seq("back", [None] * 10 + ["back"] * 40)], [0.2], "back", 0.3)
+    assert late.identification_mean_s == pytest.approx(0.3)
+    assert late.identification_from_detection_mean_s == pytest.approx(0.2)
 
 
 def test_a_release_before_a_sequences_pull_is_false() -> None:

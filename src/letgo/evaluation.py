@@ -219,6 +219,11 @@ class SweepResult:
     release_time_mean_s: float = math.nan
     """Mean time from the pull's onset to the release, over the pulls released."""
     premature_releases: int = 0
+    identification_from_detection_mean_s: float = math.nan
+    """Mean identification time counted from the first frame at or after the onset whose
+    load-force change exceeded ``f_th`` (Eq. 6): what a hand without a force sensor on the
+    object can time, and perhaps what the paper's "since the perturbation force is first
+    applied" measured."""
     """Trials that must release on their pull (Sect. 3.3 sequences) but released before it;
     they count among the false releases."""
 
@@ -237,7 +242,7 @@ def sweep(
         correct = n_scored = 0
         false_rel = n_no = 0
         pulls_released = n_pulls = 0
-        id_times, release_times = [], []
+        id_times, release_times, from_detection = [], [], []
         n_premature = 0
         for s in sequences:
             # Identification counts from the labelled perturbation's onset (as the paper's
@@ -251,6 +256,9 @@ def sweep(
                     correct += 1
                     if first is not None and s.label not in HOLDING_STATES:
                         id_times.append(first[1] - s.onset_s)
+                        detected = s.t_s[s.event & (s.t_s >= s.onset_s)]
+                        if len(detected):
+                            from_detection.append(first[1] - float(detected[0]))
             rel = first_consistent(s, t_th, quiet_reset_s, target, release=True)
             if s.must_release:
                 n_pulls += 1
@@ -280,6 +288,9 @@ def sweep(
                 release_rate_on_pulls=pulls_released / max(n_pulls, 1),
                 release_time_mean_s=float(np.mean(release_times)) if release_times else math.nan,
                 premature_releases=n_premature,
+                identification_from_detection_mean_s=(
+                    float(np.mean(from_detection)) if from_detection else math.nan
+                ),
             )
         )
     return out

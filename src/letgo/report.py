@@ -106,6 +106,9 @@ def build_report(
         "identification_time_mean_plus_3sd_s_by_tth": {
             k: r.identification_mean_plus_3sd_s for k, r in by.items()
         },
+        "identification_time_from_detection_mean_s_by_tth": {
+            k: r.identification_from_detection_mean_s for k, r in by.items()
+        },
         "confusion_by_tth": {k: r.confusion for k, r in by.items()},
         "drops": drops,
         "dropped_trials": [
@@ -169,6 +172,9 @@ def write_report(report: dict[str, Any], classes: Sequence[str], out: Path) -> l
     p3 = [report["identification_time_mean_plus_3sd_s_by_tth"][k] for k in keys]
     ax.plot(t, mean, "-", label="mean $\\mu$")
     ax.plot(t, p3, "--", label="$\\mu + 3\\sigma$")
+    detected = report.get("identification_time_from_detection_mean_s_by_tth")
+    if detected:
+        ax.plot(t, [detected[k] for k in keys], "-.", label="mean from the first detection")
     ax.plot(t, t, "r:", label="$t_{th}$ (lower bound)")
     ax.set_xlabel("$t_{th}$ (s)")
     ax.set_ylabel("identification time (s)")
@@ -219,8 +225,9 @@ def write_report(report: dict[str, Any], classes: Sequence[str], out: Path) -> l
         "## The t_th rule",
         "",
         "| t_th (s) | accuracy (%) | false releases (%) | 95% upper bound (%) | pulls released (%) "
-        "| release time mean (s) | id. time mean (s) | mean + 3 sd (s) |",
-        "|---|---|---|---|---|---|---|---|",
+        "| release time mean (s) | id. time mean (s) | mean + 3 sd (s) "
+        "| id. time from detection (s) |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for k in keys:
         md.append(
@@ -230,8 +237,15 @@ def write_report(report: dict[str, Any], classes: Sequence[str], out: Path) -> l
             f"| {100 * report['release_rate_on_pulls_by_tth'][k]:.1f} "
             f"| {report['release_time_mean_s_by_tth'][k]:.3f} "
             f"| {report['identification_time_mean_s_by_tth'][k]:.3f} "
-            f"| {report['identification_time_mean_plus_3sd_s_by_tth'][k]:.3f} |"
+            f"| {report['identification_time_mean_plus_3sd_s_by_tth'][k]:.3f} "
+            f"| {report['identification_time_from_detection_mean_s_by_tth'][k]:.3f} |"
         )
+    md += [
+        "",
+        "Identification times count from the labelled perturbation's onset, as the paper's "
+        "Fig. 7 does; the last column from the first frame after it whose load-force change "
+        "exceeded f_th (Eq. 6), the first a hand can see.",
+    ]
     for k in ("0.15", "0.25"):
         md += ["", f"## Confusion at t_th = {k} s (rows true, % per row)", ""]
         md += _confusion_table(report["confusion_by_tth"][k], classes)
