@@ -179,7 +179,7 @@ def write_report(report: dict[str, Any], classes: Sequence[str], out: Path) -> l
     ax.set_xlabel("$t_{th}$ (s)")
     ax.set_ylabel("identification time (s)")
     ax.set_title("Identification speed (cf. paper Fig. 7)")
-    ax.legend()
+    ax.legend(fontsize=8, loc="upper left")
     ax.grid(alpha=0.3)
     fig.tight_layout()
     figs.append(out / "fig7_identification_time.png")
