@@ -43,9 +43,14 @@ STRUCK = "<struck>"
 at once (module docstring)."""
 
 
-def _lock_dwell(rule: ReleaseRule | SequentialReleaseRule) -> float:
-    """How long a ``lock_on`` direction must hold before it locks the episode (s)."""
-    return rule.t_th_s if rule.lock_after_s is None else rule.lock_after_s
+def _locks(rule: ReleaseRule | SequentialReleaseRule, direction: str, dwell_s: float) -> bool:
+    """Whether ``direction``, the MAP class for ``dwell_s`` so far, locks the episode:
+    :data:`STRUCK` at once, a ``lock_on`` direction after ``lock_after_s`` (default
+    ``t_th_s``)."""
+    if direction == STRUCK:
+        return True
+    after = rule.t_th_s if rule.lock_after_s is None else rule.lock_after_s
+    return direction in rule.lock_on and dwell_s >= after - _TIME_TOL_S
 
 
 @dataclass
@@ -118,9 +123,7 @@ class ReleaseRule:
         self.event_frames += event
         dwell = t_s - self.t_star_s
         held = dwell >= self.t_th_s - _TIME_TOL_S
-        if direction == STRUCK or (
-            direction in self.lock_on and dwell >= _lock_dwell(self) - _TIME_TOL_S
-        ):
+        if _locks(self, direction, dwell):
             self.locked = True
         if (
             not self.locked
@@ -204,9 +207,7 @@ class SequentialReleaseRule:
             return True
         if direction != self.direction or self.t_star_s is None:
             self.direction, self.t_star_s = direction, t_s
-        if direction == STRUCK or (
-            direction in self.lock_on and t_s - self.t_star_s >= _lock_dwell(self) - _TIME_TOL_S
-        ):
+        if _locks(self, direction, t_s - self.t_star_s):
             self.locked = True
         if direction != self.target or log_posterior is None:
             self.evidence = 0.0
