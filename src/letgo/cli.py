@@ -287,7 +287,9 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
         f"t_th 0.25: accuracy {100 * report['accuracy_by_tth'][k]:.2f} %, false releases "
         f"{100 * report['false_release_rate_by_tth'][k]:.2f} % "
         f"(95% bound {100 * report['false_release_upper95_by_tth'][k]:.2f} %), "
-        f"id. time {report['identification_time_mean_s_by_tth'][k]:.3f} s, drops {drops}"
+        f"id. time {report['identification_time_mean_s_by_tth'][k]:.3f} s, pulls released "
+        f"{100 * report['release_rate_on_pulls_by_tth'][k]:.1f} % "
+        f"({report['release_time_mean_s_by_tth'][k]:.3f} s after onset), drops {drops}"
     )
     return 0
 
