@@ -354,7 +354,8 @@ class StepResult:
         in_contact: whether every fingertip's estimated force is at least
             ``min_contact_force_N`` on this frame.
         struck: whether the grip reflex is active (an impact less than ``impact_hold_s``
-            ago, ``ControllerConfig.impact_rate_N_per_s``); ``h*`` does not count then.
+            ago, ``ControllerConfig.impact_rate_N_per_s``); it locks the episode against a
+            release (``letgo.release.STRUCK``).
         release_time_s: timestamp of the release, or None.
         fault: the latched fault, or None.
         classified: whether this frame updated the posterior and the release rule (an event

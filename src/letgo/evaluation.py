@@ -138,24 +138,39 @@ def first_consistent(
 def _rule_release(
     seq: DecisionSequence, target: str, t_th_s: float, quiet_reset_s: float, from_s: float
 ) -> tuple[str, float] | None:
-    """The release over a recorded sequence: it drives :class:`letgo.release.ReleaseRule`
-    itself (the controller's rule, with its event-frame count and lock) on the frames the
-    controller would pass it, with the gated release directions and a new episode at an
-    event after ``quiet_reset_s``."""
+    """The release over a recorded sequence by :class:`letgo.release.ReleaseRule` itself
+    (the controller's rule, with its event-frame count and lock; :func:`_drive`)."""
     rule = ReleaseRule(
         target, t_th_s, seq.min_event_frames, seq.release_lock, seq.release_lock_after_s
     )
+    t = _drive(rule, seq, quiet_reset_s, from_s)
+    return None if t is None else (target, t)
+
+
+def _drive(
+    rule: ReleaseRule | SequentialReleaseRule,
+    seq: DecisionSequence,
+    quiet_reset_s: float,
+    from_s: float = -math.inf,
+    posterior: bool = False,
+) -> float | None:
+    """Feed ``rule`` the frames the controller would pass it, the release time or None:
+    the classified frames from ``from_s`` on, with the gated release directions, a new
+    episode at an event after ``quiet_reset_s``, and with ``posterior`` the log posterior
+    (frames without a finite one skipped)."""
     directions = seq.release_direction or seq.direction
     last_event = -math.inf
-    for t, ev, up, d in zip(seq.t_s, seq.event, seq.updated(), directions, strict=True):
-        if not up or d is None or t < from_s:
+    for t, ev, up, d, lp in zip(
+        seq.t_s, seq.event, seq.updated(), directions, seq.log_posterior, strict=True
+    ):
+        if not up or d is None or t < from_s or (posterior and not np.isfinite(lp).all()):
             continue
         if ev:
             if t - last_event >= quiet_reset_s:
                 rule.new_episode()
             last_event = t
-        if rule.update(float(t), d, bool(ev)):
-            return target, float(t)
+        if rule.update(float(t), d, bool(ev), lp.tolist() if posterior else None):
+            return float(t)
     return None
 
 
@@ -170,31 +185,12 @@ def sprt_release(
     """Beyond the paper: the sequential rule over a recorded sequence, the release time or
     None. It drives :class:`letgo.release.SequentialReleaseRule` itself (the rule the
     controller runs with ``release_rule="sequential"``) on the frames the controller would
-    pass it: the classified frames, with the gated release directions and the sequence's
-    lock, and a new episode at an event after ``quiet_reset_s``."""
+    pass it (:func:`_drive`), with the sequence's lock."""
     rule = SequentialReleaseRule(
-        target,
-        seq.classes,
-        alpha,
-        dependence_frames,
-        seq.release_lock,
-        t_th_s,
+        target, seq.classes, alpha, dependence_frames, seq.release_lock, t_th_s,
         seq.release_lock_after_s,
-    )
-    directions = seq.release_direction or seq.direction
-    last_event = -math.inf
-    for t, ev, up, d, lp in zip(
-        seq.t_s, seq.event, seq.updated(), directions, seq.log_posterior, strict=True
-    ):
-        if not up or d is None or not np.isfinite(lp).all():
-            continue
-        if ev:
-            if t - last_event >= quiet_reset_s:
-                rule.new_episode()
-            last_event = t
-        if rule.update(float(t), d, bool(ev), lp.tolist()):
-            return float(t)
-    return None
+    )  # fmt: skip
+    return _drive(rule, seq, quiet_reset_s, posterior=True)
 
 
 def clopper_pearson_upper(k: int, n: int, confidence: float = 0.95) -> float:

@@ -86,15 +86,12 @@ class ReleaseRule:
     def reset(self) -> None:
         self.released = False
         self.release_time_s: float | None = None
-        self.direction: str | None = None
-        self.t_star_s: float | None = None
-        self.event_frames = 0
-        self.locked = False
+        self.new_episode()
 
     def new_episode(self) -> None:
         """Forget ``dir_{k-1}``: the next event frame restarts the clock (and lifts a lock)."""
-        self.direction = None
-        self.t_star_s = None
+        self.direction: str | None = None
+        self.t_star_s: float | None = None
         self.event_frames = 0
         self.locked = False
 
