@@ -93,6 +93,17 @@ def test_protocol_and_evaluate_write_the_report(tmp_path: Path) -> None:
         assert 0.2 <= rise <= 0.8 and late >= first and late >= 0.25 - 1e-6
     if by_rise["points"]:
         assert (out / "fig_identification_vs_rise.png").stat().st_size > 500
+    bumps = report["bumps_vs_friction_limit"]  # the protocol's one bump on the cube
+    assert bumps["n_bumps"] == 1 and (out / "fig_bumps_friction.png").stat().st_size > 500
+    (force_N, limit_N, _, _), trial = bumps["points"][0], _bump_trial(proto)
+    assert force_N == trial.perturbations[0].magnitude
+    assert limit_N == pytest.approx(3.0 * trial.grasp_force)  # mu = 1 by default
+
+
+def _bump_trial(protocol: Path):
+    from letgo.sim.scenario import load_scenario
+
+    return next(t for t in load_scenario(protocol).trials if t.label == "bump")
 
 
 def test_evaluate_on_a_collected_dataset_equals_simulating_it(tmp_path: Path) -> None:

@@ -103,3 +103,39 @@ def test_the_report_counts_premature_sequence_releases_not_their_rate() -> None:
     assert report["sequence_trials"] == 3
     assert report["sequence_false_releases"]["0.25"] == 1  # not 1.0 * 3 sequences
     assert report["sequence_releases_on_pull"]["0.25"] == 2
+
+
+def _bump(magnitude_N: float, limit_N: float, dropped: bool, direction: str) -> DecisionSequence:
+    s = seq("bump", ["joint_grasp"] * 10, must=False)
+    s.meta.update(
+        kind="impulse", magnitude=magnitude_N, friction_limit_N=limit_N, dropped=dropped,
+        direction=direction, name=f"bump-{magnitude_N}",
+    )  # fmt: skip
+    return s
+
+
+def test_the_report_sets_bumps_against_the_grasps_friction_limit(tmp_path) -> None:
+    from letgo.report import build_report, write_report
+
+    bumps = [
+        _bump(3.0, 6.0, False, "up"),
+        _bump(9.0, 6.0, True, "down"),
+        _bump(8.0, 5.0, False, "back"),
+        _bump(7.0, 5.0, True, "down"),
+    ]
+    report = build_report(bumps, "back", 0.3, 2, "test")
+    b = report["bumps_vs_friction_limit"]
+    assert (b["n_bumps"], b["n_above_limit"]) == (4, 3)
+    assert (b["dropped_above_limit"], b["dropped_below_limit"]) == (2, 0)
+    assert b["dropped_ratio_min"] == pytest.approx(1.4) and b["dropped_ratio_max"] == 1.5
+    assert b["held_ratio_max"] == pytest.approx(1.6)
+    assert b["by_direction"]["down"] == {"above_limit": 2, "dropped": 2}
+    assert b["by_direction"]["up"] == {"above_limit": 0, "dropped": 0}
+    assert [d["friction_limit_N"] for d in report["dropped_trials"]] == [6.0, 5.0]
+    figs = write_report(report, CLASSES, tmp_path)
+    assert tmp_path / "fig_bumps_friction.png" in figs
+    md = (tmp_path / "report.md").read_text()
+    assert "1.50x the friction limit" in md and "down 2/2" in md
+    # Without bumps (or without the limit in the metadata) there is nothing to report.
+    no_bumps = build_report([seq("back", ["back"] * 40)], "back", 0.3, 0, "t")
+    assert no_bumps["bumps_vs_friction_limit"] is None

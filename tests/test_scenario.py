@@ -116,3 +116,16 @@ def test_example_scenarios_in_the_repo_are_valid() -> None:
     assert files, "the repo ships example scenarios"
     for f in files:
         load_scenario(f)
+
+
+def test_the_grasps_friction_limit_is_three_mu_times_the_squeeze() -> None:
+    from letgo.sim.handover import SimConfig, grasp_friction_limit_N
+
+    trial = parse_scenario(GOOD).trials[0]
+    default = SimConfig().default_grasp_force_N
+    assert grasp_friction_limit_N(trial) == pytest.approx(3.0 * 1.0 * default)
+    firm = trial.model_copy(
+        update={"grasp_force": 2.0, "object": trial.object.model_copy(update={"friction": 0.8})}
+    )
+    assert grasp_friction_limit_N(firm) == pytest.approx(4.8)
+    assert grasp_friction_limit_N(trial, SimConfig(default_grasp_force_N=1.0)) == 3.0

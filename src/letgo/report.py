@@ -68,6 +68,45 @@ def identification_by_rise(
     return {"t_th_s": t_th_s, "bins": bins, "points": rows}
 
 
+def bumps_vs_friction(sequences: Sequence[DecisionSequence]) -> dict[str, Any] | None:
+    """The bumps (``impulse`` perturbations) of trials that must not release, against the
+    grasp's friction limit (``meta["friction_limit_N"]``, ``3 mu s``): how many exceeded it,
+    how many of those and of the others dropped, and the ratios bump / limit of the dropped
+    and the held. A bump the grasp's friction cannot hold must be carried by the finger
+    joints; the 20 ms bumps of the protocol are over in two frames of a 100 Hz loop."""
+    bumps = [
+        (
+            float(s.meta["magnitude"]),
+            float(s.meta["friction_limit_N"]),
+            bool(s.meta.get("dropped")),
+            s.meta.get("direction") or "other",
+        )
+        for s in sequences
+        if s.meta.get("kind") == "impulse" and s.meta.get("friction_limit_N") and not s.must_release
+    ]
+    if not bumps:
+        return None
+    rows = [(f / limit, d) for f, limit, d, _ in bumps]
+    by_direction: dict[str, dict[str, int]] = {}
+    for f, limit, d, direction in bumps:
+        row = by_direction.setdefault(direction, {"above_limit": 0, "dropped": 0})
+        row["above_limit"] += f > limit
+        row["dropped"] += d
+    dropped = sorted(r for r, d in rows if d)
+    held = sorted(r for r, d in rows if not d)
+    return {
+        "n_bumps": len(rows),
+        "n_above_limit": sum(r > 1.0 for r, _ in rows),
+        "dropped_above_limit": sum(r > 1.0 for r in dropped),
+        "dropped_below_limit": sum(r <= 1.0 for r in dropped),
+        "dropped_ratio_min": dropped[0] if dropped else None,
+        "dropped_ratio_max": dropped[-1] if dropped else None,
+        "held_ratio_max": held[-1] if held else None,
+        "by_direction": dict(sorted(by_direction.items())),
+        "points": [list(b) for b in bumps],  # bump N, limit N, dropped, direction
+    }
+
+
 def build_report(
     sequences: Sequence[DecisionSequence],
     target: str,
@@ -112,10 +151,16 @@ def build_report(
         "confusion_by_tth": {k: r.confusion for k, r in by.items()},
         "drops": drops,
         "dropped_trials": [
-            {"name": s.meta.get("name"), "label": s.label, "magnitude": s.meta.get("magnitude")}
+            {
+                "name": s.meta.get("name"),
+                "label": s.label,
+                "magnitude": s.meta.get("magnitude"),
+                "friction_limit_N": s.meta.get("friction_limit_N"),
+            }
             for s in sequences
             if s.meta.get("dropped") and not s.must_release
         ],
+        "bumps_vs_friction_limit": bumps_vs_friction(sequences),
         "sequence_trials": len(seq),
         "sequence_false_releases": {_key(r.t_th_s): r.premature_releases for r in seq_results},
         "sequence_releases_on_pull": {
@@ -129,6 +174,28 @@ def build_report(
         ],
     }
     return report
+
+
+def _friction_line(b: dict[str, Any] | None) -> list[str]:
+    """The report.md line on bumps against the grasp's friction limit (none without bumps)."""
+    if not b:
+        return []
+    line = (
+        f"- bumps against the grasp's friction limit (3 mu x squeeze per finger): "
+        f"{b['n_above_limit']} of {b['n_bumps']} exceeded it; drops above it "
+        f"{b['dropped_above_limit']}, below it {b['dropped_below_limit']}"
+    )
+    if b["dropped_ratio_min"] is not None:
+        line += (
+            f"; the dropped bumps were {b['dropped_ratio_min']:.2f}-{b['dropped_ratio_max']:.2f}"
+            f" times the limit, the held ones up to {b['held_ratio_max']:.2f}"
+        )
+    dirs = b.get("by_direction") or {}
+    if dirs:
+        line += "; dropped / above the limit by direction: " + ", ".join(
+            f"{k} {v['dropped']}/{v['above_limit']}" for k, v in dirs.items()
+        )
+    return [line]
 
 
 def _clean(x: Any) -> Any:
@@ -201,6 +268,31 @@ def write_report(report: dict[str, Any], classes: Sequence[str], out: Path) -> l
         figs.append(out / "fig_identification_vs_rise.png")
         fig.savefig(figs[-1], dpi=120)
         plt.close(fig)
+    bumps = report.get("bumps_vs_friction_limit")
+    if bumps and bumps.get("points"):
+        pts = bumps["points"]
+        fig, ax = plt.subplots(figsize=(6, 3.5))
+        for down in (False, True):
+            for dropped, style in ((False, "o"), (True, "x")):
+                sel = [p for p in pts if p[2] == dropped and (p[3] == "down") == down]
+                if sel:
+                    name = ("down" if down else "other directions") + (
+                        ", dropped" if dropped else ", held"
+                    )
+                    ax.plot([p[0] for p in sel], [p[1] for p in sel], style,
+                            color="C1" if down else "C0", alpha=0.6 if not dropped else 1.0,
+                            label=f"{name} ({len(sel)})")  # fmt: skip
+        top = max(max(p[0], p[1]) for p in pts) * 1.05
+        ax.plot([0, top], [0, top], "k:", label="bump = friction limit")
+        ax.set_xlabel("bump force (N)")
+        ax.set_ylabel("friction limit $3 \\mu s$ (N)")
+        ax.set_title("Bumps in trials that must not release, against the grasp's friction")
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+        fig.tight_layout()
+        figs.append(out / "fig_bumps_friction.png")
+        fig.savefig(figs[-1], dpi=120)
+        plt.close(fig)
     md = [
         "# letgo evaluation report",
         "",
@@ -213,6 +305,11 @@ def write_report(report: dict[str, Any], classes: Sequence[str], out: Path) -> l
             + ", ".join(
                 f"{d['name']}: {d['label']} of {d['magnitude']:.3g} "
                 + ("N m" if d["label"] == "twist" else "N")
+                + (
+                    f" ({d['magnitude'] / d['friction_limit_N']:.2f}x the friction limit)"
+                    if d.get("friction_limit_N") and d["label"] == "bump"
+                    else ""
+                )
                 for d in report.get("dropped_trials", [])
                 if d["magnitude"] is not None
             )
@@ -220,6 +317,7 @@ def write_report(report: dict[str, Any], classes: Sequence[str], out: Path) -> l
             if report.get("dropped_trials")
             else ""
         ),
+        *_friction_line(report.get("bumps_vs_friction_limit")),
         f"- Sect. 3.3 sequences: {report['sequence_trials']}",
         "",
         "## The t_th rule",

@@ -154,6 +154,21 @@ def object_spec_for(trial: Trial):
     return base.with_(**changes)
 
 
+def grasp_force_N(trial: Trial, config: SimConfig | None = None) -> float:
+    """The trial's squeeze per finger (N): its ``grasp_force``, else the configured default."""
+    return trial.grasp_force or (config or SimConfig()).default_grasp_force_N
+
+
+def grasp_friction_limit_N(trial: Trial, config: SimConfig | None = None) -> float:
+    """The largest load the trial's pinch holds by friction alone, ``mu sum_j |s_j| = 3 mu s``
+    (N), with ``mu`` the object's sliding friction and ``s`` the squeeze per finger.
+
+    An estimate: the squeeze forces point at the grasp centre, not exactly along the contact
+    normals, and the weight share is left out. A force beyond it must be carried by the
+    fingers' joints, or the object slides; what it says of a bump is in docs/results."""
+    return 3.0 * object_spec_for(trial).friction * grasp_force_N(trial, config)
+
+
 class HandoverSim:
     """The simulated hand, object, sensors and receiver of one trial."""
 
@@ -200,8 +215,7 @@ class HandoverSim:
         # The keyframe's torques held the object offline and include the fingers' gravity
         # compensation; the low level adds that itself, so keep the rest, scaled to the
         # trial's grasp force.
-        grasp_force = trial.grasp_force or self.config.default_grasp_force_N
-        scale = grasp_force / self.grasp.hold.squeeze_N
+        scale = grasp_force_N(trial, self.config) / self.grasp.hold.squeeze_N
         bias = np.zeros(N_JOINTS)
         bias[self.index.finger_mask] = self.data.qfrc_bias[self.index.finger_dof_all]
         tau = np.zeros(N_JOINTS)

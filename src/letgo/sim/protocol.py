@@ -18,7 +18,7 @@ import numpy as np
 
 from letgo.evaluation import DecisionSequence
 from letgo.release import STRUCK
-from letgo.sim.handover import TrialResult
+from letgo.sim.handover import TrialResult, grasp_friction_limit_N
 from letgo.sim.scenario import Scenario, Trial, parse_scenario
 
 PULL_CLASSES = ("back", "front", "up", "down")
@@ -188,6 +188,9 @@ def decision_sequence(
             "dropped": result.dropped,
             "rise_s": labelled.rise,
             "magnitude": labelled.magnitude,
+            "kind": labelled.kind,
+            "direction": labelled.direction if isinstance(labelled.direction, str) else None,
+            "friction_limit_N": grasp_friction_limit_N(trial),
         },
         release_direction=gated,
         classified=np.asarray(classified, dtype=bool),
