@@ -206,7 +206,10 @@ class ControllerConfig:
             simulation the protocol's pulls changed the load by at most about 150 N/s between
             frames, its 3-10 N, 20 ms bumps by 130-800 N/s. None disables. Needs a
             calibration with hold efforts; without them it is off.
-        impact_grip_gain, impact_hold_s: see ``impact_rate_N_per_s``.
+        impact_grip_gain, impact_hold_s: see ``impact_rate_N_per_s``. The raise is steep and
+            short (2.5 times the squeeze, back to it within 0.15 s): the protocol's drops are
+            down bumps beyond the grasp's friction, lost within 20 ms, and a longer fade kept
+            the episode of a bump open into the pull after it (docs/design.md, fourth round).
         release_rule: ``"t_th"``, the paper's dwell-time rule (:class:`letgo.release.
             ReleaseRule`), or beyond the paper ``"sequential"``: release on the accumulated
             posterior evidence for ``h*`` (:class:`letgo.release.SequentialReleaseRule`,
@@ -255,8 +258,8 @@ class ControllerConfig:
     training_rotation_deg: float = 45.0
     training_scale_sigma: float = 0.7
     impact_rate_N_per_s: float | None = 200.0
-    impact_grip_gain: float = 0.5
-    impact_hold_s: float = 0.5
+    impact_grip_gain: float = 1.5
+    impact_hold_s: float = 0.15
     release_rule: str = "t_th"
     sequential_alpha: float = 1e-3
     sequential_dependence_frames: float = 5.0

@@ -185,11 +185,12 @@ def _friction_line(b: dict[str, Any] | None) -> list[str]:
         f"{b['n_above_limit']} of {b['n_bumps']} exceeded it; drops above it "
         f"{b['dropped_above_limit']}, below it {b['dropped_below_limit']}"
     )
-    if b["dropped_ratio_min"] is not None:
-        line += (
-            f"; the dropped bumps were {b['dropped_ratio_min']:.2f}-{b['dropped_ratio_max']:.2f}"
-            f" times the limit, the held ones up to {b['held_ratio_max']:.2f}"
-        )
+    lo, hi = b["dropped_ratio_min"], b["dropped_ratio_max"]
+    if lo is not None:
+        span = f"{lo:.2f}" if f"{lo:.2f}" == f"{hi:.2f}" else f"{lo:.2f}-{hi:.2f}"
+        line += f"; dropped at {span} times the limit"
+    if b["held_ratio_max"] is not None:
+        line += f", held at up to {b['held_ratio_max']:.2f}"
     dirs = b.get("by_direction") or {}
     if dirs:
         line += "; dropped / above the limit by direction: " + ", ".join(
