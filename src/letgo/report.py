@@ -71,9 +71,9 @@ def identification_by_rise(
 def bumps_vs_friction(sequences: Sequence[DecisionSequence]) -> dict[str, Any] | None:
     """The bumps (``impulse`` perturbations) of trials that must not release, against the
     grasp's friction limit (``meta["friction_limit_N"]``, ``3 mu s``): how many exceeded it,
-    how many of those and of the others dropped, and the ratios bump / limit of the dropped
-    and the held. A bump the grasp's friction cannot hold must be carried by the finger
-    joints; the 20 ms bumps of the protocol are over in two frames of a 100 Hz loop."""
+    how many of those and of the others dropped, per direction too, and the ratios bump /
+    limit of the dropped and the held. A bump beyond the limit must be carried by the finger
+    joints or the hand's links, within the few frames a short bump lasts."""
     bumps = [
         (
             float(s.meta["magnitude"]),
@@ -86,22 +86,21 @@ def bumps_vs_friction(sequences: Sequence[DecisionSequence]) -> dict[str, Any] |
     ]
     if not bumps:
         return None
-    rows = [(f / limit, d) for f, limit, d, _ in bumps]
+    dropped, held = [], []
     by_direction: dict[str, dict[str, int]] = {}
-    for f, limit, d, direction in bumps:
+    for force, limit, fell, direction in bumps:
+        (dropped if fell else held).append(force / limit)
         row = by_direction.setdefault(direction, {"above_limit": 0, "dropped": 0})
-        row["above_limit"] += f > limit
-        row["dropped"] += d
-    dropped = sorted(r for r, d in rows if d)
-    held = sorted(r for r, d in rows if not d)
+        row["above_limit"] += force > limit
+        row["dropped"] += fell
     return {
-        "n_bumps": len(rows),
-        "n_above_limit": sum(r > 1.0 for r, _ in rows),
+        "n_bumps": len(bumps),
+        "n_above_limit": sum(r["above_limit"] for r in by_direction.values()),
         "dropped_above_limit": sum(r > 1.0 for r in dropped),
         "dropped_below_limit": sum(r <= 1.0 for r in dropped),
-        "dropped_ratio_min": dropped[0] if dropped else None,
-        "dropped_ratio_max": dropped[-1] if dropped else None,
-        "held_ratio_max": held[-1] if held else None,
+        "dropped_ratio_min": min(dropped, default=None),
+        "dropped_ratio_max": max(dropped, default=None),
+        "held_ratio_max": max(held, default=None),
         "by_direction": dict(sorted(by_direction.items())),
         "points": [list(b) for b in bumps],  # bump N, limit N, dropped, direction
     }
