@@ -218,6 +218,22 @@ def _confusion_table(confusion: dict[str, dict[str, int]], columns: Sequence[str
     return lines
 
 
+def _save(
+    fig: Any, ax: Any, path: Path, labels: tuple[str, str, str], legend: str | None = None
+) -> Path:
+    """Label (x, y, title), grid and write one report figure; ``legend``: its ``loc``, if any."""
+    ax.set_xlabel(labels[0])
+    ax.set_ylabel(labels[1])
+    ax.set_title(labels[2])
+    if legend is not None:
+        ax.legend(fontsize=8, loc=legend)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
 def write_report(report: dict[str, Any], classes: Sequence[str], out: Path) -> list[Path]:
     out.mkdir(parents=True, exist_ok=True)
     (out / "report.json").write_text(json.dumps(_clean(report), indent=1))
@@ -226,14 +242,8 @@ def write_report(report: dict[str, Any], classes: Sequence[str], out: Path) -> l
     figs = []
     fig, ax = plt.subplots(figsize=(6, 3.5))
     ax.plot(t, [100 * report["accuracy_by_tth"][k] for k in keys], "o-")
-    ax.set_xlabel("$t_{th}$ (s)")
-    ax.set_ylabel("accuracy (%)")
-    ax.set_title("Identification accuracy (cf. paper Fig. 8)")
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
-    figs.append(out / "fig8_accuracy.png")
-    fig.savefig(figs[-1], dpi=120)
-    plt.close(fig)
+    labels = ("$t_{th}$ (s)", "accuracy (%)", "Identification accuracy (cf. paper Fig. 8)")
+    figs.append(_save(fig, ax, out / "fig8_accuracy.png", labels))
     fig, ax = plt.subplots(figsize=(6, 3.5))
     mean = [report["identification_time_mean_s_by_tth"][k] for k in keys]
     p3 = [report["identification_time_mean_plus_3sd_s_by_tth"][k] for k in keys]
@@ -243,15 +253,8 @@ def write_report(report: dict[str, Any], classes: Sequence[str], out: Path) -> l
     if detected:
         ax.plot(t, [detected[k] for k in keys], "-.", label="mean from the first detection")
     ax.plot(t, t, "r:", label="$t_{th}$ (lower bound)")
-    ax.set_xlabel("$t_{th}$ (s)")
-    ax.set_ylabel("identification time (s)")
-    ax.set_title("Identification speed (cf. paper Fig. 7)")
-    ax.legend(fontsize=8, loc="upper left")
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
-    figs.append(out / "fig7_identification_time.png")
-    fig.savefig(figs[-1], dpi=120)
-    plt.close(fig)
+    labels = ("$t_{th}$ (s)", "identification time (s)", "Identification speed (cf. paper Fig. 7)")
+    figs.append(_save(fig, ax, out / "fig7_identification_time.png", labels, "upper left"))
     by_rise = report.get("identification_by_rise_at_0.25")
     if by_rise and by_rise["points"]:
         pts = np.array(by_rise["points"])
@@ -259,15 +262,9 @@ def write_report(report: dict[str, Any], classes: Sequence[str], out: Path) -> l
         ax.plot(pts[:, 0], pts[:, 1], ".", alpha=0.5, label="$t_{th}$ = 0.25 s")
         ax.plot(pts[:, 0], pts[:, 2], ".", alpha=0.5, label="first right direction ($t_{th}$ = 0)")
         ax.axhline(0.25, color="r", ls=":", label="$t_{th}$ (lower bound)")
-        ax.set_xlabel("pull rise time (s)")
-        ax.set_ylabel("identification time (s)")
-        ax.set_title("Identification time against how fast the pull rises")
-        ax.legend(fontsize=8)
-        ax.grid(alpha=0.3)
-        fig.tight_layout()
-        figs.append(out / "fig_identification_vs_rise.png")
-        fig.savefig(figs[-1], dpi=120)
-        plt.close(fig)
+        labels = ("pull rise time (s)", "identification time (s)",
+                  "Identification time against how fast the pull rises")  # fmt: skip
+        figs.append(_save(fig, ax, out / "fig_identification_vs_rise.png", labels, "best"))
     bumps = report.get("bumps_vs_friction_limit")
     if bumps and bumps.get("points"):
         pts = bumps["points"]
@@ -284,15 +281,9 @@ def write_report(report: dict[str, Any], classes: Sequence[str], out: Path) -> l
                             label=f"{name} ({len(sel)})")  # fmt: skip
         top = max(max(p[0], p[1]) for p in pts) * 1.05
         ax.plot([0, top], [0, top], "k:", label="bump = friction limit")
-        ax.set_xlabel("bump force (N)")
-        ax.set_ylabel("friction limit $3 \\mu s$ (N)")
-        ax.set_title("Bumps in trials that must not release, against the grasp's friction")
-        ax.legend(fontsize=8)
-        ax.grid(alpha=0.3)
-        fig.tight_layout()
-        figs.append(out / "fig_bumps_friction.png")
-        fig.savefig(figs[-1], dpi=120)
-        plt.close(fig)
+        title = "Bumps in trials that must not release, against the grasp's friction"
+        labels = ("bump force (N)", "friction limit $3 \\mu s$ (N)", title)
+        figs.append(_save(fig, ax, out / "fig_bumps_friction.png", labels, "best"))
     md = [
         "# letgo evaluation report",
         "",
