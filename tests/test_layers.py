@@ -8,12 +8,12 @@ import letgo
 PKG = Path(letgo.__file__).parent
 CORE = {
     "frames", "biotac", "kinematics", "kinematics_mj", "window", "events", "features",
-    "classifier", "release", "control", "calibration", "faults", "controller",
+    "classifier", "release", "control", "calibration", "faults", "controller", "force_model",
 }  # fmt: skip
 ABOVE_CORE = (
     "letgo.sim", "letgo.cli", "letgo.bench", "letgo.plots", "letgo.synthetic", "letgo.evaluation",
     "letgo.report", "letgo.recording", "letgo.replay", "letgo.messages", "letgo.sinks",
-    "letgo.live", "letgo.ros1", "letgo.execution",
+    "letgo.live", "letgo.ros1", "letgo.execution", "letgo.force_io", "letgo.force_report",
 )  # fmt: skip
 MIDDLEWARE = ("rospy", "genpy", "actionlib", "std_msgs", "sensor_msgs", "std_srvs")
 

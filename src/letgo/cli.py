@@ -399,6 +399,44 @@ def _cmd_replay(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_force(args: argparse.Namespace) -> int:
+    """``letgo force fit|predict|report`` (docs/force/README.md)."""
+    from letgo.force_io import ForceFileError, read_electrodes, read_recording, read_rest
+    from letgo.force_model import ForceModel, ForceModelError, tare
+
+    try:
+        if args.action == "fit":
+            if len(args.rest) != len(args.data):
+                print(
+                    f"error: {len(args.data)} data file(s) but {len(args.rest)} rest file(s): "
+                    "give the i-th data file's tare as the i-th --rest",
+                    file=sys.stderr,
+                )
+                return 2
+            recs = [read_recording(d, r) for d, r in zip(args.data, args.rest, strict=True)]
+            if args.init:
+                model = ForceModel.load(args.init).calibrate(recs)
+            else:
+                model = ForceModel.fit(recs)
+            model.save(args.out)
+            print(f"force model fitted on {sum(len(r.force_N) for r in recs)} rows: {args.out}")
+        elif args.action == "predict":
+            model = ForceModel.load(args.model)
+            rest = tare(read_rest(args.rest))
+            from letgo.force_io import write_forces
+
+            write_forces(args.out, model.predict_sensor(read_electrodes(args.data), rest))
+            print(f"forces in the force sensor's convention: {args.out}")
+        else:
+            from letgo.force_report import main as report_main
+
+            return report_main(args.data_dir, args.out)
+    except (ForceFileError, ForceModelError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    return 0
+
+
 def _cmd_ros1(args: argparse.Namespace) -> int:
     try:
         import rospy  # noqa: F401
@@ -573,6 +611,28 @@ def build_parser() -> argparse.ArgumentParser:
         "--speed", type=float, default=1.0, help="with --foxglove: times real time (default 1)"
     )
     replay.set_defaults(func=_cmd_replay)
+
+    force = sub.add_parser(
+        "force", help="learnt 3-D fingertip forces: fit on a force sensor's data, predict",
+        description="letgo force fit DATA.csv [...] --rest REST.csv [...] --out M.json "
+        "[--init PRIOR.json] | letgo force predict --model M.json --rest REST.csv DATA.csv "
+        "--out PRED.csv | letgo force report DATA_DIR --out DIR (docs/force/README.md)",
+    )  # fmt: skip
+    fsub = force.add_subparsers(dest="action", required=True)
+    ffit = fsub.add_parser("fit", help="fit a force model (or calibrate one with --init)")
+    ffit.add_argument("data", nargs="+", help="CSV with e1..e19 and fx_N, fy_N, fz_N")
+    ffit.add_argument("--rest", nargs="+", required=True, help="the i-th data file's tare")
+    ffit.add_argument("--out", required=True, help="FORCE_MODEL.json")
+    ffit.add_argument("--init", help="calibrate this model to the new sensor instead")
+    fpred = fsub.add_parser("predict", help="forces from electrodes, in the sensor's convention")
+    fpred.add_argument("data", help="CSV with e1..e19 (other columns ignored)")
+    fpred.add_argument("--model", required=True)
+    fpred.add_argument("--rest", required=True, help="the sensor's tare (CSV e1..e19)")
+    fpred.add_argument("--out", required=True, help="PRED.csv: fx_N,fy_N,fz_N per row")
+    frep = fsub.add_parser("report", help="docs/force/README.md's measurements and figures")
+    frep.add_argument("data_dir", help="folder with sensor{k}.csv and sensor{k}_rest.csv")
+    frep.add_argument("--out", required=True)
+    force.set_defaults(func=_cmd_force)
 
     ros1 = sub.add_parser(
         "ros1",
