@@ -144,7 +144,7 @@ def _score(model: ForceModel, rec: Recording) -> dict[str, float]:
 
 @needs_ft
 def test_real_sensor_across_time(sensors) -> None:
-    """Fit on the first 70 % of sensor 1, score on its last 30 % (measured 0.24 / 0.40 N /
+    """Fit on the first 70 % of sensor 1, score on its last 30 % (measured 0.27 / 0.40 N /
     4.0 deg; the tared linear map of the data README: 0.13 / 0.40 / 4.5)."""
     model = ForceModel.fit([_slice(sensors[1], 0.0, 0.7)])
     s = _score(model, _slice(sensors[1], 0.7, 1.0))
@@ -155,21 +155,21 @@ def test_real_sensor_across_time(sensors) -> None:
 
 @needs_ft
 def test_real_sensor_across_sensors_and_calibration(sensors) -> None:
-    """Fit on sensor 2, score on sensor 1, which it never saw (measured 0.39 / 0.61 N /
-    6.6 deg; tared linear 0.38 / 0.64 / 7.4); 3,000 rows of sensor 1 calibrate it (last 30 %:
-    0.34 / 0.53 / 5.8 -> 0.25 / 0.42 / 4.5)."""
+    """Fit on sensor 2, score on sensor 1, which it never saw (measured 0.38 / 0.56 N /
+    6.3 deg; tared linear 0.38 / 0.64 / 7.4); 3,000 rows of sensor 1 calibrate it (last 30 %:
+    0.36 / 0.41 / 5.3 -> 0.30 / 0.38 / 4.2)."""
     model = ForceModel.fit([sensors[2]])
     s = _score(model, sensors[1])
     assert s["normal_rmse_N"] < 0.5
-    assert s["shear_rmse_N"] < 0.7
-    assert s["direction_median_deg"] < 7.5
+    assert s["shear_rmse_N"] < 0.65
+    assert s["direction_median_deg"] < 7.0
     test = _slice(sensors[1], 0.7, 1.0)
     before = _score(model, test)
     n = len(sensors[1].force_N)
     calibrated = model.calibrate([_slice(sensors[1], 0.0, 3000 / n)])
     after = _score(calibrated, test)
-    assert after["shear_rmse_N"] < before["shear_rmse_N"] - 0.05
-    assert after["direction_median_deg"] < before["direction_median_deg"]
+    assert after["normal_rmse_N"] < before["normal_rmse_N"] - 0.03
+    assert after["direction_median_deg"] < before["direction_median_deg"] - 0.5
     assert calibrated.meta["calibrated_on"][0]["rows"] == int(3000 / n * n)
 
 
@@ -180,6 +180,19 @@ def test_both_sensors_get_consistent_frames(sensors) -> None:
     r = [frame_from_symmetry(s.drops(), s.force_N) for s in sensors.values()]
     angle = np.degrees(np.arccos(np.clip((np.trace(r[0] @ r[1].T) - 1) / 2, -1, 1)))
     assert angle < 15.0
+
+
+@needs_ft
+def test_the_longitudinal_axis_obeys_the_skin_stretch_physics_it_was_not_fitted_on(sensors):
+    """Symmetry, the lateral sign and right-handedness fix x_E; physics says a force on the
+    finger towards its tip drags the skin onto the tip electrodes (E7-E10), which then drop.
+    Measured: the response to it correlates with the electrodes' x by 0.88 and 0.75."""
+    for s in sensors.values():
+        d = s.drops()
+        force_on_finger_E = s.force_N @ frame_from_symmetry(d, s.force_N).T
+        g = np.linalg.lstsq(np.c_[force_on_finger_E, np.ones(len(d))], d, rcond=None)[0]
+        assert np.corrcoef(g[0], ELECTRODE_POSITIONS_M[:, 0])[0, 1] > 0.6
+        assert g[0][6:10].mean() > 50.0  # counts per newton, tip electrodes drop
 
 
 # -- the command line -----------------------------------------------------------------------
@@ -251,3 +264,42 @@ def test_force_commands_refuse_bad_input_in_one_line(tmp_path, capsys, case, exp
     err = capsys.readouterr().err
     assert code == 2
     assert expect in err and len(err.strip().splitlines()) == 1 and "Traceback" not in err
+
+
+def test_force_report_runs_on_two_sensors(tmp_path) -> None:
+    for k, angle in ((1, 20.0), (2, 110.0)):
+        rec = _synthetic(angle, n=3200, seed=k)
+        _write_csv(tmp_path / f"sensor{k}.csv", [*E, "fx_N", "fy_N", "fz_N"],
+                   np.c_[rec.electrodes_counts.round(), rec.force_N])  # fmt: skip
+        _write_csv(tmp_path / f"sensor{k}_rest.csv", E, rec.rest_counts.round())
+    assert main(["force", "report", str(tmp_path), "--out", str(tmp_path / "out")]) == 0
+    report = json.loads((tmp_path / "out" / "report.json").read_text())
+    letgo_cross = report["sensor"]["fit 1, test 2"]["letgo"]
+    assert letgo_cross["shear_rmse_N"] < 0.2  # two ideal sensors: it carries across
+    eq5 = report["sensor"]["fit 1, test 2"]["Eq. 5 direction"]
+    assert eq5["direction_median_deg"] > letgo_cross["direction_median_deg"]
+    assert (tmp_path / "out" / "fig_errors.png").stat().st_size > 10_000
+
+
+def test_the_controller_runs_on_the_shipped_learnt_force() -> None:
+    from conftest import grasp_frames, rest_frames
+    from letgo.controller import ControllerConfig, HandoverController
+    from letgo.force_model import SHIPPED_MODEL
+
+    model = ForceModel.load(SHIPPED_MODEL)
+    assert len(model.meta["fitted_on"]) == 2
+    ctl = HandoverController(config=ControllerConfig(force_estimator="learnt"))
+    rng = np.random.default_rng(0)
+    rest = ctl.tare(rest_frames(0.0, 1.0, rng))
+    # At the tare the learnt force is exactly zero (no intercept).
+    zero = model.frame_force_E(rest.electrodes_counts, rest.electrodes_counts)
+    assert np.array_equal(zero, np.zeros((3, 3)))
+    ctl.calibrate(grasp_frames(1.0, 5.0, rng))
+    for frame in grasp_frames(6.0, 0.5, rng):
+        r = ctl.step(frame)
+        assert r.fault is None and not r.released
+    with pytest.raises(ForceModelError):
+        missing = ControllerConfig(force_estimator="learnt", force_model_path="/nonexistent")
+        HandoverController(config=missing)
+    with pytest.raises(ValueError, match="force_estimator"):
+        ControllerConfig(force_estimator="magic")

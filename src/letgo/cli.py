@@ -23,7 +23,7 @@ def _cmd_bench(args: argparse.Namespace) -> int:
         return 0
     from letgo.bench import bench_core
 
-    result = bench_core(args.frames, args.seed)
+    result = bench_core(args.frames, args.seed, config=_config(args))
     if args.json:
         print(json.dumps(result))
         return 0
@@ -508,6 +508,7 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument(
         "--sim", action="store_true", help="time the simulator with the core in the loop"
     )
+    _add_config_args(bench)
     bench.set_defaults(func=_cmd_bench)
 
     demo = sub.add_parser("demo", help="one simulated handover: push, twist, pull")

@@ -51,6 +51,7 @@ from letgo.features import (
     angle_deviation,
     spherical_angles,
 )
+from letgo.force_model import SHIPPED_MODEL, ForceModel
 from letgo.frames import FINGERS, N_JOINTS, SensorFrame
 from letgo.kinematics import HandKinematics
 from letgo.kinematics_mj import MujocoHandKinematics
@@ -216,6 +217,12 @@ class ControllerConfig:
             ``sequential_alpha``, ``sequential_dependence_frames``), with the same gates and
             lock; ``t_th_s`` is then the identification time of the locking directions.
         sequential_alpha, sequential_dependence_frames: see ``release_rule``.
+        force_estimator: ``"eq5"``, the paper's contact force (Eq. 3-5: a magnitude from PDC
+            along the weighted electrode normals), or beyond the paper ``"learnt"``: a 3-D
+            force with shear, learnt from real BioTACs paired with a force sensor
+            (:class:`letgo.force_model.ForceModel`, ``docs/force/README.md``).
+        force_model_path: the ``"learnt"`` model's file; ``None`` is the one letgo ships
+            (fitted on two real BioTACs, :data:`letgo.force_model.SHIPPED_MODEL`).
     """
 
     window_s: float = DEFAULT_WINDOW_S
@@ -263,6 +270,8 @@ class ControllerConfig:
     release_rule: str = "t_th"
     sequential_alpha: float = 1e-3
     sequential_dependence_frames: float = 5.0
+    force_estimator: str = "eq5"
+    force_model_path: str | None = None
 
     @classmethod
     def paper(cls, **changes: Any) -> ControllerConfig:
@@ -328,6 +337,8 @@ class ControllerConfig:
             )
         if self.classify_on not in ("events", "episode"):
             raise ValueError(f"classify_on {self.classify_on!r} is not 'events' or 'episode'")
+        if self.force_estimator not in ("eq5", "learnt"):
+            raise ValueError(f"force_estimator {self.force_estimator!r} is not 'eq5' or 'learnt'")
         if self.release_rule not in ("t_th", "sequential"):
             raise ValueError(f"release_rule {self.release_rule!r} is not 't_th' or 'sequential'")
 
@@ -434,6 +445,11 @@ class HandoverController:
         kinematics: HandKinematics | None = None,
     ) -> None:
         self.config = config or ControllerConfig()
+        self._force_model = (
+            ForceModel.load(self.config.force_model_path or SHIPPED_MODEL)
+            if self.config.force_estimator == "learnt"
+            else None
+        )
         self.kinematics = kinematics or MujocoHandKinematics()
         self.model = model
         if model is not None:
@@ -499,13 +515,16 @@ class HandoverController:
     def _forces(self, frame: SensorFrame) -> tuple[NDArray[np.float64], NDArray[np.float64], tuple]:
         rest = self.sensor_rest
         assert rest is not None
-        f_E = biotac._estimate_frame_force(
-            frame.electrodes_counts,
-            frame.pdc_counts,
-            rest.electrodes_counts,
-            rest.pdc_counts,
-            1.0 / self.config.saturation_drop_counts,
-        )
+        if self._force_model is not None:
+            f_E = self._force_model.frame_force_E(frame.electrodes_counts, rest.electrodes_counts)
+        else:
+            f_E = biotac._estimate_frame_force(
+                frame.electrodes_counts,
+                frame.pdc_counts,
+                rest.electrodes_counts,
+                rest.pdc_counts,
+                1.0 / self.config.saturation_drop_counts,
+            )
         kin = self.kinematics.fingertips(frame.joint_positions_rad)
         f_B = np.matvec(kin.base_R_tip, f_E)  # ^B f_j = ^B R_E f_j, all fingers in one call
         return f_E, f_B, kin.jacobians

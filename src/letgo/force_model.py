@@ -12,9 +12,11 @@ Model (all units explicit; ``d`` is the tared *drop*, as in Eq. 4):
 * features ``phi(d) = [d, s_1 tanh(d / s_1), s_2 tanh(d / s_2)] / 1000`` with
   ``s = (300, 1000)`` counts: the linear part plus two saturating copies, since an electrode
   whose skin already touches the core drops less per newton;
-* ``{}^E f = W^T phi(d) + b``: the force the fingertip **exerts on the object**, in the
+* ``{}^E f = W^T phi(d)``: the force the fingertip **exerts on the object**, in the
   fingertip frame ``E`` of ``docs/biotac.md`` (letgo's sign, as
-  :func:`letgo.biotac.estimate_force`).
+  :func:`letgo.biotac.estimate_force`). No intercept: at the tare (``d = 0``) the force is
+  exactly zero, as with Eq. 5 (with an intercept the fit, all of whose rows are in contact,
+  read 2.2 N at rest, and it carried worse to the other sensor).
 
 Fitting is ridge regression (closed form), with three measured choices
 (``docs/force/README.md`` has the numbers):
@@ -34,12 +36,12 @@ Fitting is ridge regression (closed form), with three measured choices
   mirror, ``f_y`` negated): a physically valid contact on an ideal BioTAC, which doubles the
   contact geometry seen in training and carries to sensors not fitted on.
 * **Calibration of a new sensor** (:meth:`ForceModel.calibrate`, ``letgo force fit --init``):
-  a few thousand rows of the new sensor fit an affine map of the prior model's output,
-  ``f' = A f + c`` (12 numbers), shrunk towards ``A = I``:
-  ``min sum |A f_k + c - f^*_k|^2 / n + lambda_cal |A - I|^2``. Measured against refitting
+  a few thousand rows of the new sensor fit a linear map of the prior model's output,
+  ``f' = A f`` (9 numbers), shrunk towards ``A = I``:
+  ``min sum |A f_k - f^*_k|^2 / n + lambda_cal |A - I|^2``. Measured against refitting
   all 174 weights from the prior (ridge towards them), which overfits the narrow range of
-  contacts a short calibration sees (``docs/force/README.md``). ``A`` and ``c`` fold into
-  ``W`` and ``b``, so a calibrated model is a model like any other.
+  contacts a short calibration sees (``docs/force/README.md``). ``A`` folds into ``W``, so a
+  calibrated model is a model like any other.
 
 A sensor that was never fitted on is handled from its tare alone: only *drops below its own
 rest* enter the model, so its resting levels (which differ by hundreds of counts between
@@ -60,7 +62,9 @@ from numpy.typing import ArrayLike, NDArray
 
 from letgo.frames import N_ELECTRODES
 
-FORMAT = "letgo.force_model/1"
+SHIPPED_MODEL = Path(__file__).parent / "data" / "biotac_force_model.json"
+"""The model letgo ships: fitted on the two real BioTACs of ``docs/force/README.md``."""
+FORMAT = "letgo.force_model/1"  # weights (57, 3), no intercept
 SATURATION_SCALES_COUNTS = (300.0, 1000.0)
 """``s`` of the saturating features (counts below rest)."""
 _COUNTS_PER_UNIT = 1000.0
@@ -145,14 +149,12 @@ def _ridge(
     ridge: float,
     prior: NDArray[np.float64] | None = None,
 ) -> NDArray[np.float64]:
-    """``[W; b]`` minimising ``|x W + b - target|^2 / n + ridge |W - prior|^2`` (``prior``
-    zero if not given; no penalty on ``b``): per row, so it means the same for any ``n``."""
-    x1 = np.c_[x, np.ones(len(x))]
-    a = x1.T @ x1 / len(x)
-    a[:-1, :-1] += ridge * np.eye(x.shape[1])
-    rhs = x1.T @ target / len(x)
+    """``W`` minimising ``|x W - target|^2 / n + ridge |W - prior|^2`` (``prior`` zero if not
+    given): per row, so ``ridge`` means the same for any ``n``."""
+    a = x.T @ x / len(x) + ridge * np.eye(x.shape[1])
+    rhs = x.T @ target / len(x)
     if prior is not None:
-        rhs[:-1] += ridge * prior
+        rhs += ridge * prior
     return np.linalg.solve(a, rhs)
 
 
@@ -188,7 +190,7 @@ class ForceModel:
     """Tared electrodes to a 3-D fingertip force (module docstring).
 
     Attributes:
-        weights: ``(58, 3)``: ``W`` (57 rows) then ``b``; ``{}^E f = phi(d) W + b`` (N).
+        weights: ``(57, 3)``: ``W``; ``{}^E f = phi(d) W`` (N).
         sensor_R_E: ``(3, 3)`` the rotation from ``E`` to the reference force sensor's frame:
             :meth:`predict_sensor` gives ``-sensor_R_E {}^E f``, the force on the BioTAC as that
             sensor reports it.
@@ -202,14 +204,12 @@ class ForceModel:
     def __post_init__(self) -> None:
         w = np.asarray(self.weights, dtype=np.float64)
         r = np.asarray(self.sensor_R_E, dtype=np.float64)
-        if w.shape != (N_FEATURES + 1, 3) or not np.all(np.isfinite(w)):
-            raise ForceModelError(f"weights must be finite with shape ({N_FEATURES + 1}, 3)")
+        if w.shape != (N_FEATURES, 3) or not np.all(np.isfinite(w)):
+            raise ForceModelError(f"weights must be finite with shape ({N_FEATURES}, 3)")
         if r.shape != (3, 3) or not np.allclose(r @ r.T, np.eye(3), atol=1e-6):
             raise ForceModelError("sensor_R_E must be a rotation matrix")
         object.__setattr__(self, "weights", w)
         object.__setattr__(self, "sensor_R_E", r)
-        object.__setattr__(self, "_w", np.ascontiguousarray(w[:-1]))
-        object.__setattr__(self, "_b", w[-1].copy())
 
     # -- prediction ------------------------------------------------------------------------
     def predict_E(
@@ -220,7 +220,7 @@ class ForceModel:
         ``rest_counts`` is the tare per electrode, ``(..., 19)`` or broadcastable.
         """
         d = np.asarray(rest_counts, dtype=np.float64) - np.asarray(electrodes_counts, np.float64)
-        return features(d) @ self._w + self._b
+        return features(d) @ self.weights
 
     def predict_sensor(
         self, electrodes_counts: ArrayLike, rest_counts: ArrayLike
@@ -235,7 +235,7 @@ class ForceModel:
         d = (rest_counts - electrodes_counts) * (1.0 / _COUNTS_PER_UNIT)
         s1, s2 = (s / _COUNTS_PER_UNIT for s in SATURATION_SCALES_COUNTS)
         phi = np.concatenate((d, s1 * np.tanh(d / s1), s2 * np.tanh(d / s2)), axis=1)
-        return phi @ self._w + self._b
+        return phi @ self.weights
 
     # -- fitting ---------------------------------------------------------------------------
     @classmethod
@@ -274,19 +274,19 @@ class ForceModel:
     def calibrate(
         self, recordings: Sequence[Recording], *, ridge: float = DEFAULT_CALIBRATION_RIDGE
     ) -> ForceModel:
-        """This model adapted to a new sensor by ``f' = A f + c`` (module docstring).
+        """This model adapted to a new sensor by ``f' = A f`` (module docstring).
 
         Each recording's frame is the rotation that best aligns its forces with this model's
         predictions; ``A`` is shrunk towards the identity by ``ridge`` (per row, N^2).
         """
         drops = _checked_drops(recordings)
         frames = self._frames(recordings)
-        pred = np.concatenate([features(d) @ self._w + self._b for d in drops])
+        pred = np.concatenate([features(d) @ self.weights for d in drops])
         target = np.concatenate(
             [-(r.force_N @ fr.T) for r, fr in zip(recordings, frames, strict=True)]
         )
-        m = _ridge(pred, target, ridge, prior=np.eye(3))  # (4, 3): f' = [f, 1] @ m
-        weights = np.r_[self._w @ m[:3], (self._b @ m[:3] + m[3])[None]]
+        a_t = _ridge(pred, target, ridge, prior=np.eye(3))  # f' = f @ a_t, that is A = a_t^T
+        weights = self.weights @ a_t
         meta = {
             "fitted_on": self.meta.get("fitted_on"),
             "calibrated_on": _provenance(recordings, frames),
