@@ -13,7 +13,7 @@ from conftest import grasp_frames, perturbation_frames
 from letgo.calibration import Calibration
 from letgo.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
 from letgo.controller import ControllerConfig, HandoverController
-from letgo.evaluation import DecisionSequence, first_consistent
+from letgo.evaluation import DecisionSequence, first_consistent, release_time
 from letgo.features import FEATURE_NAMES, FEATURE_SETS, FINGER_FEATURE_NAMES
 from letgo.release import ReleaseRule
 from letgo.sim.training import pull_direction
@@ -25,6 +25,20 @@ DT = 0.01
 @pytest.fixture(scope="module")
 def trained() -> tuple[GaussianDirectionClassifier, list, list]:
     return train_synthetic_model(3)
+
+
+def stream_sequence(
+    stream: list[tuple[float, str]], config: ControllerConfig, label: str = "up"
+) -> DecisionSequence:
+    """A recorded sequence of one episode whose every frame is an event that passed
+    ``stream``'s directions to the release rule (as the controller records them)."""
+    t = np.array([x[0] for x in stream])
+    n = len(t)
+    return DecisionSequence(
+        label, 0.0, False, t, np.ones(n, bool), [x[1] for x in stream], np.zeros((n, 2)),
+        ("back", "up"), config=config, release_input=[x[1] for x in stream],
+        release_event=np.ones(n, bool), new_episode=np.arange(n) == 0,
+    )  # fmt: skip
 
 
 def controller(model, tare, calib, **changes) -> HandoverController:
@@ -125,11 +139,11 @@ def test_evaluation_replays_the_same_rule() -> None:
     directions = ["back"] * n
     seq = DecisionSequence(
         "back", 0.0, True, t, event, directions, np.zeros((n, 2)), ("back", "front"),
-        classified=np.ones(n, bool), min_event_frames=2,
+        classified=np.ones(n, bool), config=ControllerConfig.paper(release_min_event_frames=2),
     )  # fmt: skip
     d, when = first_consistent(seq, 0.25, 0.5, "back")
     assert d == "back" and when == pytest.approx(0.30)  # the first event after t_th
-    seq.min_event_frames = 1
+    seq.config = ControllerConfig.paper()
     assert first_consistent(seq, 0.25, 0.5, "back")[1] == pytest.approx(0.25)
     seq.classified = None  # the paper's: event frames only
     assert first_consistent(seq, 0.25, 0.5, "back")[1] == pytest.approx(0.30)
@@ -275,15 +289,10 @@ def test_an_episode_identified_as_another_pull_never_releases_until_a_new_one() 
     assert rule.release_time_s == pytest.approx(0.45)
     assert not ReleaseRule("back", 0.25).lock_on  # the paper's rule by default
 
-    t = np.array([s[0] for s in stream])
-    seq = DecisionSequence(
-        "up", 0.0, False, t, np.ones(len(t), bool), [s[1] for s in stream],
-        np.zeros((len(t), 2)), ("back", "up"), release_lock=("up",),
-    )  # fmt: skip
-    assert first_consistent(seq, 0.25, 0.5, "back", release=True) is None
+    seq = stream_sequence(stream, ControllerConfig.paper(release_lock_directions=("up",)))
+    assert release_time(seq) is None
     assert first_consistent(seq, 0.25, 0.5, "back") is not None  # identification: unaffected
-    seq.release_lock = ()
-    assert first_consistent(seq, 0.25, 0.5, "back", release=True)[1] == pytest.approx(0.55)
+    assert release_time(seq, release_lock_directions=()) == pytest.approx(0.55)
 
 
 def test_a_shorter_lock_dwell_locks_an_up_pull_held_for_less_than_t_th() -> None:
@@ -302,14 +311,11 @@ def test_a_shorter_lock_dwell_locks_an_up_pull_held_for_less_than_t_th() -> None
     assert not any(
         seq_rule.update(t, d, True, strong if d == "back" else strong[::-1]) for t, d in short
     )
-    t = np.array([s[0] for s in short])
-    seq = DecisionSequence(
-        "up", 0.0, False, t, np.ones(len(t), bool), [s[1] for s in short],
-        np.zeros((len(t), 2)), ("back", "up"), release_lock=("up",), release_lock_after_s=0.15,
-    )  # fmt: skip
-    assert first_consistent(seq, 0.25, 0.5, "back", release=True) is None
-    seq.release_lock_after_s = None  # t_th: up never held long enough to lock
-    assert first_consistent(seq, 0.25, 0.5, "back", release=True)[1] == pytest.approx(0.45)
+    locked = ControllerConfig.paper(release_lock_directions=("up",), release_lock_after_s=0.15)
+    seq = stream_sequence(short, locked)
+    assert release_time(seq) is None
+    # t_th: up never held long enough to lock
+    assert release_time(seq, release_lock_after_s=None) == pytest.approx(0.45)
     for bad in (-0.1, math.nan):
         with pytest.raises(ValueError, match="lock_after_s"):
             ReleaseRule("back", 0.25, lock_on=("up",), lock_after_s=bad)
@@ -338,14 +344,10 @@ def test_a_struck_frame_locks_the_episode_until_a_new_one() -> None:
     assert not any(seq_rule.update(t, d, True, evidence) for t, d in stream)
     seq_rule.new_episode()
     assert any(seq_rule.update(1.0 + k * DT, "back", True, evidence) for k in range(20))
-    t = np.array([x[0] for x in stream])
-    seq = DecisionSequence(
-        "bump", 0.0, False, t, np.ones(len(t), bool), ["back"] * len(t),
-        np.zeros((len(t), 2)), ("back", "up"), release_direction=[x[1] for x in stream],
-    )  # fmt: skip
-    assert first_consistent(seq, 0.25, 0.5, "back", release=True) is None
-    seq.release_direction = ["back"] * len(t)  # without the reflex's frames: released
-    assert first_consistent(seq, 0.25, 0.5, "back", release=True) is not None
+    seq = stream_sequence(stream, ControllerConfig.paper(), "bump")
+    assert release_time(seq) is None
+    seq.release_input = ["back"] * len(stream)  # without the reflex's frames: released
+    assert release_time(seq) is not None
 
 
 def test_the_controller_locks_the_release_on_other_pulls_except_its_own(trained) -> None:
@@ -409,14 +411,12 @@ def test_the_controller_runs_the_sequential_rule_the_evaluation_replays(trained)
     seq = DecisionSequence(
         "back", frames[0].timestamp_s, True, np.array([r.timestamp_s for r in steps]),
         np.array([r.event for r in steps]), directions, logp, tuple(model.classes),
-        release_direction=[
-            d if d != "back" or r.in_contact else "<weak>"
-            for d, r in zip(directions, steps, strict=True)
-        ],
-        classified=np.array([r.classified for r in steps]),
-        release_lock=("front", "up", "down"),
+        classified=np.array([r.classified for r in steps]), config=ControllerConfig(),
+        release_input=[r.release_input for r in steps],
+        release_event=np.array([r.release_event for r in steps]),
+        new_episode=np.array([r.new_episode for r in steps]),
     )  # fmt: skip
-    offline = sprt_release(seq, "back", 1e-3, 5.0, ControllerConfig().quiet_reset_s)
+    offline = sprt_release(seq, 1e-3, 5.0)
     assert offline == pytest.approx(online, abs=1e-9)
     # t_th = inf holds whatever the rule (the ROS node's state while no goal is active).
     idle = controller(model, tare, calib, release_rule="sequential", t_th_s=math.inf)

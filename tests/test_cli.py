@@ -116,16 +116,23 @@ def test_evaluate_on_a_collected_dataset_equals_simulating_it(tmp_path: Path) ->
     assert main(["protocol", *args, "--out", str(proto)]) == 0
     assert main(["collect", "--scenario", str(proto), "--out", str(tmp_path / "data")]) == 0
     reports = []
+    trials = []
     for source in (["--scenarios", str(proto)], ["--dataset", str(tmp_path / "data")]):
         out = tmp_path / source[0].strip("-")
-        assert (
-            main(["evaluate", "--model", str(tmp_path / "m.json"), *source, "--out", str(out)]) == 0
-        )
+        every = ["--live-every", "1"]  # the dataset's default is every tenth
+        m = str(tmp_path / "m.json")
+        assert main(["evaluate", "--model", m, *source, *every, "--out", str(out)]) == 0
         report = json.loads((out / "report.json").read_text())
         report.pop("command")
         reports.append(report)
+        trials.append((out / "trials.jsonl").read_text())
     assert reports[0]["n_trials"] == 7
     assert reports[0] == reports[1]
+    assert trials[0] == trials[1]
+    assert reports[0]["live_offline_agreement"] == 1.0 and reports[0]["live"]["n_live"] == 7
+    rows = [json.loads(line) for line in trials[0].splitlines()]
+    assert [r["trial"] for r in rows] == list(range(7))
+    assert {"name", "must_release", "released", "release_time_s"} <= set(rows[0])
 
 
 def test_evaluate_paper_runs_the_papers_method_throughout(tmp_path: Path) -> None:
@@ -136,10 +143,11 @@ def test_evaluate_paper_runs_the_papers_method_throughout(tmp_path: Path) -> Non
     model = train_model(training_scenario(seed=2, trials_per_class=2), ControllerConfig.paper())
     model.save(tmp_path / "m.json")
     scenario = protocol_scenario(5, ("cube",), 1, sequences=False)
-    paper, _ = evaluate_scenarios([scenario], model, ControllerConfig.paper())
-    ours, _ = evaluate_scenarios([scenario], model, ControllerConfig())
-    assert all(s.release_lock == () for s in paper)  # no letgo release lock
-    assert all(s.release_lock == ("front", "up", "down") for s in ours)
+    paper = evaluate_scenarios([scenario], model, ControllerConfig.paper(), live_every=10)
+    ours = evaluate_scenarios([scenario], model, ControllerConfig(), live_every=10)
+    # no letgo release lock
+    assert all(s.config.locked_directions() == () for s in paper.sequences)
+    assert all(s.config.locked_directions() == ("front", "up", "down") for s in ours.sequences)
     proto = tmp_path / "p.yaml"
     assert main(["protocol", "--per-class", "1", "--shapes", "cube", "--no-sequences",
                  "--out", str(proto)]) == 0  # fmt: skip

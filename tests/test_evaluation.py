@@ -10,6 +10,7 @@ from letgo.evaluation import (
     DecisionSequence,
     clopper_pearson_upper,
     first_consistent,
+    release_time,
     sprt_release,
     sweep,
 )
@@ -17,9 +18,21 @@ from letgo.evaluation import (
 CLASSES = ("back", "front", "joint_grasp")
 
 
+def episodes(t: np.ndarray, event: np.ndarray, quiet_reset_s: float = 0.3) -> np.ndarray:
+    """Where the controller would start a new episode: an event after a quiet spell."""
+    out, last = np.zeros(len(t), bool), -math.inf
+    for k in np.flatnonzero(event):
+        out[k] = t[k] - last >= quiet_reset_s
+        last = t[k]
+    return out
+
+
 def seq(label: str, directions: list[str | None], onset: float = 0.0, must=None, dt=0.01):
+    """A sequence whose frames are all events, as the controller would record them with no
+    gate stopping ``back`` (its release inputs are the directions)."""
     n = len(directions)
     t = np.arange(n) * dt
+    event = np.array([d is not None for d in directions])
     ll = {
         "back": [0.0, -20.0, -20.0],
         "front": [-20.0, 0.0, -20.0],
@@ -27,8 +40,9 @@ def seq(label: str, directions: list[str | None], onset: float = 0.0, must=None,
     }
     logp = np.array([ll[d] if d else [np.nan] * 3 for d in directions])
     return DecisionSequence(
-        label, onset, label == "back" if must is None else must, t,
-        np.array([d is not None for d in directions]), directions, logp, CLASSES,
+        label, onset, label == "back" if must is None else must, t, event, directions, logp,
+        CLASSES, release_input=list(directions), release_event=event,
+        new_episode=episodes(t, event),
     )  # fmt: skip
 
 
@@ -38,6 +52,7 @@ def test_first_consistent_is_algorithm_1() -> None:
     assert d == "front" and t == pytest.approx(0.05)
     d, t = first_consistent(s, 0.25, quiet_reset_s=0.3, target="back")
     assert d == "back" and t == pytest.approx(0.10 + 0.25)
+    assert release_time(s, t_th_s=0.25) == pytest.approx(0.10 + 0.25)  # the rule agrees
     assert first_consistent(s, 0.5, 0.3) is None
     # A quiet spell (no event frames) longer than quiet_reset_s restarts the clock.
     gap = seq("back", ["back"] * 20 + [None] * 40 + ["back"] * 20)
@@ -52,7 +67,7 @@ def test_sweep_counts_accuracy_false_releases_and_times() -> None:
         seq("front", ["back"] * 12 + ["front"] * 40),  # a false release at t_th <= 0.11
         seq("joint_grasp", ["joint_grasp"] * 50),
     ]
-    lo, hi = sweep(sequences, [0.05, 0.2], "back", quiet_reset_s=0.3)
+    lo, hi = sweep(sequences, [0.05, 0.2], quiet_reset_s=0.3)
     assert lo.accuracy == pytest.approx(3 / 4) and hi.accuracy == 1.0
     assert lo.false_release_rate == pytest.approx(1 / 3) and hi.false_release_rate == 0.0
     assert hi.identification_mean_s == pytest.approx((0.2 + 0.2 + 0.32) / 3)
@@ -61,14 +76,14 @@ def test_sweep_counts_accuracy_false_releases_and_times() -> None:
     assert lo.false_release_upper95 > lo.false_release_rate
     assert hi.identification_from_detection_mean_s == pytest.approx(hi.identification_mean_s)
     # A pull whose load change is first detected 0.1 s after its onset: 0.1 s apart.
-    (late,) = sweep([seq("back", [None] * 10 + ["back"] * 40)], [0.2], "back", 0.3)
+    (late,) = sweep([seq("back", [None] * 10 + ["back"] * 40)], [0.2], 0.3)
     assert late.identification_mean_s == pytest.approx(0.3)
     assert late.identification_from_detection_mean_s == pytest.approx(0.2)
 
 
 def test_a_release_before_a_sequences_pull_is_false() -> None:
     s = seq("sequence", ["back"] * 40 + [None] * 50 + ["back"] * 40, onset=0.9, must=True)
-    (r,) = sweep([s], [0.25], "back", quiet_reset_s=0.3)
+    (r,) = sweep([s], [0.25], quiet_reset_s=0.3)
     assert r.false_release_rate == 1.0 and r.release_rate_on_pulls == 0.0
 
 
@@ -80,12 +95,12 @@ def test_clopper_pearson() -> None:
 
 def test_sprt_needs_evidence_in_proportion_to_alpha() -> None:
     s = seq("back", ["back"] * 100)
-    fast = sprt_release(s, "back", alpha=1e-2, dependence_frames=5.0, quiet_reset_s=0.3)
-    slow = sprt_release(s, "back", alpha=1e-4, dependence_frames=5.0, quiet_reset_s=0.3)
+    fast = sprt_release(s, alpha=1e-2, dependence_frames=5.0)
+    slow = sprt_release(s, alpha=1e-4, dependence_frames=5.0)
     assert fast is not None and slow is not None and slow > fast
     # 20 nats per frame / 5 frames: log(1/alpha) = 4.6 nats needs 2 frames.
     assert fast == pytest.approx(0.01)
-    assert sprt_release(seq("front", ["front"] * 100), "back", 1e-2, 5.0, 0.3) is None
+    assert sprt_release(seq("front", ["front"] * 100), 1e-2, 5.0) is None
     assert UNDECIDED == "undecided" and math.isfinite(slow)
 
 
@@ -97,7 +112,7 @@ def test_the_report_counts_premature_sequence_releases_not_their_rate() -> None:
         seq("sequence", ["front"] * 40 + [None] * 50 + ["back"] * 40, onset=0.9, must=True)
         for _ in range(2)
     ]
-    (r,) = sweep([early, *clean], [0.25], "back", quiet_reset_s=0.3)
+    (r,) = sweep([early, *clean], [0.25], quiet_reset_s=0.3)
     assert r.premature_releases == 1 and r.release_rate_on_pulls == 2 / 3
     report = build_report([early, *clean], "back", 0.3, 0, "test")
     assert report["sequence_trials"] == 3

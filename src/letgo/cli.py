@@ -6,6 +6,7 @@ import argparse
 import json
 import sys
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 from letgo.execution import BACKENDS, BackendError, Executor, make_executor
 
@@ -204,9 +205,12 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         f"{len(results)} trials: {released} released, {sum(r.dropped for r in results)} dropped, "
         f"{sum(r.false_release for r in results)} false releases -> {path}"
     )
+    not_held = sum(not r.held_at_calibration for r in results)
+    if not_held:
+        console.print(f"{not_held} trials: the grasp did not hold the object at calibration")
     if record is not None:
         console.print(f"recordings: {record}/trial-*.mcap (docs/recordings.md)")
-    return 0
+    return _failures(console, [r for r in results if r.error is not None])
 
 
 def _cmd_fig2(args: argparse.Namespace) -> int:
@@ -251,6 +255,7 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
     from letgo.classifier import GaussianDirectionClassifier
     from letgo.report import build_report, write_report
     from letgo.sim.campaign import evaluate_dataset, evaluate_scenarios
+    from letgo.sim.outcomes import LIVE_HEADLINE, live_report, trial_rows
     from letgo.sim.scenario import load_scenario
 
     console = Console()
@@ -259,12 +264,13 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
     # also runs the paper's release rule and controller (no letgo safeguards, no reflex).
     config = _config(args)
     model = GaussianDirectionClassifier.load(args.model)
+    live_every = args.live_every or (10 if args.dataset else 1)
     if args.dataset:
         bar, update = _progress(f"replaying the recordings of {args.dataset}")
         try:
             with bar:
-                sequences, drops = evaluate_dataset(
-                    Path(args.dataset), model, config, executor, update
+                ev = evaluate_dataset(
+                    Path(args.dataset), model, config, executor, update, live_every
                 )
         except ValueError as exc:
             print(f"error: {exc}", file=sys.stderr)
@@ -272,26 +278,60 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
     else:
         scenarios = [load_scenario(f) for f in args.scenarios]
         n = sum(len(s.trials) for s in scenarios)
-        bar, update = _progress(f"simulating {n} trials (posterior sequences)")
+        bar, update = _progress(f"simulating {n} trials (live every {live_every})")
         with bar:
-            sequences, drops = evaluate_scenarios(scenarios, model, config, executor, update)
+            ev = evaluate_scenarios(scenarios, model, config, executor, update, live_every)
     command = "letgo " + " ".join(shlex.quote(a) for a in args.argv)
-    report = build_report(sequences, config.release_direction, config.quiet_reset_s, drops, command)
+    sequences = ev.sequences
+    report = build_report(
+        sequences, config.release_direction, config.quiet_reset_s, ev.drops, command
+    )
+    report["live"] = live_report(ev.live, sequences)
+    report["live_every"] = live_every
+    for key in LIVE_HEADLINE:  # the receiver's measures, live, at the configured rule
+        report[key] = report["live"][key]
     # The settings the trials ran with (the model's feature pipeline applied): a report must
     # say what produced it.
     report["controller_config"] = dataclasses.asdict(config.for_model(model))
-    for p in write_report(report, model.classes, Path(args.out)):
+    out = Path(args.out)
+    for p in write_report(report, model.classes, out):
         console.print(f"wrote {p}")
+    with (out / "trials.jsonl").open("w") as fh:
+        for row in trial_rows(sequences):
+            fh.write(json.dumps(row) + "\n")
+    console.print(f"wrote {out / 'trials.jsonl'}")
     k = "0.25"
+    live = report["live"]
     console.print(
-        f"t_th 0.25: accuracy {100 * report['accuracy_by_tth'][k]:.2f} %, false releases "
+        f"t_th 0.25 offline: accuracy {100 * report['accuracy_by_tth'][k]:.2f} %, false releases "
         f"{100 * report['false_release_rate_by_tth'][k]:.2f} % "
         f"(95% bound {100 * report['false_release_upper95_by_tth'][k]:.2f} %), "
-        f"id. time {report['identification_time_mean_s_by_tth'][k]:.3f} s, pulls released "
-        f"{100 * report['release_rate_on_pulls_by_tth'][k]:.1f} % "
-        f"({report['release_time_mean_s_by_tth'][k]:.3f} s after onset), drops {drops}"
+        f"id. time {report['identification_time_mean_s_by_tth'][k]:.3f} s; live "
+        f"({live['n_live']} trials): handed over {100 * live['handover_success_rate']:.1f} %, "
+        f"false releases {live['false_releases']}, drops {live['drops']}, "
+        f"live/offline agreement {100 * live['live_offline_agreement']:.1f} %"
     )
-    return 0
+    return _failures(console, [*ev.failed, *(r for _, _, r in ev.live if r.error is not None)])
+
+
+@dataclass
+class _Failed:
+    """A failed trial as :func:`_failures` lists it."""
+
+    trial: int
+    name: str | None
+    error: str | None
+
+
+def _failures(console, failed) -> int:
+    """Exit status after everything is written: 1, with a summary, if any trial failed."""
+    if not failed:
+        return 0
+    console.print(f"[red]{len(failed)} trial(s) failed with an error:[/red]")
+    for r in failed:
+        last = (r.error or "").strip().splitlines()[-1:]
+        console.print(f"  trial {r.trial} ({r.name}): {last[0] if last else '?'}")
+    return 1
 
 
 def _labelled_scenario(args: argparse.Namespace):
@@ -319,8 +359,14 @@ def _cmd_collect(args: argparse.Namespace) -> int:
         index = collect_dataset(
             scenario, Path(args.out), config, executor=executor, progress=update
         )
-    Console().print(f"wrote {len(scenario.trials)} recordings and {index}")
-    return 0
+    console = Console()
+    console.print(f"wrote {len(scenario.trials)} recordings and {index}")
+    rows = json.loads(index.read_text())["trials"]
+    not_held = sum(not r["held_at_calibration"] for r in rows if not r.get("error"))
+    if not_held:
+        console.print(f"{not_held} trials: the grasp did not hold the object at calibration")
+    return _failures(console, [_Failed(r["trial"], r["name"], r["error"]) for r in rows
+                               if r.get("error")])  # fmt: skip
 
 
 def _cmd_train(args: argparse.Namespace) -> int:
@@ -545,6 +591,11 @@ def build_parser() -> argparse.ArgumentParser:
         "--paper", action="store_true",
         help="the paper's method throughout (ControllerConfig.paper()); by default a model "
         "runs with its own feature pipeline and letgo's release safeguards and grip reflex",
+    )  # fmt: skip
+    ev.add_argument(
+        "--live-every", type=int, choices=range(1, 11), metavar="N",
+        help="also run every N-th trial live, releasing on (1-10; default: every trial with "
+        "--scenarios, every tenth with --dataset)",
     )  # fmt: skip
     ev.add_argument("--out", required=True)
     _add_execution_args(ev)

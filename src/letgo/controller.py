@@ -71,6 +71,25 @@ def covered_s(timestamps_s: Sequence[float]) -> float:
     return float(times[-1] - times[0] + np.median(np.diff(times)))
 
 
+def release_rule(
+    config: ControllerConfig, classes: Sequence[str] | None
+) -> ReleaseRule | SequentialReleaseRule:
+    """The release rule ``config`` runs over a model of ``classes`` (None: no model), the one
+    the controller and the offline evaluation both build."""
+    lock = config.locked_directions()
+    if config.release_rule == "sequential":
+        if classes is None:  # no posterior: it never releases, like the t_th rule
+            return ReleaseRule(config.release_direction, config.t_th_s)
+        return SequentialReleaseRule(
+            config.release_direction, tuple(classes), config.sequential_alpha,
+            config.sequential_dependence_frames, lock, config.t_th_s, config.release_lock_after_s,
+        )  # fmt: skip
+    return ReleaseRule(
+        config.release_direction, config.t_th_s, config.release_min_event_frames, lock,
+        config.release_lock_after_s,
+    )  # fmt: skip
+
+
 class NotCalibratedError(RuntimeError):
     """``step`` called before ``tare`` and ``calibrate``."""
 
@@ -359,6 +378,11 @@ class StepResult:
         struck: whether the grip reflex is active (an impact less than ``impact_hold_s``
             ago, ``ControllerConfig.impact_rate_N_per_s``); it locks the episode against a
             release (``letgo.release.STRUCK``).
+        release_input, release_event, new_episode: what this frame did to the release rule:
+            whether it started a new episode (``new_episode()``), and the direction and event
+            flag ``update()`` was called with (None: not called). The offline evaluation feeds
+            exactly these to a rule from :func:`release_rule` (``letgo.evaluation``), so live
+            and offline share every gate, lock and rule.
         release_time_s: timestamp of the release, or None.
         fault: the latched fault, or None.
         classified: whether this frame updated the posterior and the release rule (an event
@@ -385,6 +409,9 @@ class StepResult:
     pull_cos: float = 1.0
     in_contact: bool = True
     struck: bool = False
+    release_input: str | None = None
+    release_event: bool = False
+    new_episode: bool = False
 
 
 @dataclass
@@ -642,7 +669,7 @@ class HandoverController:
                 if self.model is not None
                 else None
             ),
-            release=self._make_release_rule(),
+            release=release_rule(self.config, None if self.model is None else self.model.classes),
             hold_jacobians=self._hold_jacobians,
             rest_load=cal.estimated_force_B_N.sum(axis=0),
             scaled_load_window=TimeWindow(cfg.window_s / 2, (3,)),
@@ -652,21 +679,6 @@ class HandoverController:
         )
         self.fault = None
         self.validator.reset()
-
-    def _make_release_rule(self) -> ReleaseRule | SequentialReleaseRule:
-        cfg = self.config
-        lock = cfg.locked_directions()
-        if cfg.release_rule == "sequential":
-            if self.model is None:  # no posterior: it never releases, like the t_th rule
-                return ReleaseRule(cfg.release_direction, cfg.t_th_s)
-            return SequentialReleaseRule(
-                cfg.release_direction, tuple(self.model.classes), cfg.sequential_alpha,
-                cfg.sequential_dependence_frames, lock, cfg.t_th_s, cfg.release_lock_after_s,
-            )  # fmt: skip
-        return ReleaseRule(
-            cfg.release_direction, cfg.t_th_s, cfg.release_min_event_frames, lock,
-            cfg.release_lock_after_s,
-        )  # fmt: skip
 
     def _make_filter(self) -> ConstantVelocityKalmanFilter:
         cfg, cal = self.config, self.calibration
@@ -780,6 +792,7 @@ class HandoverController:
         X = p.kalman.x  # a new array each step
 
         event = p.detector.is_event(change)  # line 14
+        new_episode, rule_in, rule_event = False, None, False  # what the release rule got
         if cfg.count_sustained_pull:
             assert p.scaled_load_window is not None
             p.scaled_load_window.push(t, p.load_N)
@@ -788,6 +801,7 @@ class HandoverController:
                 if p.bayes is not None:
                     p.bayes.reset()
                 p.release.new_episode()
+                new_episode = True
                 p.episode_load_N = p.prev_load_N if p.prev_load_N is not None else p.load_N
             p.last_event_t = t
         # Line 14, or beyond the paper every frame of an episode (ControllerConfig.classify_on).
@@ -833,11 +847,10 @@ class HandoverController:
                     and p.direction == cfg.release_direction
                     and (p.pull_N < cfg.min_pull_N or p.pull_cos < self._min_pull_cos)
                 ) or (cfg.release_needs_contact and not touching)
+                rule_in = STRUCK if struck else RETURNING if returning or weak else p.direction
+                rule_event = event
                 p.release.update(  # lines 17-21
-                    t,
-                    STRUCK if struck else RETURNING if returning or weak else p.direction,
-                    event,
-                    p.bayes.log_posterior if self._sequential else None,
+                    t, rule_in, event, p.bayes.log_posterior if self._sequential else None
                 )
                 if cfg.count_sustained_pull:
                     assert p.scaled_load_window is not None
@@ -852,10 +865,9 @@ class HandoverController:
             sustained = float(dev @ dev) >= cfg.min_sustained_pull_N**2 and (
                 float(dev @ ref) >= 0.5 * float(ref @ ref)
             )
-            if sustained:
-                p.release.update(t, cfg.release_direction)
-            else:
-                p.release.update(t, RETURNING)
+            rule_in, rule_event = cfg.release_direction if sustained else RETURNING, True
+            p.release.update(t, rule_in)
+            if not sustained:
                 p.counted_dev = None
 
         if p.release.released:
@@ -876,5 +888,5 @@ class HandoverController:
         return StepResult(
             t, f_E, f_B, load, change, event, X, p.posterior, p.direction, efforts,
             p.release.released, p.release.release_time_s, None, p.pull_N, classify, p.pull_B_N,
-            p.pull_cos, touching, struck,
+            p.pull_cos, touching, struck, rule_in, rule_event, new_episode,
         )  # fmt: skip

@@ -5,9 +5,13 @@ is simulated (or replayed) **once** with releasing disabled and its per-frame se
 time, event flag, MAP direction, posterior — is swept under every rule afterwards. This is
 what makes a ``t_th`` sweep over a thousand trials cheap.
 
-The ``t_th`` rule replays :class:`letgo.release.ReleaseRule` exactly as the controller runs
-it (event frames only; a new episode after ``quiet_reset_s`` without an event restarts the
-clock). The *decision* of a trial at a given ``t_th`` (the paper's identification, Tables 1-2)
+A release is never rebuilt here: :func:`release_time` builds the controller's own rule
+(:func:`letgo.controller.release_rule`) and feeds it what the controller recorded it gave its
+rule on each frame (``StepResult.release_input``, ``release_event``, ``new_episode``): the
+gates, the lock and the rule are the live controller's code, and only ``t_th`` (or the rule)
+changes between sweeps. The gated inputs do not depend on ``t_th``.
+
+The *decision* of a trial at a given ``t_th`` (the paper's identification, Tables 1-2)
 is the first **pulling direction** that stays the MAP class for ``t_th`` from the perturbation's
 onset; a trial in which no direction is ever identified is decided as the first holding state
 that was (``joint_grasp``, then ``relax``), else ``undecided``. Holding states do not end the
@@ -19,14 +23,15 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 from scipy import stats
 
-from letgo.release import ReleaseRule, SequentialReleaseRule
+from letgo.controller import ControllerConfig, release_rule
+from letgo.release import SequentialReleaseRule
 
 UNDECIDED = "undecided"
 
@@ -54,23 +59,20 @@ class DecisionSequence:
     log_posterior: NDArray[np.float64]
     classes: tuple[str, ...]
     meta: dict[str, Any] = field(default_factory=dict)
-    release_direction: list[str | None] | None = None
-    """What the release rule sees per frame, where the controller gates ``h*`` (e.g. a pull
-    too weak for ``ControllerConfig.min_pull_N``); default: ``direction``."""
     classified: NDArray[np.bool_] | None = None
     """The frames on which the classifier updated (``StepResult.classified``): with
     ``ControllerConfig.classify_on="episode"`` also frames without an event; default:
     ``event``. Episodes still begin at events."""
-
-    min_event_frames: int = 1
-    """``ControllerConfig.release_min_event_frames``: a decision needs this many event frames
-    among those its direction has held on."""
-    release_lock: tuple[str, ...] = ()
-    """``ControllerConfig.release_lock_directions`` (without ``h*``): for the release, an
-    episode in which one of these has held for ``release_lock_after_s`` cannot release."""
-    release_lock_after_s: float | None = None
-    """``ControllerConfig.release_lock_after_s``: how long a lock direction must hold to lock
-    (None: ``t_th``)."""
+    config: ControllerConfig = field(default_factory=ControllerConfig.paper)
+    """The controller settings the trial ran with: its release rule is built from them
+    (:func:`letgo.controller.release_rule`, with the swept ``t_th``)."""
+    release_input: list[str | None] | None = None
+    """Per frame, what the controller passed to its release rule (``StepResult.
+    release_input``: the gated direction, or None where the rule was not updated)."""
+    release_event: NDArray[np.bool_] | None = None
+    """Per frame, the event flag of that update (``StepResult.release_event``)."""
+    new_episode: NDArray[np.bool_] | None = None
+    """Per frame, whether the controller started a new episode (``StepResult.new_episode``)."""
 
     def updated(self) -> NDArray[np.bool_]:
         """Per frame, whether the posterior and the release rule were updated."""
@@ -101,24 +103,18 @@ def first_consistent(
     quiet_reset_s: float,
     target: str | tuple[str, ...] | None = None,
     from_s: float = -math.inf,
-    release: bool = False,
 ) -> tuple[str, float] | None:
     """The first (direction, time) at which one direction has been the MAP class on event
     frames for ``t_th_s`` (restarting at each change of direction and each new episode), as
-    Algorithm 1 lines 16-21 do. With ``target`` only that direction decides (the release).
-    ``target`` may be a tuple of classes. Frames before ``from_s`` are ignored. With
-    ``release`` the controller's own rule decides (:class:`letgo.release.ReleaseRule`, with
-    the sequence's lock) on the sequence's gated ``release_direction``."""
-    if release:
-        if not isinstance(target, str):
-            raise ValueError("a release has one target direction")
-        return _rule_release(seq, target, t_th_s, quiet_reset_s, from_s)
+    Algorithm 1 lines 16-21 do: the identification (Tables 1-2), not the release
+    (:func:`release_time`). With ``target`` only that direction (or tuple of classes)
+    decides. Frames before ``from_s`` are ignored."""
     targets = (target,) if isinstance(target, str) else target
     current: str | None = None
     t_star = 0.0
     last_event = -math.inf
     n_events = 0
-    m = seq.min_event_frames
+    m = seq.config.release_min_event_frames
     for t, ev, up, d in zip(seq.t_s, seq.event, seq.updated(), seq.direction, strict=True):
         if not up or d is None or t < from_s:
             continue
@@ -135,62 +131,37 @@ def first_consistent(
     return None
 
 
-def _rule_release(
-    seq: DecisionSequence, target: str, t_th_s: float, quiet_reset_s: float, from_s: float
-) -> tuple[str, float] | None:
-    """The release over a recorded sequence by :class:`letgo.release.ReleaseRule` itself
-    (the controller's rule, with its event-frame count and lock; :func:`_drive`)."""
-    rule = ReleaseRule(
-        target, t_th_s, seq.min_event_frames, seq.release_lock, seq.release_lock_after_s
-    )
-    t = _drive(rule, seq, quiet_reset_s, from_s)
-    return None if t is None else (target, t)
-
-
-def _drive(
-    rule: ReleaseRule | SequentialReleaseRule,
-    seq: DecisionSequence,
-    quiet_reset_s: float,
-    from_s: float = -math.inf,
-    posterior: bool = False,
-) -> float | None:
-    """Feed ``rule`` the frames the controller would pass it, the release time or None:
-    the classified frames from ``from_s`` on, with the gated release directions, a new
-    episode at an event after ``quiet_reset_s``, and with ``posterior`` the log posterior
-    (frames without a finite one skipped)."""
-    directions = seq.release_direction or seq.direction
-    last_event = -math.inf
-    for t, ev, up, d, lp in zip(
-        seq.t_s, seq.event, seq.updated(), directions, seq.log_posterior, strict=True
-    ):
-        if not up or d is None or t < from_s or (posterior and not np.isfinite(lp).all()):
-            continue
-        if ev:
-            if t - last_event >= quiet_reset_s:
-                rule.new_episode()
-            last_event = t
-        if rule.update(float(t), d, bool(ev), lp.tolist() if posterior else None):
+def release_time(seq: DecisionSequence, **changes: Any) -> float | None:
+    """When the controller's own release rule (:func:`letgo.controller.release_rule`, from
+    ``seq.config`` with ``changes``, e.g. ``t_th_s``) releases on the frames the controller
+    recorded: at each frame a new episode where it began one, and the update it made, with
+    the direction it passed (every gate already applied live), or None. The sequential rule
+    gets the recorded posterior's logarithm."""
+    if seq.release_input is None or seq.new_episode is None or seq.release_event is None:
+        raise ValueError("the sequence lacks the controller's release inputs")
+    config = replace(seq.config, **changes)
+    rule = release_rule(config, seq.classes)
+    sequential = isinstance(rule, SequentialReleaseRule)
+    for t, new, given, ev, lp in zip(
+        seq.t_s, seq.new_episode, seq.release_input, seq.release_event, seq.log_posterior,
+        strict=True,
+    ):  # fmt: skip
+        if new:
+            rule.new_episode()
+        if given is not None and rule.update(
+            float(t), given, bool(ev), lp.tolist() if sequential else None
+        ):
             return float(t)
     return None
 
 
-def sprt_release(
-    seq: DecisionSequence,
-    target: str,
-    alpha: float,
-    dependence_frames: float,
-    quiet_reset_s: float,
-    t_th_s: float = 0.25,
-) -> float | None:
-    """Beyond the paper: the sequential rule over a recorded sequence, the release time or
-    None. It drives :class:`letgo.release.SequentialReleaseRule` itself (the rule the
-    controller runs with ``release_rule="sequential"``) on the frames the controller would
-    pass it (:func:`_drive`), with the sequence's lock."""
-    rule = SequentialReleaseRule(
-        target, seq.classes, alpha, dependence_frames, seq.release_lock, t_th_s,
-        seq.release_lock_after_s,
+def sprt_release(seq: DecisionSequence, alpha: float, dependence_frames: float) -> float | None:
+    """Beyond the paper: the sequential rule (:class:`letgo.release.SequentialReleaseRule`,
+    ``release_rule="sequential"``) over the recorded frames, the release time or None."""
+    return release_time(
+        seq, release_rule="sequential", sequential_alpha=alpha,
+        sequential_dependence_frames=dependence_frames,
     )  # fmt: skip
-    return _drive(rule, seq, quiet_reset_s, posterior=True)
 
 
 def clopper_pearson_upper(k: int, n: int, confidence: float = 0.95) -> float:
@@ -227,7 +198,6 @@ class SweepResult:
 def sweep(
     sequences: Sequence[DecisionSequence],
     t_th_values: Sequence[float],
-    target: str,
     quiet_reset_s: float,
 ) -> list[SweepResult]:
     """The ``t_th`` rule at every ``t_th`` over the same sequences."""
@@ -255,14 +225,14 @@ def sweep(
                         detected = s.t_s[s.event & (s.t_s >= s.onset_s)]
                         if len(detected):
                             from_detection.append(first[1] - float(detected[0]))
-            rel = first_consistent(s, t_th, quiet_reset_s, target, release=True)
+            rel = release_time(s, t_th_s=t_th)
             if s.must_release:
                 n_pulls += 1
                 # Released before the pull began (a sequence's earlier perturbation): false.
-                premature = rel is not None and rel[1] < s.onset_s
+                premature = rel is not None and rel < s.onset_s
                 pulls_released += rel is not None and not premature
                 if rel is not None and not premature:
-                    release_times.append(rel[1] - s.onset_s)
+                    release_times.append(rel - s.onset_s)
                 n_no += premature
                 false_rel += premature
                 n_premature += premature
@@ -293,16 +263,12 @@ def sweep(
 
 
 def sprt_summary(
-    sequences: Sequence[DecisionSequence],
-    target: str,
-    alpha: float,
-    dependence_frames: float,
-    quiet_reset_s: float,
+    sequences: Sequence[DecisionSequence], alpha: float, dependence_frames: float
 ) -> dict[str, float]:
     false_rel = n_no = released = n_pulls = 0
     times = []
     for s in sequences:
-        t = sprt_release(s, target, alpha, dependence_frames, quiet_reset_s)
+        t = sprt_release(s, alpha, dependence_frames)
         if s.must_release:
             n_pulls += 1
             if t is not None and t < s.onset_s:

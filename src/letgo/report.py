@@ -114,14 +114,14 @@ def build_report(
     command: str,
     dependence_frames: float = 5.0,
 ) -> dict[str, Any]:
-    results = sweep(sequences, T_TH_VALUES, target, quiet_reset_s)
+    results = sweep(sequences, T_TH_VALUES, quiet_reset_s)
     by = {_key(r.t_th_s): r for r in results}
     seq = [s for s in sequences if s.label == "sequence"]
-    seq_results = sweep(seq, T_TH_VALUES, target, quiet_reset_s) if seq else []
+    seq_results = sweep(seq, T_TH_VALUES, quiet_reset_s) if seq else []
     per_object: dict[str, Any] = {}
     for obj in sorted({s.meta.get("object", "?") for s in sequences}):
         subset = [s for s in sequences if s.meta.get("object") == obj]
-        r = sweep(subset, (0.25,), target, quiet_reset_s)[0]
+        r = sweep(subset, (0.25,), quiet_reset_s)[0]
         per_object[obj] = {
             "n_trials": len(subset),
             "accuracy": r.accuracy,
@@ -167,10 +167,7 @@ def build_report(
         },
         "per_object_at_0.25": per_object,
         "identification_by_rise_at_0.25": identification_by_rise(sequences, quiet_reset_s),
-        "sprt": [
-            sprt_summary(sequences, target, a, dependence_frames, quiet_reset_s)
-            for a in SPRT_ALPHAS
-        ],
+        "sprt": [sprt_summary(sequences, a, dependence_frames) for a in SPRT_ALPHAS],
     }
     return report
 
@@ -196,6 +193,44 @@ def _friction_line(b: dict[str, Any] | None) -> list[str]:
             f"{k} {v['dropped']}/{v['above_limit']}" for k, v in dirs.items()
         )
     return [line]
+
+
+def _live_lines(live: dict[str, Any] | None) -> list[str]:
+    """report.md's section on the trials run live (releasing on, the configured rule)."""
+    if not live:
+        return []
+
+    def num(x: float | None, spec: str = ".3f", scale: float = 1.0) -> str:
+        return "-" if x is None or not math.isfinite(x) else f"{scale * x:{spec}}"
+
+    def row(name: str, m: dict[str, Any]) -> str:
+        on, det = m["release_time_after_onset_s"], m["release_time_after_detection_s"]
+        return (
+            f"| {name} | {m['n_trials']} | {num(m['handover_success_rate'], '.1f', 100)} "
+            f"| {m['false_releases']} of {m['n_must_not_release_phases']} "
+            f"| {m['drops']} | {num(on['mean'])} ({num(on['mean_plus_3sd'])}) "
+            f"| {num(det['mean'])} ({num(det['mean_plus_3sd'])}) |"
+        )
+
+    out = [
+        "",
+        "## Live, as the receiver sees it",
+        "",
+        f"{live['n_live']} trials run live (releasing on, the configured rule); a handover "
+        "succeeds only when the receiver takes the object, a release it cannot take is a drop; "
+        "a sequence's phases before its pull count among those that must not release. "
+        f"Not held at calibration (left out of the rates): {live['n_not_held_at_calibration']}; "
+        f"failed with an error: {live['n_failed']}. The offline replay of their recordings "
+        "decided the same, on the same frame, in "
+        f"{num(live['live_offline_agreement'], '.1f', 100)} % "
+        f"of {live['n_live_compared']}.",
+        "",
+        "| shape | trials | handed over (%) | false releases | drops | release after onset, "
+        "mean (mean + 3 sd) (s) | after detection (s) |",
+        "|---|---|---|---|---|---|---|",
+        row("all", live),
+    ]
+    return out + [row(k, v) for k, v in live["by_shape"].items()]
 
 
 def _clean(x: Any) -> Any:
@@ -310,8 +345,9 @@ def write_report(report: dict[str, Any], classes: Sequence[str], out: Path) -> l
         ),
         *_friction_line(report.get("bumps_vs_friction_limit")),
         f"- Sect. 3.3 sequences: {report['sequence_trials']}",
+        *_live_lines(report.get("live")),
         "",
-        "## The t_th rule",
+        "## The t_th rule (offline: every trial replayed at each t_th)",
         "",
         "| t_th (s) | accuracy (%) | false releases (%) | 95% upper bound (%) | pulls released (%) "
         "| release time mean (s) | id. time mean (s) | mean + 3 sd (s) "

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import json
 import math
+import traceback
 from contextlib import ExitStack
+from dataclasses import dataclass, field, replace
 from functools import partial
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -13,6 +15,7 @@ import numpy as np
 
 from letgo.classifier import GaussianDirectionClassifier
 from letgo.controller import ControllerConfig
+from letgo.evaluation import DecisionSequence
 from letgo.execution import Executor, ProcessExecutor, Progress, map_trials
 from letgo.sim.handover import SimConfig, TrialResult, decision_fields, run_trial
 from letgo.sim.scenario import Scenario, Trial
@@ -31,6 +34,25 @@ def trial_seeds(scenario: Scenario) -> list[int]:
 
 
 def _run(args: tuple, live: LiveView | None = None) -> TrialResult:
+    """One trial; an exception becomes the trial's ``error`` (with its traceback), so a
+    campaign writes every other trial before it reports the failures."""
+    try:
+        return _run_trial(args, live)
+    except Exception:
+        trial, index = args[0], args[1]
+        return failed_result(trial, index, traceback.format_exc())
+
+
+def failed_result(trial: Trial, index: int, error: str) -> TrialResult:
+    """The result of a trial that ended in ``error``: nothing measured."""
+    return TrialResult(
+        trial=index, name=trial.name, label=trial.label, object=trial.object.shape,
+        released=False, release_time=None, dropped=False, taken=False, false_release=False,
+        peak_contact_force_N=math.nan, peak_joint_effort_Nm=math.nan, fault=None, error=error,
+    )  # fmt: skip
+
+
+def _run_trial(args: tuple, live: LiveView | None) -> TrialResult:
     trial, index, seed, model_dict, ccfg, scfg, record_dir = args
     model = None if model_dict is None else GaussianDirectionClassifier.from_dict(model_dict)
     with ExitStack() as stack:
@@ -99,51 +121,129 @@ def write_results(results: list[TrialResult], out_dir: Path) -> Path:
     return path
 
 
+LIVE_EVERY_MAX = 10
+"""``letgo evaluate`` runs at least every tenth trial live (releasing on)."""
+
+
+@dataclass
+class Evaluation:
+    """What ``letgo evaluate`` measured.
+
+    Attributes:
+        sequences: every trial's decision sequence, recorded with releasing disabled (or by a
+            live run that did not release, whose frames are the same), for the offline sweep.
+        drops: drops among the trials that must not release, in those recordings.
+        live: the trials run live (releasing on, the configuration's own rule):
+            ``(index into sequences or None, trial, result)``; None where the trial has no
+            sequence (not held at calibration, or an error).
+        failed: the results of trials that ended in an error (never in ``sequences``).
+        not_held: results of trials whose grasp did not hold the object at calibration.
+    """
+
+    sequences: list[DecisionSequence]
+    drops: int
+    live: list[tuple[int | None, Trial, TrialResult]] = field(default_factory=list)
+    failed: list[TrialResult] = field(default_factory=list)
+    not_held: list[TrialResult] = field(default_factory=list)
+
+
+def _check_live_every(live_every: int) -> None:
+    if not 1 <= live_every <= LIVE_EVERY_MAX:
+        raise ValueError(f"live_every must be 1 to {LIVE_EVERY_MAX}, got {live_every}")
+
+
 def evaluate_scenarios(
     scenarios: list[Scenario],
     model: GaussianDirectionClassifier,
     controller_config: ControllerConfig,
     executor: Executor | None = None,
     progress: Progress | None = None,
-) -> tuple[list, int]:
-    """Simulate every trial once with releasing disabled and return its decision sequences
-    (for the offline sweep of release rules) and the number of drops in trials that must not
-    release (with releasing disabled, a strong backward pull may take the object out of the
-    hand: that is a handover, not a drop)."""
-    from dataclasses import replace
-
-    never = replace(controller_config.for_model(model), t_th_s=1e9, release_rule="t_th")
+    live_every: int = 1,
+) -> Evaluation:
+    """Run every ``live_every``-th trial of each scenario live (releasing on) and the others
+    with releasing disabled; a live trial that released runs again with releasing disabled.
+    A live trial that did not release serves as its own recording: until a release the
+    efforts, and so the physics, do not depend on the release rule."""
+    _check_live_every(live_every)
+    config = controller_config.for_model(model)
+    never = replace(config, t_th_s=1e9, release_rule="t_th")
     md = model.to_dict()
-    # One map over all scenarios' trials: no pool drained (or Ray instance started) per file.
-    jobs = [job for sc in scenarios for job in _jobs(sc, md, never, None)]
-    results = map_trials(_run, jobs, executor, progress)
-    return _sequences([(job[0], r) for job, r in zip(jobs, results, strict=True)], model, never)
+    rows = [
+        (trial, index, seed)
+        for sc in scenarios
+        for index, (trial, seed) in enumerate(zip(sc.trials, trial_seeds(sc), strict=True))
+    ]
+    files = [f for f, sc in enumerate(scenarios) for _ in sc.trials]
+    live = [k % live_every == 0 for _, k, _ in rows]  # every live_every-th of each file
+    first = map_trials(
+        _run, [(t, i, s, md, config if go else never, None, None) for (t, i, s), go
+               in zip(rows, live, strict=True)], executor, progress,
+    )  # fmt: skip
+    again = [k for k, r in enumerate(first) if live[k] and r.released]
+    rerun = map_trials(_run, [(*rows[k], md, never, None, None) for k in again], executor, progress)
+    recorded = list(first)
+    for k, r in zip(again, rerun, strict=True):
+        recorded[k] = r
+    out = _evaluation([(rows[k][0], r) for k, r in enumerate(recorded)], model, config)
+    position = _positions(recorded)
+    for k, at in enumerate(position):
+        if at is not None:  # which scenario file (--scenarios A B: 0, 1), for trials.jsonl
+            out.sequences[at].meta["scenario"] = files[k]
+    out.live = [(position[k], rows[k][0], first[k]) for k in range(len(rows)) if live[k]]
+    return out
 
 
-def _sequences(
+def _positions(results: list[TrialResult]) -> list[int | None]:
+    """Each result's index among the sequences :func:`_evaluation` makes (None: it has none)."""
+    out: list[int | None] = []
+    n = 0
+    for r in results:
+        usable = r.error is None and r.held_at_calibration
+        out.append(n if usable else None)
+        n += usable
+    return out
+
+
+def _evaluation(
     pairs: list[tuple[Trial, TrialResult]],
     model: GaussianDirectionClassifier,
-    never: ControllerConfig,
-) -> tuple[list, int]:
-    """The trials' decision sequences and the drops among those that must not release."""
+    config: ControllerConfig,
+) -> Evaluation:
+    """The trials' decision sequences, the drops among those that must not release (with
+    releasing disabled, a strong backward pull may take the object out of the hand: that is
+    a handover, not a drop), the failed trials and those not held at calibration."""
     from letgo.sim.protocol import decision_sequence
 
-    sequences, drops = [], 0
+    out = Evaluation([], 0)
     for trial, r in pairs:
-        seq = decision_sequence(
-            trial, r, model.classes, never.release_direction, never.min_pull_N,
-            never.release_min_event_frames, never.release_max_angle_deg,
-            never.release_needs_contact, never.locked_directions(), never.release_lock_after_s,
-        )  # fmt: skip
-        sequences.append(seq)
-        drops += r.dropped and not seq.must_release
-    return sequences, drops
+        if r.error is not None:
+            out.failed.append(r)
+        elif not r.held_at_calibration:
+            out.not_held.append(r)
+        else:
+            seq = decision_sequence(trial, r, model.classes, config)
+            out.sequences.append(seq)
+            out.drops += r.dropped and not seq.must_release
+    return out
 
 
-def _replayed(args: tuple[str, dict, ControllerConfig, bool]) -> tuple[Trial, TrialResult]:
+def _skipped_result(row: dict) -> TrialResult:
+    """A dataset row that has no handover to replay, as a result."""
+    return TrialResult(
+        trial=int(row["trial"]), name=row.get("name"), label=row.get("label"),
+        object=row["object"], released=False, release_time=None, dropped=bool(row["dropped"]),
+        taken=False, false_release=False, peak_contact_force_N=math.nan,
+        peak_joint_effort_Nm=math.nan, fault=None,
+        held_at_calibration=bool(row.get("held_at_calibration", True)), error=row.get("error"),
+    )  # fmt: skip
+
+
+def _replayed(
+    args: tuple[str, dict, ControllerConfig, bool, int],
+) -> tuple[Trial, TrialResult]:
     from letgo.sim.training import replay_steps
 
-    path, model_dict, config, dropped = args
+    path, model_dict, config, dropped, index = args
     model = GaussianDirectionClassifier.from_dict(model_dict)
     trial, steps = replay_steps(Path(path), config, model)
     if not steps:
@@ -152,7 +252,7 @@ def _replayed(args: tuple[str, dict, ControllerConfig, bool]) -> tuple[Trial, Tr
     series: dict[str, list] = {k: [row[k] for row in rows] for k in rows[0]}
     released = any(r.released for r in steps)
     result = TrialResult(
-        trial=-1, name=trial.name, label=trial.label, object=trial.object.shape,
+        trial=index, name=trial.name, label=trial.label, object=trial.object.shape,
         released=released, release_time=None, dropped=dropped, taken=False,
         false_release=False, peak_contact_force_N=math.nan, peak_joint_effort_Nm=math.nan,
         fault=None, series=series,
@@ -200,10 +300,12 @@ def evaluate_dataset(
     controller_config: ControllerConfig,
     executor: Executor | None = None,
     progress: Progress | None = None,
-) -> tuple[list, int]:
+    live_every: int = LIVE_EVERY_MAX,
+) -> Evaluation:
     """:func:`evaluate_scenarios` on a collected dataset (``letgo collect``) instead of new
     simulations: each recording is replayed through the core with ``model`` and releasing
-    disabled.
+    disabled, and every ``live_every``-th trial is simulated again live (its seed from the
+    dataset's scenario seed, as ``letgo simulate`` draws it).
 
     The same numbers for a fraction of the time: with releasing disabled the efforts do not
     depend on the model (Eq. 2 and the grip reflex read the forces only), so a recording made
@@ -211,16 +313,31 @@ def evaluate_dataset(
     recorded dataset serves any number of models and release settings. Drops are the ones
     recorded (``dataset.json``). The recordings must have been collected with the same
     effort-side settings (``force_gain``, the grip reflex) as ``controller_config``."""
-    from dataclasses import replace
-
     from letgo.sim.training import DATASET_INDEX
 
-    never = replace(controller_config.for_model(model), t_th_s=1e9, release_rule="t_th")
+    _check_live_every(live_every)
+    config = controller_config.for_model(model)
+    never = replace(config, t_th_s=1e9, release_rule="t_th")
     index = json.loads((dataset / DATASET_INDEX).read_text())
     check_effort_settings(index.get("controller_config"), never, dataset)
     md = model.to_dict()
+    everything = index["trials"]
+    skipped = [r for r in everything if r.get("error") or not r.get("held_at_calibration", True)]
+    rows = [r for r in everything if r not in skipped]
     jobs = [
-        (str(dataset.resolve() / row["file"]), md, never, bool(row["dropped"]))
-        for row in index["trials"]
+        (str(dataset.resolve() / row["file"]), md, never, bool(row["dropped"]), int(row["trial"]))
+        for row in rows
     ]
-    return _sequences(map_trials(_replayed, jobs, executor, progress), model, never)
+    pairs = map_trials(_replayed, jobs, executor, progress)
+    out = _evaluation(pairs, model, config)
+    for r in skipped:  # recorded at collection: failed, or the grasp did not hold the object
+        (out.failed if r.get("error") else out.not_held).append(_skipped_result(r))
+    seeds = np.random.SeedSequence(index["seed"]).generate_state(len(everything))
+    chosen = [k for k, row in enumerate(rows) if int(row["trial"]) % live_every == 0]
+    live = map_trials(
+        _run, [(pairs[k][0], int(rows[k]["trial"]), int(seeds[int(rows[k]["trial"])]), md,
+                config, None, None) for k in chosen], executor, progress,
+    )  # fmt: skip
+    position = _positions([r for _, r in pairs])
+    out.live = [(position[k], pairs[k][0], r) for k, r in zip(chosen, live, strict=True)]
+    return out

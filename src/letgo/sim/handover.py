@@ -33,6 +33,7 @@ import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
+from letgo.calibration import CalibrationError
 from letgo.classifier import GaussianDirectionClassifier
 from letgo.controller import ControllerConfig, HandoverController, StepResult
 from letgo.frames import FINGERS, N_JOINTS, SensorFrame
@@ -108,6 +109,10 @@ class TrialResult:
     peak_contact_force_N: float
     peak_joint_effort_Nm: float
     fault: str | None
+    held_at_calibration: bool = True
+    """False: the grasp lost the object before the handover began (an outcome, no error)."""
+    error: str | None = None
+    """The traceback of a trial that failed (``letgo.sim.campaign``); nothing else is set."""
     series: dict[str, Any] = field(default_factory=dict)
     steps: list[StepResult] = field(default_factory=list, repr=False)
 
@@ -131,6 +136,9 @@ def decision_fields(r: StepResult) -> dict[str, Any]:
         "pull_cos": r.pull_cos,
         "in_contact": r.in_contact,
         "struck": r.struck,
+        "release_input": r.release_input,
+        "release_event": r.release_event,
+        "new_episode": r.new_episode,
     }
 
 
@@ -369,13 +377,26 @@ def run_trial(
             recorder.write_frame(frame)
         if t >= -cfg.calibration_s - 1e-9:
             calib.append(frame)
-    ctl.calibrate(calib, hold_efforts_Nm=sim.grasp_efforts_Nm)
+    try:
+        if sim.object_height_drop_m() >= cfg.drop_height_m:
+            raise CalibrationError("the object fell out of the grasp before calibration ended")
+        ctl.calibrate(calib, hold_efforts_Nm=sim.grasp_efforts_Nm)
+    except CalibrationError as exc:  # the grasp could not hold this object: an outcome
+        if recorder is not None:
+            recorder.update_metadata({"held_at_calibration": False, "calibration": str(exc)})
+        return TrialResult(
+            trial=index, name=trial.name, label=trial.label, object=trial.object.shape,
+            released=False, release_time=None, dropped=True, taken=False, false_release=False,
+            peak_contact_force_N=math.nan, peak_joint_effort_Nm=math.nan, fault=str(exc),
+            held_at_calibration=False,
+        )  # fmt: skip
     # 3. Handover.
     t_end = max(p.end for p in trial.perturbations) + cfg.tail_s
     series: dict[str, list[Any]] = {
         k: [] for k in ("t", "force_E_N", "true_force_N", "load_change", "event", "posterior",
                         "direction", "pull_N", "object_pos_m", "efforts_Nm", "classified",
-                        "pull_cos", "in_contact", "struck")
+                        "pull_cos", "in_contact", "struck", "release_input", "release_event",
+                        "new_episode")
     }  # fmt: skip
     steps: list[StepResult] = []
     release_t: float | None = None

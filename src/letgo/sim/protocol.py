@@ -11,15 +11,14 @@ on the pull only.
 from __future__ import annotations
 
 import itertools
-import math
 from typing import Any
 
 import numpy as np
 
+from letgo.controller import ControllerConfig
 from letgo.evaluation import DecisionSequence
-from letgo.release import STRUCK
 from letgo.sim.handover import TrialResult, grasp_friction_limit_N
-from letgo.sim.scenario import Scenario, Trial, parse_scenario
+from letgo.sim.scenario import Perturbation, Scenario, Trial, parse_scenario
 
 PULL_CLASSES = ("back", "front", "up", "down")
 GRASP_FORCE_RANGE_N = (1.7, 2.3)
@@ -129,54 +128,40 @@ def protocol_scenario(
     return parse_scenario({"seed": seed, "trials": trials})
 
 
+MUST_RELEASE = ("back", "sequence")
+"""Labels of the trials that must release: a backward pull, a Sect. 3.3 sequence."""
+
+
+def must_release(trial: Trial) -> bool:
+    """Whether releasing is right in this trial (on its labelled pull only)."""
+    return trial.label in MUST_RELEASE
+
+
+def labelled_perturbation(trial: Trial) -> Perturbation:
+    """The perturbation a trial's label names: a sequence's last (its pull), else its first."""
+    return trial.perturbations[-1 if trial.label == "sequence" else 0]
+
+
 def decision_sequence(
-    trial: Trial,
-    result: TrialResult,
-    classes: tuple[str, ...],
-    release_direction: str = "back",
-    min_pull_N: float = 0.0,
-    min_event_frames: int = 1,
-    max_angle_deg: float | None = None,
-    needs_contact: bool = False,
-    lock_on: tuple[str, ...] = (),
-    lock_after_s: float | None = None,
+    trial: Trial, result: TrialResult, classes: tuple[str, ...], config: ControllerConfig
 ) -> DecisionSequence:
-    """A trial's per-frame decisions and its ground truth."""
+    """A trial's per-frame decisions and its ground truth; ``config``: the settings it ran
+    with (the evaluation rebuilds its release rule from them)."""
     label = trial.label or "unlabelled"
     s = result.series
-    n = len(s["t"])
-    logp = np.full((n, len(classes)), np.nan)
+    logp = np.full((len(s["t"]), len(classes)), np.nan)
     for i, p in enumerate(s["posterior"]):
         if p is not None:
             logp[i] = np.log(np.maximum(p, 1e-300))
-    last = trial.perturbations[-1]
-    must_release = label in ("back", "sequence")
-    labelled = last if label == "sequence" else trial.perturbations[0]
-    onset = labelled.onset
+    labelled = labelled_perturbation(trial)
     # The frames the classifier updated on: event frames (the paper), or every frame of an
-    # episode (ControllerConfig.classify_on="episode"); series without the flag are the former.
-    classified = s.get("classified") or s["event"]
+    # episode (ControllerConfig.classify_on="episode").
+    classified = s["classified"]
     directions = [d if c else None for d, c in zip(s["direction"], classified, strict=True)]
-    # The controller's pull gate (ControllerConfig.min_pull_N) as its release rule saw it.
-    min_cos = -math.inf if max_angle_deg is None else math.cos(math.radians(max_angle_deg))
-    cosines = s.get("pull_cos") or [1.0] * n
-    contact = s.get("in_contact") or [True] * n
-    struck = s.get("struck") or [False] * n  # the grip reflex stops h* from counting
-    gated = [
-        STRUCK
-        if hit and d is not None
-        else "<weak>"
-        if d == release_direction
-        and (pull < min_pull_N or c < min_cos or (needs_contact and not touching))
-        else d
-        for d, pull, c, touching, hit in zip(
-            directions, s["pull_N"], cosines, contact, struck, strict=True
-        )
-    ]
     return DecisionSequence(
         label=label,
-        onset_s=onset,
-        must_release=must_release,
+        onset_s=labelled.onset,
+        must_release=must_release(trial),
         t_s=np.asarray(s["t"], dtype=np.float64),
         event=np.asarray(s["event"], dtype=bool),
         direction=directions,
@@ -185,6 +170,7 @@ def decision_sequence(
         meta={
             "object": trial.object.shape,
             "name": trial.name,
+            "trial": result.trial,
             "dropped": result.dropped,
             "rise_s": labelled.rise,
             "magnitude": labelled.magnitude,
@@ -192,9 +178,9 @@ def decision_sequence(
             "direction": labelled.direction if isinstance(labelled.direction, str) else None,
             "friction_limit_N": grasp_friction_limit_N(trial),
         },
-        release_direction=gated,
         classified=np.asarray(classified, dtype=bool),
-        min_event_frames=min_event_frames,
-        release_lock=tuple(lock_on),  # ControllerConfig.locked_directions(): without h*
-        release_lock_after_s=lock_after_s,
+        config=config,
+        release_input=list(s["release_input"]),
+        release_event=np.asarray(s["release_event"], dtype=bool),
+        new_episode=np.asarray(s["new_episode"], dtype=bool),
     )

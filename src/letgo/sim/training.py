@@ -252,10 +252,17 @@ def _collect_one(args: tuple[Trial, int, int, str, ControllerConfig, SimConfig])
     from letgo.recording import RecordingWriter
 
     trial, index, seed, path, ccfg, scfg = args
-    with RecordingWriter(path, {"dataset": "letgo collect"}) as rec:
-        result = run_trial(trial, index, seed, None, ccfg, scfg, recorder=rec)
-    return {"file": Path(path).name, "trial": index, "name": trial.name, "label": trial.label,
-            "object": trial.object.shape, "dropped": result.dropped}  # fmt: skip
+    row = {"file": Path(path).name, "trial": index, "name": trial.name, "label": trial.label,
+           "object": trial.object.shape}  # fmt: skip
+    try:
+        with RecordingWriter(path, {"dataset": "letgo collect"}) as rec:
+            result = run_trial(trial, index, seed, None, ccfg, scfg, recorder=rec)
+    except Exception:  # written down, and the campaign goes on (letgo collect exits 1)
+        import traceback
+
+        return {**row, "dropped": False, "held_at_calibration": False,
+                "error": traceback.format_exc()}  # fmt: skip
+    return {**row, "dropped": result.dropped, "held_at_calibration": result.held_at_calibration}
 
 
 def collect_dataset(

@@ -1,0 +1,150 @@
+"""Handover outcomes as the receiver sees them, from trials run live (releasing on).
+
+A must-release trial succeeds only when the receiver takes the object; a release the receiver
+cannot take is a drop. A must-not-release trial fails on a release or a drop at any time; a
+Sect. 3.3 sequence fails the same way when it releases before its pull. Trials whose grasp
+did not hold the object at calibration are counted apart: no handover began.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from letgo.evaluation import DecisionSequence, release_time
+from letgo.sim.handover import SimConfig, TrialResult
+from letgo.sim.protocol import labelled_perturbation, must_release
+from letgo.sim.scenario import Trial
+
+LIVE_HEADLINE = (
+    "handover_success_rate", "false_release_rate", "drop_rate", "release_time_after_onset_s",
+    "release_time_after_detection_s", "by_shape", "live_offline_agreement",
+)  # fmt: skip
+"""The live measures report.json carries at its top level (all of them under ``live``)."""
+
+LiveTrial = tuple[int | None, Trial, TrialResult]
+"""``letgo.sim.campaign.Evaluation.live``: (index of its sequence or None, trial, result)."""
+
+
+def _first_detection_s(result: TrialResult, onset_s: float) -> float | None:
+    """The first frame at or after ``onset_s`` whose load-force change was an event."""
+    s = result.series
+    return next(
+        (t for t, ev in zip(s["t"], s["event"], strict=True) if ev and t >= onset_s - 1e-9), None
+    )
+
+
+def _mean_3sd(values: Sequence[float]) -> dict[str, float]:
+    v = np.asarray(values, dtype=np.float64)
+    if not len(v):
+        return {"mean": math.nan, "mean_plus_3sd": math.nan}
+    return {"mean": float(v.mean()), "mean_plus_3sd": float(v.mean() + 3 * v.std())}
+
+
+def _measures(rows: Sequence[tuple[Trial, TrialResult]]) -> dict[str, Any]:
+    """The receiver's measures over live trials held at calibration (module docstring)."""
+    n_release = taken = n_no = false = dropped = 0
+    onset_times, detection_times = [], []
+    for trial, r in rows:
+        pull = labelled_perturbation(trial)
+        dropped += r.dropped or (r.released and not r.taken)
+        if must_release(trial):
+            n_release += 1
+            early = r.released and r.release_time is not None and r.release_time < pull.onset
+            if trial.label == "sequence":  # its phases before the pull must not release
+                n_no += 1
+                false += early
+            if r.taken and not early:
+                taken += 1
+                assert r.release_time is not None
+                onset_times.append(r.release_time - pull.onset)
+                seen = _first_detection_s(r, pull.onset)
+                if seen is not None:
+                    detection_times.append(r.release_time - seen)
+        else:
+            n_no += 1
+            false += r.released
+    return {
+        "n_trials": len(rows),
+        "n_must_release": n_release,
+        "handover_success_rate": taken / n_release if n_release else math.nan,
+        "false_release_rate": false / n_no if n_no else math.nan,
+        "false_releases": false,
+        "n_must_not_release_phases": n_no,
+        "drop_rate": dropped / len(rows) if rows else math.nan,
+        "drops": dropped,
+        "release_time_after_onset_s": _mean_3sd(onset_times),
+        "release_time_after_detection_s": _mean_3sd(detection_times),
+    }
+
+
+def live_report(
+    live: Sequence[LiveTrial],
+    sequences: Sequence[DecisionSequence],
+    frame_period_s: float = SimConfig().frame_period_s,
+) -> dict[str, Any]:
+    """report.json's live measures at the configuration's own rule: the receiver's measures
+    (:func:`_measures`), overall and ``by_shape``, and ``live_offline_agreement``: the share
+    of live trials whose release decision and time (within one frame) the offline replay of
+    their recording (:func:`letgo.evaluation.release_time`) reproduces."""
+    held = [(t, r) for _, t, r in live if r.error is None and r.held_at_calibration]
+    out = _measures(held)
+    out["by_shape"] = {
+        shape: {
+            **_measures([(t, r) for t, r in held if t.object.shape == shape]),
+            "n_not_held_at_calibration": sum(
+                1 for _, t, r in live if t.object.shape == shape and not r.held_at_calibration
+            ),
+        }
+        for shape in sorted({t.object.shape for _, t, _ in live})
+    }
+    agree = compared = 0
+    disagreements = []
+    for at, trial, r in live:
+        if at is None or r.error is not None or not r.held_at_calibration:
+            continue
+        offline = release_time(sequences[at])
+        compared += 1
+        same = (offline is None) == (r.release_time is None) and (
+            offline is None or abs(offline - r.release_time) <= frame_period_s + 1e-6  # type: ignore[operator]
+        )
+        agree += same
+        if not same:
+            disagreements.append(
+                {
+                    "trial": r.trial,
+                    "name": trial.name,
+                    "live_s": r.release_time,
+                    "offline_s": offline,
+                }
+            )
+    out["n_live"] = len(live)
+    out["n_live_compared"] = compared
+    out["live_offline_agreement"] = agree / compared if compared else math.nan
+    out["live_offline_disagreements"] = disagreements
+    out["n_not_held_at_calibration"] = sum(1 for _, _, r in live if not r.held_at_calibration)
+    out["n_failed"] = sum(1 for _, _, r in live if r.error is not None)
+    return out
+
+
+def trial_rows(sequences: Sequence[DecisionSequence]) -> list[dict[str, Any]]:
+    """``trials.jsonl``: every trial's offline outcome at the configuration's ``t_th``;
+    ``release_time_s`` on the clock of ``letgo simulate``'s ``release_time``."""
+    rows = []
+    for s in sequences:
+        t = release_time(s)
+        rows.append(
+            {
+                "trial": s.meta.get("trial"),
+                "scenario": s.meta.get("scenario", 0),
+                "name": s.meta.get("name"),
+                "object": s.meta.get("object"),
+                "must_release": s.must_release,
+                "released": t is not None,
+                "release_time_s": t,
+            }
+        )
+    return rows

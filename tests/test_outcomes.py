@@ -1,0 +1,81 @@
+"""Outcomes as the receiver sees them (live), and trials that cannot run: an object the grasp
+cannot hold is an outcome; an error is written down and makes the command fail at the end."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import pytest
+import yaml
+
+from conftest import RESULTS_MODEL
+from letgo.cli import main
+from letgo.sim.handover import TrialResult
+from letgo.sim.outcomes import live_report
+from letgo.sim.scenario import parse_scenario
+
+PULL = {"kind": "pull", "direction": "back", "magnitude": 3.0, "onset": 0.5, "duration": 1.5,
+        "rise": 0.3}  # fmt: skip
+FRONT = {"kind": "pull", "direction": "front", "magnitude": 2.0, "onset": 0.5, "duration": 1.0}
+
+
+def _result(label: str, released: bool, taken: bool, at_s: float | None, dropped=False):
+    series = {"t": [0.5, 0.6, 0.7], "event": [False, True, True]}
+    return TrialResult(
+        trial=0, name=label, label=label, object="cube", released=released,
+        release_time=at_s, dropped=dropped, taken=taken, false_release=released and not taken,
+        peak_contact_force_N=1.0, peak_joint_effort_Nm=0.1, fault=None, series=series,
+    )  # fmt: skip
+
+
+def test_success_is_taken_and_a_sequence_that_releases_before_its_pull_fails() -> None:
+    sc = parse_scenario({"seed": 0, "trials": [
+        {"label": "back", "object": {"shape": "cube", "mass": 0.05}, "perturbations": [PULL]},
+        {"label": "back", "object": {"shape": "sphere", "mass": 0.05}, "perturbations": [PULL]},
+        {"label": "front", "object": {"shape": "cube", "mass": 0.05}, "perturbations": [FRONT]},
+        {"label": "sequence", "object": {"shape": "cube", "mass": 0.05},
+         "perturbations": [FRONT, {**PULL, "onset": 3.0}]},
+    ]})  # fmt: skip
+    t = sc.trials
+    live = [
+        (None, t[0], _result("back", True, True, 0.9)),  # taken: 0.4 s after onset
+        (None, t[1], _result("back", True, False, 0.9, dropped=True)),  # released, not taken
+        (None, t[2], _result("front", False, False, None)),
+        (None, t[3], _result("sequence", True, False, 1.0, dropped=True)),  # before its pull
+    ]
+    r = live_report(live, [])
+    assert r["handover_success_rate"] == pytest.approx(1 / 3)
+    # must-not-release: the front pull, and the sequence's phases before its pull
+    assert r["n_must_not_release_phases"] == 2 and r["false_release_rate"] == 0.5
+    assert r["drop_rate"] == 0.5
+    assert r["release_time_after_onset_s"]["mean"] == pytest.approx(0.4)
+    assert r["release_time_after_detection_s"]["mean"] == pytest.approx(0.3)  # event at 0.6 s
+    assert r["by_shape"]["sphere"]["handover_success_rate"] == 0.0
+    assert r["by_shape"]["cube"]["handover_success_rate"] == 0.5
+    assert math.isnan(r["live_offline_agreement"])  # nothing to compare
+
+
+def test_simulate_writes_every_trial_then_fails_on_errors(tmp_path: Path, capsys) -> None:
+    trials = [
+        {"name": "heavy", "label": "back", "object": {"shape": "cube", "mass": 0.5},
+         "perturbations": [PULL]},
+        # a size the stored grasp was not found for: the trial fails with an error
+        {"name": "broken", "label": "back",
+         "object": {"shape": "cube", "mass": 0.05, "size": [0.05, 0.05, 0.05]},
+         "perturbations": [PULL]},
+        {"name": "light", "label": "back", "object": {"shape": "cube", "mass": 0.05},
+         "perturbations": [PULL]},
+    ]  # fmt: skip
+    path = tmp_path / "s.yaml"
+    path.write_text(yaml.safe_dump({"seed": 3, "trials": trials}))
+    out = tmp_path / "out"
+    args = ["simulate", str(path), "--model", str(RESULTS_MODEL), "--workers", "1"]
+    assert main([*args, "--out", str(out)]) == 1
+    rows = [json.loads(x) for x in (out / "results.jsonl").read_text().splitlines()]
+    assert [r["name"] for r in rows] == ["heavy", "broken", "light"]
+    assert rows[0]["held_at_calibration"] is False and rows[0]["error"] is None
+    assert "object.size" in rows[1]["error"]
+    assert rows[2]["taken"] and rows[2]["error"] is None
+    assert "1 trial(s) failed" in capsys.readouterr().out
