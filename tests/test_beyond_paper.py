@@ -421,3 +421,26 @@ def test_the_controller_runs_the_sequential_rule_the_evaluation_replays(trained)
     # t_th = inf holds whatever the rule (the ROS node's state while no goal is active).
     idle = controller(model, tare, calib, release_rule="sequential", t_th_s=math.inf)
     assert not any(idle.step(f).released for f in frames)
+
+
+def test_the_papers_method_as_the_paper_states_it_beside_the_paper_like_baseline() -> None:
+    """``paper()``: five events, Eq. 7-8 without forgetting or floor, no letgo gate;
+    ``paper_like()`` keeps letgo's classifier details on the paper's pipeline."""
+    from letgo.sim.training import RELAX, _classifier
+
+    strict, like = ControllerConfig.paper(), ControllerConfig.paper_like()
+    assert (strict.posterior_forgetting, strict.posterior_floor, strict.min_pull_N) == (1.0, 0, 0)
+    assert not strict.training_relax_class and like.training_relax_class
+    assert like.posterior_forgetting < 1.0 and like.min_pull_N > 0
+    for cfg in (strict, like):  # the rest of the paper's pipeline is shared
+        assert (cfg.feature_set, cfg.classify_on, cfg.release_lock_directions) == (
+            "angles", "events", ()
+        )  # fmt: skip
+        assert cfg.impact_rate_N_per_s is None and not cfg.release_needs_contact
+    assert tuple(_classifier(strict).classes) == DEFAULT_CLASSES
+    assert RELAX in _classifier(like).classes
+    model, tare, calib = train_synthetic_model(3)
+    ctl = HandoverController(model=model, config=ControllerConfig.paper().for_model(model))
+    ctl.tare(tare)
+    ctl.calibrate(calib)
+    assert (ctl._p.bayes.forgetting, ctl._p.bayes.floor) == (1.0, 0.0)

@@ -91,7 +91,12 @@ def _config(args: argparse.Namespace):
 
     from letgo.controller import ControllerConfig
 
-    base = ControllerConfig.paper() if getattr(args, "paper", False) else ControllerConfig()
+    if getattr(args, "paper", False):
+        base = ControllerConfig.paper()
+    elif getattr(args, "paper_like", False):
+        base = ControllerConfig.paper_like()
+    else:
+        base = ControllerConfig()
     overrides = {}
     for item in getattr(args, "set", None) or []:
         name, sep, value = item.partition("=")
@@ -506,6 +511,21 @@ def _add_execution_args(p: argparse.ArgumentParser) -> None:
     )  # fmt: skip
 
 
+def _add_paper_args(p: argparse.ArgumentParser) -> None:
+    """``--paper`` and ``--paper-like`` (by default letgo's pipeline; a model runs with the
+    feature pipeline it was trained with)."""
+    group = p.add_mutually_exclusive_group()
+    group.add_argument(
+        "--paper", action="store_true",
+        help="the paper's method as it states it (five events, Eq. 7-8 without forgetting, "
+        "no letgo gate, lock or grip reflex; ControllerConfig.paper())",
+    )  # fmt: skip
+    group.add_argument(
+        "--paper-like", action="store_true",
+        help="the paper's pipeline with letgo's classifier details (ControllerConfig.paper_like())",
+    )  # fmt: skip
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="letgo", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -566,10 +586,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_execution_args(train)
     _add_config_args(train)
     train.add_argument("--out", required=True)
-    train.add_argument(
-        "--paper", action="store_true",
-        help="the paper's pipeline (angle features, event frames; ControllerConfig.paper())",
-    )  # fmt: skip
+    _add_paper_args(train)
     train.set_defaults(func=_cmd_train)
 
     protocol = sub.add_parser("protocol", help="write the evaluation protocol's scenario file")
@@ -587,11 +604,7 @@ def build_parser() -> argparse.ArgumentParser:
     source.add_argument(
         "--dataset", help="replay a collected dataset (letgo collect) instead of simulating"
     )
-    ev.add_argument(
-        "--paper", action="store_true",
-        help="the paper's method throughout (ControllerConfig.paper()); by default a model "
-        "runs with its own feature pipeline and letgo's release safeguards and grip reflex",
-    )  # fmt: skip
+    _add_paper_args(ev)
     ev.add_argument(
         "--live-every", type=int, choices=range(1, 11), metavar="N",
         help="also run every N-th trial live, releasing on (1-10; default: every trial with "

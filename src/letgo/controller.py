@@ -211,6 +211,9 @@ class ControllerConfig:
             many replicas with every finger's force change rotated by about
             ``training_rotation_deg`` and scaled by a log-normal factor of ``sigma``, so that a
             model trained on the cube carries to other contact geometries. 0 copies disables.
+        training_relax_class: beyond the paper, train a sixth class ``relax`` on the frames
+            of a pull's ramp-down (:data:`letgo.sim.training.RELAX`); the paper's five events
+            have none (:meth:`paper`).
         impact_rate_N_per_s: beyond the paper, a grip reflex: when the load force (newtons,
             as for ``min_pull_N``) changes faster than this between two consecutive frames,
             the object has been struck: the reference forces of Eq. 2 (feed-forward and
@@ -276,6 +279,7 @@ class ControllerConfig:
     training_augment_copies: int = 4
     training_rotation_deg: float = 45.0
     training_scale_sigma: float = 0.7
+    training_relax_class: bool = True
     impact_rate_N_per_s: float | None = 200.0
     impact_grip_gain: float = 1.5
     impact_hold_s: float = 0.15
@@ -285,10 +289,25 @@ class ControllerConfig:
 
     @classmethod
     def paper(cls, **changes: Any) -> ControllerConfig:
-        """The paper's method where letgo's defaults go beyond it: the angle features
+        """The paper's method, as close as the paper states it: the angle features
         (Sect. 2.4), classification on load-force-change frames only (Algorithm 1, line 14),
-        the plain ``t_th`` rule and one Gaussian per class with its own covariance
-        (Sect. 2.5). The other departures (``docs/design.md``) stay."""
+        its five events without letgo's ``relax`` class, Eq. 7-8 as a plain recursion (no
+        forgetting, no floor), one Gaussian per class with its own covariance (Sect. 2.5),
+        and the plain ``t_th`` rule with none of letgo's gates, lock or grip reflex (Sect.
+        2.6). What it cannot take from the paper stays letgo's: ``f_th`` on letgo's scale,
+        the episode reset after ``quiet_reset_s``, the covariance's small regularisation, the
+        effort law's gain (docs/design.md)."""
+        return cls.paper_like(
+            **{"posterior_forgetting": 1.0, "posterior_floor": 0.0, "min_pull_N": 0.0,
+               "training_relax_class": False, **changes}
+        )  # fmt: skip
+
+    @classmethod
+    def paper_like(cls, **changes: Any) -> ControllerConfig:
+        """The paper's pipeline with letgo's classifier details kept (posterior forgetting
+        and floor, the ``relax`` class, the ``min_pull_N`` gate): the angle features,
+        event frames, the plain ``t_th`` rule and one Gaussian per class. Beside
+        :meth:`paper` it shows which of those details matter."""
         base: dict[str, Any] = {
             "feature_set": "angles",
             "classify_on": "events",

@@ -76,7 +76,7 @@ RELAX_TAIL_S = 0.3
 
 
 def training_samples(
-    trial: Trial, result: TrialResult | Sequence[StepResult]
+    trial: Trial, result: TrialResult | Sequence[StepResult], relax: bool = True
 ) -> tuple[NDArray[np.float64], list[str]]:
     """Feature vectors of one training trial and their labels (see the module docstring).
 
@@ -99,7 +99,7 @@ def training_samples(
             elif r.classified and p.onset <= t < p.end - p.rise:
                 X.append(r.features)
                 y.append(label)
-            elif r.classified and p.end - p.rise <= t < p.end + RELAX_TAIL_S:
+            elif relax and r.classified and p.end - p.rise <= t < p.end + RELAX_TAIL_S:
                 X.append(r.features)
                 y.append(RELAX)
     dim = len(steps[0].features) if steps else 12
@@ -122,7 +122,7 @@ def fit_model(
 def _classifier(ccfg: ControllerConfig) -> GaussianDirectionClassifier:
     """An unfitted classifier for the features and fitting choices of ``ccfg``."""
     return GaussianDirectionClassifier(
-        TRAINING_CLASSES,
+        TRAINING_CLASSES if ccfg.training_relax_class else DEFAULT_CLASSES,
         regularization=ccfg.covariance_regularization,
         feature_names=FEATURE_SETS[ccfg.feature_set],
         pooling=ccfg.covariance_pooling,
@@ -166,7 +166,8 @@ def _run_one(
 ) -> tuple[NDArray, list[str], list[NDArray]]:
     trial, index, seed, ccfg, scfg = args
     result = run_trial(trial, index, seed, None, ccfg, scfg)
-    return (*training_samples(trial, result), pull_vectors(trial, result.steps, ccfg))
+    samples = training_samples(trial, result, ccfg.training_relax_class)
+    return (*samples, pull_vectors(trial, result.steps, ccfg))
 
 
 def train_model(
@@ -321,7 +322,8 @@ def _samples_from(
     args: tuple[Path, ControllerConfig],
 ) -> tuple[NDArray, list[str], list[NDArray]]:
     trial, steps = replay_steps(*args)
-    return (*training_samples(trial, steps), pull_vectors(trial, steps, args[1]))
+    samples = training_samples(trial, steps, args[1].training_relax_class)
+    return (*samples, pull_vectors(trial, steps, args[1]))
 
 
 def train_from_dataset(
