@@ -54,7 +54,10 @@ def test_protocol_and_evaluate_write_the_report(tmp_path: Path) -> None:
     model = train_model(training_scenario(seed=2, trials_per_class=2))
     model.save(tmp_path / "m.json")
     proto = tmp_path / "p.yaml"
-    assert main(["protocol", "--per-class", "1", "--shapes", "cube", "--out", str(proto)]) == 0
+    light = ["--masses", "0.05", "0.1"]  # all held by the protocol's squeeze
+    assert (
+        main(["protocol", "--per-class", "1", "--shapes", "cube", *light, "--out", str(proto)]) == 0
+    )
     out = tmp_path / "eval"
     assert (
         main(
@@ -83,7 +86,7 @@ def test_protocol_and_evaluate_write_the_report(tmp_path: Path) -> None:
         "sequence_false_releases",
     ):
         assert key in report
-    assert report["n_trials"] == 7 + 20  # one per class and object, 20 ordered pairs
+    assert report["n_trials"] == 8 + 20  # one per class and object, 20 ordered pairs
     assert set(report["confusion_by_tth"]["0.25"]) >= {"back", "front", "twist", "bump"}
     for name in ("report.md", "fig7_identification_time.png", "fig8_accuracy.png"):
         assert (out / name).stat().st_size > 500
@@ -97,7 +100,7 @@ def test_protocol_and_evaluate_write_the_report(tmp_path: Path) -> None:
     assert bumps["n_bumps"] == 1 and (out / "fig_bumps_friction.png").stat().st_size > 500
     (force_N, limit_N, _, _), trial = bumps["points"][0], _bump_trial(proto)
     assert force_N == trial.perturbations[0].magnitude
-    assert limit_N == pytest.approx(3.0 * trial.grasp_force)  # mu = 1 by default
+    assert limit_N == pytest.approx(3.0 * trial.object.friction * trial.grasp_force)
 
 
 def _bump_trial(protocol: Path):
@@ -112,7 +115,8 @@ def test_evaluate_on_a_collected_dataset_equals_simulating_it(tmp_path: Path) ->
     model = train_model(training_scenario(seed=3, trials_per_class=2))
     model.save(tmp_path / "m.json")
     proto = tmp_path / "p.yaml"
-    args = ["--per-class", "1", "--shapes", "cube", "--no-sequences", "--seed", "4"]
+    args = ["--per-class", "1", "--shapes", "cube", "--no-sequences", "--seed", "4",
+            "--masses", "0.05", "0.1"]  # fmt: skip
     assert main(["protocol", *args, "--out", str(proto)]) == 0
     assert main(["collect", "--scenario", str(proto), "--out", str(tmp_path / "data")]) == 0
     reports = []
@@ -126,12 +130,12 @@ def test_evaluate_on_a_collected_dataset_equals_simulating_it(tmp_path: Path) ->
         report.pop("command")
         reports.append(report)
         trials.append((out / "trials.jsonl").read_text())
-    assert reports[0]["n_trials"] == 7
+    assert reports[0]["n_trials"] == 8
     assert reports[0] == reports[1]
     assert trials[0] == trials[1]
-    assert reports[0]["live_offline_agreement"] == 1.0 and reports[0]["live"]["n_live"] == 7
+    assert reports[0]["live_offline_agreement"] == 1.0 and reports[0]["live"]["n_live"] == 8
     rows = [json.loads(line) for line in trials[0].splitlines()]
-    assert [r["trial"] for r in rows] == list(range(7))
+    assert [r["trial"] for r in rows] == list(range(8))
     assert {"name", "must_release", "released", "release_time_s"} <= set(rows[0])
 
 
@@ -150,7 +154,7 @@ def test_evaluate_paper_runs_the_papers_method_throughout(tmp_path: Path) -> Non
     assert all(s.config.locked_directions() == ("front", "up", "down") for s in ours.sequences)
     proto = tmp_path / "p.yaml"
     assert main(["protocol", "--per-class", "1", "--shapes", "cube", "--no-sequences",
-                 "--out", str(proto)]) == 0  # fmt: skip
+                 "--masses", "0.05", "0.1", "--out", str(proto)]) == 0  # fmt: skip
     out = tmp_path / "eval"
     args = ["evaluate", "--paper", "--model", str(tmp_path / "m.json"), "--scenarios", str(proto)]
     assert main([*args, "--out", str(out)]) == 0
@@ -165,7 +169,7 @@ def test_a_dataset_is_refused_under_other_effort_settings(tmp_path: Path, capsys
     model = train_model(training_scenario(seed=2, trials_per_class=2), ControllerConfig.paper())
     model.save(tmp_path / "m.json")
     proto = tmp_path / "p.yaml"
-    args = ["--per-class", "1", "--shapes", "cube", "--no-sequences"]
+    args = ["--per-class", "1", "--shapes", "cube", "--no-sequences", "--masses", "0.05", "0.1"]
     assert main(["protocol", *args, "--out", str(proto)]) == 0
     data = tmp_path / "data"
     assert main(["collect", "--paper", "--scenario", str(proto), "--out", str(data)]) == 0

@@ -79,3 +79,29 @@ def test_simulate_writes_every_trial_then_fails_on_errors(tmp_path: Path, capsys
     assert "object.size" in rows[1]["error"]
     assert rows[2]["taken"] and rows[2]["error"] is None
     assert "1 trial(s) failed" in capsys.readouterr().out
+
+
+def test_a_receiver_who_insists_is_handed_the_object_and_the_force_is_recorded() -> None:
+    from letgo.classifier import GaussianDirectionClassifier
+    from letgo.controller import ControllerConfig
+    from letgo.sim.handover import run_trial
+    from letgo.sim.outcomes import insist_measures
+
+    insist = {"kind": "insist", "direction": "back", "rate": 4.0, "magnitude": 6.0,
+              "onset": 0.5, "duration": 3.0}  # fmt: skip
+    sc = parse_scenario({"seed": 2, "trials": [
+        {"label": "back", "object": {"shape": "cube", "mass": 0.08}, "grasp_force": 2.0,
+         "perturbations": [insist]},
+    ]})  # fmt: skip
+    model = GaussianDirectionClassifier.load(RESULTS_MODEL)
+    r = run_trial(sc.trials[0], 0, 2, model, ControllerConfig().for_model(model))
+    assert r.taken and r.release_time is not None
+    # it pulled harder for as long as the hand held: the force rose at 4 N/s from the onset
+    assert r.release_force_N is not None
+    assert 0.5 < r.release_force_N <= 4.0 * (r.release_time - 0.5) + 0.5
+    m = insist_measures([(sc.trials[0], r)])
+    assert m["n_trials"] == 1 and m["handover_success_rate"] == 1.0
+    assert m["release_force_N"]["max"] == pytest.approx(r.release_force_N)
+    with pytest.raises(ValueError, match="rate"):
+        parse_scenario({"seed": 0, "trials": [{"object": {"shape": "cube", "mass": 0.05},
+                        "perturbations": [{**insist, "rate": None}]}]})  # fmt: skip

@@ -129,3 +129,18 @@ def test_the_grasps_friction_limit_is_three_mu_times_the_squeeze() -> None:
     )
     assert grasp_friction_limit_N(firm) == pytest.approx(4.8)
     assert grasp_friction_limit_N(trial, SimConfig(default_grasp_force_N=1.0)) == 3.0
+
+
+def test_the_protocol_covers_five_shapes_masses_friction_and_insisting_receivers() -> None:
+    from letgo.sim.protocol import FRICTION_RANGE, MASS_RANGE_KG, protocol_scenario
+    from letgo.sim.scenario import SHAPES
+
+    sc = protocol_scenario(1, SHAPES, 4)
+    assert {t.object.shape for t in sc.trials} == set(SHAPES)
+    masses = [t.object.mass for t in sc.trials]
+    friction = [t.object.friction for t in sc.trials]
+    assert MASS_RANGE_KG[0] <= min(masses) < 0.1 and 0.45 < max(masses) <= MASS_RANGE_KG[1]
+    assert FRICTION_RANGE[0] <= min(friction) < 0.6 and 1.4 < max(friction) <= FRICTION_RANGE[1]
+    insist = [t for t in sc.trials if t.perturbations[0].kind == "insist"]
+    assert len(insist) == 4 * len(SHAPES) and all(t.label == "back" for t in insist)
+    assert len(sc.trials) == len(SHAPES) * (8 * 4 + 20)

@@ -244,7 +244,9 @@ def _cmd_protocol(args: argparse.Namespace) -> int:
 
     from letgo.sim.protocol import protocol_scenario
 
-    sc = protocol_scenario(args.seed, tuple(args.shapes), args.per_class, not args.no_sequences)
+    sc = protocol_scenario(
+        args.seed, tuple(args.shapes), args.per_class, not args.no_sequences, tuple(args.masses)
+    )
     Path(args.out).write_text(yaml.safe_dump(sc.model_dump(exclude_none=True), sort_keys=False))
     print(f"wrote {args.out}: {len(sc.trials)} trials")
     return 0
@@ -511,6 +513,11 @@ def _add_execution_args(p: argparse.ArgumentParser) -> None:
     )  # fmt: skip
 
 
+SHAPES = ("cube", "cylinder", "octagonal_prism", "triangular_prism", "sphere")
+"""``letgo protocol``'s objects (``letgo.sim.scenario.SHAPES``, not imported: the parser is
+built without the simulator)."""
+
+
 def _add_paper_args(p: argparse.ArgumentParser) -> None:
     """``--paper`` and ``--paper-like`` (by default letgo's pipeline; a model runs with the
     feature pipeline it was trained with)."""
@@ -590,10 +597,14 @@ def build_parser() -> argparse.ArgumentParser:
     train.set_defaults(func=_cmd_train)
 
     protocol = sub.add_parser("protocol", help="write the evaluation protocol's scenario file")
-    protocol.add_argument("--shapes", nargs="+", default=["cube", "cylinder", "octagonal_prism"])
+    protocol.add_argument("--shapes", nargs="+", default=list(SHAPES), choices=SHAPES)
     protocol.add_argument("--per-class", type=int, default=100)
     protocol.add_argument("--seed", type=int, default=1)
     protocol.add_argument("--no-sequences", action="store_true")
+    protocol.add_argument(
+        "--masses", nargs=2, type=float, default=[0.05, 0.5], metavar=("LO", "HI"),
+        help="objects' masses drawn uniformly from LO to HI kg (default 0.05 0.5)",
+    )  # fmt: skip
     protocol.add_argument("--out", required=True)
     protocol.set_defaults(func=_cmd_protocol)
 

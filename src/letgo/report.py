@@ -230,7 +230,19 @@ def _live_lines(live: dict[str, Any] | None) -> list[str]:
         "|---|---|---|---|---|---|---|",
         row("all", live),
     ]
-    return out + [row(k, v) for k, v in live["by_shape"].items()]
+    out += [row(k, v) for k, v in live["by_shape"].items()]
+    ins = live.get("insist") or {}
+    if ins.get("n_trials"):
+        on, f = ins["release_time_after_onset_s"], ins["release_force_N"]
+        out += [
+            "",
+            f"Receivers who pull harder until the object comes (`insist`, {ins['n_trials']} "
+            f"trials): handed over {num(ins['handover_success_rate'], '.1f', 100)} %, "
+            f"{num(on['mean'])} s after they began (mean + 3 sd {num(on['mean_plus_3sd'])} s), "
+            f"pulling with {num(f['mean'], '.2f')} N at the release (at most "
+            f"{num(f['max'], '.2f')} N).",
+        ]
+    return out
 
 
 def _clean(x: Any) -> Any:

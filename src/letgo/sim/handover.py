@@ -109,6 +109,8 @@ class TrialResult:
     peak_contact_force_N: float
     peak_joint_effort_Nm: float
     fault: str | None
+    release_force_N: float | None = None
+    """The receiver's force on the object (N) in the physics step before the release."""
     held_at_calibration: bool = True
     """False: the grasp lost the object before the handover began (an outcome, no error)."""
     error: str | None = None
@@ -400,6 +402,7 @@ def run_trial(
     }  # fmt: skip
     steps: list[StepResult] = []
     release_t: float | None = None
+    release_force: float | None = None
     peak_force = 0.0
     peak_effort = 0.0
     t = 0.0
@@ -420,6 +423,7 @@ def run_trial(
             frame_hook(sim, t)
         if r.released and release_t is None:
             release_t = r.release_time_s
+            release_force = float(np.linalg.norm(sim.data.xfrc_applied[sim._obj_body][:3]))
             sim.receiver.on_release(t, sim.data.xpos[sim._obj_body].copy())
             t_end = min(t_end, t + cfg.after_release_s)
         true_f = sim.true_tip_forces_N(contacts)
@@ -460,6 +464,7 @@ def run_trial(
         peak_contact_force_N=peak_force,
         peak_joint_effort_Nm=peak_effort,
         fault=None if ctl.fault is None else ctl.fault.message,
+        release_force_N=release_force,
         series=series,
         steps=steps,
     )

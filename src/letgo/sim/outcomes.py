@@ -81,6 +81,25 @@ def _measures(rows: Sequence[tuple[Trial, TrialResult]]) -> dict[str, Any]:
     }
 
 
+def insist_measures(rows: Sequence[tuple[Trial, TrialResult]]) -> dict[str, Any]:
+    """Receivers who pull harder until the object comes (``insist``): how many were handed
+    the object, how soon after they began, and how hard they were pulling when it came."""
+    mine = [(t, r) for t, r in rows if labelled_perturbation(t).kind == "insist"]
+    taken = [(t, r) for t, r in mine if r.taken and r.release_time is not None]
+    forces = [r.release_force_N for _, r in taken if r.release_force_N is not None]
+    return {
+        "n_trials": len(mine),
+        "handover_success_rate": len(taken) / len(mine) if mine else math.nan,
+        "release_time_after_onset_s": _mean_3sd(
+            [r.release_time - labelled_perturbation(t).onset for t, r in taken]  # type: ignore[operator]
+        ),
+        "release_force_N": {
+            "mean": float(np.mean(forces)) if forces else math.nan,
+            "max": float(np.max(forces)) if forces else math.nan,
+        },
+    }
+
+
 def live_report(
     live: Sequence[LiveTrial],
     sequences: Sequence[DecisionSequence],
@@ -101,6 +120,7 @@ def live_report(
         }
         for shape in sorted({t.object.shape for _, t, _ in live})
     }
+    out["insist"] = insist_measures(held)
     agree = compared = 0
     disagreements = []
     for at, trial, r in live:

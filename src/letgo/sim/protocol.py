@@ -26,6 +26,35 @@ GRASP_FORCE_RANGE_N = (1.7, 2.3)
 only up to about 2-2.5 N in the simulator: squeezed harder, the cylinder rolls out of the pinch
 (even with nobody touching it), so the range stops there."""
 NON_RELEASE = ("front", "up", "down", "twist", "bump")
+MASS_RANGE_KG = (0.05, 0.5)
+FRICTION_RANGE = (0.5, 1.5)
+"""Objects' mass and sliding friction drawn uniformly over these ranges. Heavy objects are
+not all held by the protocol's squeeze: a trial whose grasp loses the object (or a contact)
+before calibration ends is recorded as not held at calibration, an outcome."""
+INSIST = "insist"
+"""The protocol's class of receivers who pull back harder until the object comes (labelled
+``back``: they must be handed the object)."""
+
+
+def _insist(rng: np.random.Generator, onset: float) -> dict[str, Any]:
+    """A receiver who pulls back harder at 2-10 N/s up to 4-8 N and gives up after 3 s."""
+    return {
+        "kind": "insist",
+        "direction": "back",
+        "rate": float(rng.uniform(2.0, 10.0)),
+        "magnitude": float(rng.uniform(4.0, 8.0)),
+        "onset": onset,
+        "duration": 3.0,
+        "off_axis_deg": float(rng.uniform(0.0, 20.0)),
+        "tremor": float(rng.uniform(0.0, 0.08)),
+    }
+
+
+def _object(
+    rng: np.random.Generator, shape: str, mass_range_kg: tuple[float, float]
+) -> dict[str, Any]:
+    return {"shape": shape, "mass": float(rng.uniform(*mass_range_kg)),
+            "friction": float(rng.uniform(*FRICTION_RANGE))}  # fmt: skip
 
 
 def _pull(rng: np.random.Generator, direction: str, onset: float) -> dict[str, Any]:
@@ -79,6 +108,8 @@ def _hold(rng: np.random.Generator, onset: float) -> dict[str, Any]:
 
 
 def _perturbation(rng: np.random.Generator, label: str, onset: float) -> dict[str, Any]:
+    if label == INSIST:
+        return _insist(rng, onset)
     if label in PULL_CLASSES:
         return _pull(rng, label, onset)
     if label == "twist":
@@ -89,21 +120,26 @@ def _perturbation(rng: np.random.Generator, label: str, onset: float) -> dict[st
 
 
 def protocol_scenario(
-    seed: int, shapes: tuple[str, ...], per_class: int, sequences: bool = True
+    seed: int,
+    shapes: tuple[str, ...],
+    per_class: int,
+    sequences: bool = True,
+    mass_range_kg: tuple[float, float] = MASS_RANGE_KG,
 ) -> Scenario:
-    """``per_class`` trials of each class (the four pulls, joint grasp, twists, bumps) per
-    object, plus (with ``sequences``) every ordered pair of non-release perturbations followed
-    by a backward pull, once per object."""
+    """``per_class`` trials of each class (the four pulls, joint grasp, twists, bumps, and
+    receivers who insist, labelled ``back``) per object, plus (with ``sequences``) every
+    ordered pair of non-release perturbations followed by a backward pull, once per object.
+    Masses vary over ``mass_range_kg``, friction over :data:`FRICTION_RANGE`."""
     rng = np.random.default_rng(seed)
     trials: list[dict[str, Any]] = []
     for shape in shapes:
-        for label in (*PULL_CLASSES, "joint_grasp", "twist", "bump"):
+        for label in (*PULL_CLASSES, "joint_grasp", "twist", "bump", INSIST):
             for k in range(per_class):
                 trials.append(
                     {
                         "name": f"{shape}-{label}-{k}",
-                        "label": label,
-                        "object": {"shape": shape, "mass": float(rng.uniform(0.04, 0.1))},
+                        "label": "back" if label == INSIST else label,
+                        "object": _object(rng, shape, mass_range_kg),
                         "grasp_force": float(
                             rng.uniform(GRASP_FORCE_RANGE_N[0], GRASP_FORCE_RANGE_N[1])
                         ),
@@ -121,7 +157,7 @@ def protocol_scenario(
                     {
                         "name": f"{shape}-sequence-{a}-{b}",
                         "label": "sequence",
-                        "object": {"shape": shape, "mass": float(rng.uniform(0.04, 0.1))},
+                        "object": _object(rng, shape, mass_range_kg),
                         "perturbations": [p1, p2, p3],
                     }
                 )

@@ -8,16 +8,20 @@ target away from it; the object feels
            \qquad x^*(t) = x_0 + \frac{M}{k}\, s(t)\, \hat d,
 
 so ``M`` (the scenario's ``magnitude``) is the force while the hand holds the object still,
-and less once the object gives way — as with a person's arm. ``s(t)`` ramps up over ``rise``,
-holds, and ramps down over ``rise`` at the end. A ``torque`` is the rotational analogue,
-``tau = k_r * rotvec(R* R^T) - c_r omega``. An ``impulse`` is a collision: a half-sine force
-pulse of peak ``M`` over ``duration`` (e.g. 20 ms). ``hold`` ("joint grasp") moves the
-target by small smooth random offsets of magnitude ``M/k``. ``tremor`` adds a smooth random
-force (6-11 Hz, rms about ``tremor`` N) to any of them. ``off_axis_deg`` tilts the direction
-by that angle about a random perpendicular axis (seeded per trial).
+and less once the object gives way — as with a person's arm. An ``insist`` moves the target
+the same way with ``M(t) = min(rate (t - onset), magnitude)``: a receiver who pulls harder
+until the object comes, and lets go of it at the end (``duration``: when it gives up).
+``s(t)`` ramps up over ``rise``, holds, and ramps down over ``rise`` at the end. A
+``torque`` is the rotational analogue, ``tau = k_r * rotvec(R* R^T) - c_r omega``. An
+``impulse`` is a collision: a half-sine force pulse of peak ``M`` over ``duration`` (e.g. 20
+ms). ``hold`` ("joint grasp") moves the target by small smooth random offsets of magnitude
+``M/k``. ``tremor`` adds a smooth random force (6-11 Hz, rms about ``tremor`` N) to any of
+them. ``off_axis_deg`` tilts the direction by that angle about a random perpendicular axis
+(seeded per trial).
 
 When the hand releases, the receiver takes the object if it is pulling towards itself at that
-moment (a ``pull`` within 45 degrees of ``back``, at least half way up its ramp): it grips it
+moment (a ``pull`` within 45 degrees of ``back``, at least half way up its ramp, or an
+``insist`` within 45 degrees of ``back`` that has not given up): it grips it
 stiffly and carries it away. Otherwise nobody holds the object, and a released object falls.
 """
 
@@ -166,10 +170,15 @@ class Receiver:
             )
 
     def pulling_back(self, t: float) -> bool:
-        """Ground truth: is the receiver pulling the object towards itself right now?"""
+        """Ground truth: is the receiver pulling the object towards itself right now? A
+        ``pull`` from half way up its ramp, an ``insist`` for as long as it lasts."""
         cos_max = math.cos(math.radians(TAKE_ANGLE_DEG))
         return any(
-            a.p.kind == "pull" and ramp(t, a.p) >= 0.5 and a.vector @ _BACK >= cos_max
+            a.vector @ _BACK >= cos_max
+            and (
+                (a.p.kind == "pull" and ramp(t, a.p) >= 0.5)
+                or (a.p.kind == "insist" and a.p.onset <= t < a.p.end)
+            )
             for a in self._active
         )
 
@@ -212,6 +221,11 @@ class Receiver:
                 force += p.magnitude * math.sin(math.pi * (t - p.onset) / p.duration) * a.vector
             elif p.kind == "pull":
                 target = a.anchor_pos + (p.magnitude / K_N_PER_M) * s * a.vector
+                force += K_N_PER_M * (target - pos) - self.c * vel
+            elif p.kind == "insist":  # harder and harder, up to its limit, until it gives up
+                assert p.rate is not None
+                f_N = min(p.rate * (t - p.onset), p.magnitude)
+                target = a.anchor_pos + (f_N / K_N_PER_M) * a.vector
                 force += K_N_PER_M * (target - pos) - self.c * vel
             elif p.kind == "hold":
                 wander = _smooth_noise(t, a.wander_freq, a.wander_phase) / math.sqrt(3.0)

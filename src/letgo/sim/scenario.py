@@ -86,10 +86,12 @@ class ObjectConfig(_Strict):
 
 
 class Perturbation(_Strict):
-    """One thing the receiver does. Force magnitudes in N (``pull``, ``impulse``, ``hold``),
-    torque magnitudes in N m (``torque``); times in s from the end of calibration."""
+    """One thing the receiver does. Force magnitudes in N (``pull``, ``impulse``, ``hold``;
+    for ``insist`` the force it rises to), torque magnitudes in N m (``torque``); times in s
+    from the end of calibration. ``insist``: a receiver who pulls harder until the object
+    comes, at ``rate`` N/s up to ``magnitude``, giving up after ``duration``."""
 
-    kind: Literal["pull", "torque", "impulse", "hold"]
+    kind: Literal["pull", "torque", "impulse", "hold", "insist"]
     direction: str | list[float] | None = None
     axis: str | list[float] | None = None
     magnitude: Annotated[float, Field(ge=0.0, le=50.0)]
@@ -98,6 +100,7 @@ class Perturbation(_Strict):
     rise: Annotated[float, Field(ge=0.0, le=10.0)] = 0.2
     off_axis_deg: Annotated[float, Field(ge=0.0, le=90.0)] = 0.0
     tremor: Annotated[float, Field(ge=0.0, le=5.0)] = 0.0
+    rate: Annotated[float, Field(gt=0.0, le=1000.0, description="N/s")] | None = None
 
     @field_validator("direction")
     @classmethod
@@ -111,8 +114,10 @@ class Perturbation(_Strict):
 
     @model_validator(mode="after")
     def _needs(self) -> Perturbation:
-        if self.kind in ("pull", "impulse") and self.direction is None:
+        if self.kind in ("pull", "impulse", "insist") and self.direction is None:
             raise ValueError(f"a {self.kind} needs a direction")
+        if (self.kind == "insist") != (self.rate is not None):
+            raise ValueError("an insist needs a rate (N/s), and only an insist has one")
         if self.kind == "torque" and self.axis is None:
             raise ValueError("a torque needs an axis")
         if self.kind != "torque" and self.axis is not None:
