@@ -32,7 +32,10 @@ def record_pull(path: Path, direction: str, magnitude_N: float, seed: int = 1) -
 
     pull = {"kind": "pull", "direction": direction, "magnitude": magnitude_N, "onset": 0.5,
             "duration": 1.5, "rise": 0.3}  # fmt: skip
-    trial = {"object": {"shape": "cube", "mass": 0.05}, "perturbations": [pull]}
+    # An exact hand (hand_errors off): the stamps on the 10 ms grid the replay tests' windows
+    # are given in.
+    trial = {"object": {"shape": "cube", "mass": 0.05}, "perturbations": [pull],
+             "hand_errors": False}  # fmt: skip
     scenario = parse_scenario({"seed": seed, "trials": [trial]})
     with RecordingWriter(path) as writer:
         run_trial(scenario.trials[0], 0, seed, None, recorder=writer)

@@ -145,6 +145,8 @@ def test_no_drop_under_4N_pulls_and_10N_bumps(shape: str) -> None:
         bump = {"kind": "impulse", "direction": d, "magnitude": 10.0, "onset": 0.8,
                 "duration": 0.02, "rise": 0.0}  # fmt: skip
         trials.append(trial(shape, bump))
+    for t in trials:  # the documented drops were measured on an exact hand
+        t["hand_errors"] = False
     dropped = set()
     for kind, r in zip(
         kinds, run_scenario(scenario(trials), None, executor=ProcessExecutor(2)), strict=True

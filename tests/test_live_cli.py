@@ -103,7 +103,8 @@ def test_replay_streams_at_the_recorded_timing(recording: Path, tmp_path: Path) 
     # never early; late when the machine is busy (seen: over 2 s late with other jobs running)
     assert 0.9 * recorded_s / speed < span < 3 * recorded_s / speed + 5.0
     stamps = [s for _, s in got["/rh/tactile"]]
-    assert stamps == sorted(stamps) and stamps[0] == rec.time_base_ns + round(-6.1 * 1e9)
+    assert stamps == sorted(stamps)  # the first: -6.1 s, stamped up to 4 ms late (hand_errors)
+    assert 0 <= stamps[0] - (rec.time_base_ns + round(-6.1 * 1e9)) <= 4_000_000
     replayed = [json.loads(x) for x in (tmp_path / "decisions.jsonl").read_text().splitlines()]
     assert len(replayed) == len(handover)
 

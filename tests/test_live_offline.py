@@ -20,13 +20,13 @@ from letgo.sim.protocol import protocol_scenario
 def evaluation():
     model = GaussianDirectionClassifier.load(RESULTS_MODEL)
     shapes = ("cube", "cylinder", "triangular_prism", "sphere")
-    scenario = protocol_scenario(11, shapes, 1, sequences=False)
+    scenario = protocol_scenario(11, shapes, 1, sequences=False, mass_range_kg=(0.05, 0.15))
     return evaluate_scenarios([scenario], model, ControllerConfig(), live_every=1)
 
 
 def test_live_and_offline_release_on_the_same_frame(evaluation) -> None:
     ev = evaluation
-    assert len(ev.live) == 28 and not ev.failed
+    assert len(ev.live) == 32 and not ev.failed
     compared = 0
     for at, trial, live in ev.live:
         if at is None:  # not held at calibration: no handover to compare

@@ -47,6 +47,7 @@ from letgo.sim.biotac_emulator import (
 )
 from letgo.sim.fingertips import HandIndex, fingertip_kinematics
 from letgo.sim.grasps import get_grasp
+from letgo.sim.hand_errors import HandErrorModel
 from letgo.sim.hand_model import TIP_GEOM
 from letgo.sim.objects import OBJECT_BODY, OBJECT_GEOM, get_object
 from letgo.sim.receiver import Receiver
@@ -219,6 +220,12 @@ class HandoverSim:
             float(m.body_inertia[self._obj_body].min()),
             self.dt,
         )
+        # Drawn last: with hand_errors off the trial's other draws are those of before.
+        self.errors = (
+            None
+            if trial.hand_errors is False
+            else HandErrorModel(trial.hand_errors, 3, int(rng.integers(2**31)))
+        )
         self._force_buf = np.zeros(6)
         reset_to_grasp(self.model, self.data)
         self.q_ref = self.data.qpos[self.index.qpos_adr].copy()
@@ -288,6 +295,9 @@ class HandoverSim:
         )
         el, pdc = self.emulator.emulate(cs, t_s)
         q = self.data.qpos[self.index.qpos_adr]
+        if self.errors is not None:  # what a real hand's sensors make of the truth
+            el, pdc = self.errors.counts(el, pdc)
+            q, t_s = self.errors.joints(q), self.errors.stamp(t_s)
         return SensorFrame.from_arrays(t_s, pdc, el, q)
 
     # -- acting ------------------------------------------------------------------------------
@@ -347,6 +357,9 @@ def run_trial(
     # 1. Tare: nothing touches the fingertips.
     t_cal_end = cfg.tare_s + cfg.settle_s + cfg.calibration_s
     n_tare = round(cfg.tare_s / period)
+    # One frame more than calibration_s: a driver's stamps (hand_errors.frame_jitter_s) come a
+    # little late, and the calibration must still cover calibration_s of them.
+    calibration_start = -cfg.calibration_s - period - 1e-9
     tare = [sim.frame(k * period - t_cal_end, None) for k in range(n_tare)]
     ctl.tare(tare)
     if recorder is not None:
@@ -357,7 +370,7 @@ def run_trial(
                 "seed": seed,
                 "label": trial.label,
                 "tare_end_s": cfg.tare_s - t_cal_end,
-                "calibration_start_s": -cfg.calibration_s - 1e-9,
+                "calibration_start_s": calibration_start,
                 "hold_efforts_Nm": sim.grasp_efforts_Nm.tolist(),
                 "sim_config": dataclasses.asdict(cfg),
             }
@@ -377,7 +390,7 @@ def run_trial(
         frame = sim.frame(t, sim.contacts())
         if recorder is not None:
             recorder.write_frame(frame)
-        if t >= -cfg.calibration_s - 1e-9:
+        if t >= calibration_start:
             calib.append(frame)
     try:
         if sim.object_height_drop_m() >= cfg.drop_height_m:

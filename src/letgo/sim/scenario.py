@@ -133,14 +133,29 @@ class Perturbation(_Strict):
         return self.onset + self.duration
 
 
+class HandErrors(_Strict):
+    """What a real hand's sensors add to the truth (magnitudes and their sources:
+    ``docs/scenarios.md``; applied by :class:`letgo.sim.hand_errors.HandErrorModel`). Every
+    trial gets these defaults unless it says otherwise; ``hand_errors: off`` turns them all
+    off (the exact joint angles and identical sensors of the earlier campaigns)."""
+
+    encoder_noise_deg: Annotated[float, Field(ge=0.0, le=10.0)] = 0.1
+    encoder_bias_deg: Annotated[float, Field(ge=0.0, le=20.0)] = 2.0
+    encoder_backlash_deg: Annotated[float, Field(ge=0.0, le=10.0)] = 1.0
+    biotac_gain_spread: Annotated[float, Field(ge=0.0, le=1.0)] = 0.2
+    biotac_offset_counts: Annotated[float, Field(ge=0.0, le=500.0)] = 70.0
+    frame_jitter_s: Annotated[float, Field(ge=0.0, le=0.004)] = 0.001
+
+
 class Trial(_Strict):
     """One handover: an object, an optional grasp force (N per finger, default the stored
-    grasp's) and sensor-noise scale, and what the receiver does."""
+    grasp's) and sensor-noise scale, the hand's sensor errors, and what the receiver does."""
 
     name: str | None = None
     object: ObjectConfig
     grasp_force: Annotated[float, Field(gt=0.1, le=10.0)] | None = None
     sensor_noise: Annotated[float, Field(ge=0.0, le=10.0)] = 1.0
+    hand_errors: HandErrors | Literal[False] = HandErrors()
     perturbations: list[Perturbation] = Field(min_length=1)
     label: str | None = None
 
