@@ -26,7 +26,7 @@ def evaluation():
 
 def test_live_and_offline_release_on_the_same_frame(evaluation) -> None:
     ev = evaluation
-    assert len(ev.live) == 32 and not ev.failed
+    assert len(ev.live) == 36 and not ev.failed  # 9 classes (approaches too) x 4 shapes
     compared = 0
     for at, trial, live in ev.live:
         if at is None:  # not held at calibration: no handover to compare

@@ -73,6 +73,9 @@ class DecisionSequence:
     """Per frame, the event flag of that update (``StepResult.release_event``)."""
     new_episode: NDArray[np.bool_] | None = None
     """Per frame, whether the controller started a new episode (``StepResult.new_episode``)."""
+    armed_from_s: float = -math.inf
+    """When the handover was armed (after an approach): the controller, restarted then with
+    its handover configuration, fed the armed rule only the frames from then on."""
 
     def updated(self) -> NDArray[np.bool_]:
         """Per frame, whether the posterior and the release rule were updated."""
@@ -146,6 +149,8 @@ def release_time(seq: DecisionSequence, **changes: Any) -> float | None:
         seq.t_s, seq.new_episode, seq.release_input, seq.release_event, seq.log_posterior,
         strict=True,
     ):  # fmt: skip
+        if t < seq.armed_from_s - 1e-9:  # before the arming: the idle rule, not this one
+            continue
         if new:
             rule.new_episode()
         if given is not None and rule.update(

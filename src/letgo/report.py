@@ -242,6 +242,15 @@ def _live_lines(live: dict[str, Any] | None) -> list[str]:
             f"pulling with {num(f['mean'], '.2f')} N at the release (at most "
             f"{num(f['max'], '.2f')} N).",
         ]
+    app = live.get("approach") or {}
+    if app.get("n_trials"):
+        out += [
+            "",
+            f"Approaches (the object carried to the person, then a backward pull; "
+            f"{app['n_trials']} trials): released during the transport or the settling "
+            f"{app['false_releases']}, drops {app['drops']}, handed over "
+            f"{num(app['handover_success_rate'], '.1f', 100)} %.",
+        ]
     return out
 
 

@@ -38,6 +38,7 @@ from letgo.classifier import GaussianDirectionClassifier
 from letgo.controller import ControllerConfig, HandoverController, StepResult
 from letgo.frames import FINGERS, N_JOINTS, SensorFrame
 from letgo.messages import RECEIVER_WRENCH_TOPIC
+from letgo.sim.approach import ApproachPath
 from letgo.sim.biotac_emulator import (
     BiotacEmulator,
     BiotacEmulatorParams,
@@ -226,6 +227,9 @@ class HandoverSim:
             if trial.hand_errors is False
             else HandErrorModel(trial.hand_errors, 3, int(rng.integers(2**31)))
         )
+        self.approach = (
+            None if trial.approach is None else ApproachPath(trial.approach, m.opt.gravity)
+        )
         self._force_buf = np.zeros(6)
         reset_to_grasp(self.model, self.data)
         self.q_ref = self.data.qpos[self.index.qpos_adr].copy()
@@ -318,6 +322,8 @@ class HandoverSim:
         """``n`` physics steps with the receiver acting on the object."""
         m, d, b = self.model, self.data, self._obj_body
         for i in range(n):
+            if self.approach is not None:  # the robot carries the object: apparent gravity
+                m.opt.gravity[:] = self.approach.gravity(t_trial_s + i * self.dt)
             pos = d.xpos[b]
             quat = d.xquat[b]
             vel = d.cvel[b][3:]  # linear velocity (com-based)
@@ -329,6 +335,32 @@ class HandoverSim:
 
     def object_height_drop_m(self) -> float:
         return self.z0 - float(self.data.xpos[self._obj_body][2])
+
+
+def armed_from_s(trial: Trial) -> float:
+    """When the trial's handover is armed: at the stop of its approach, else from the start."""
+    return -math.inf if trial.approach is None else trial.approach.duration
+
+
+class Arming:
+    """The handover armed only once the arm has stopped, as the ROS node arms a goal: until
+    then the controller holds with ``t_th = inf`` (it never releases); at the first frame from
+    :func:`armed_from_s` on it takes the handover's configuration and restarts
+    (``HandoverController.reset``: fresh windows and filter, uniform priors, release clock)."""
+
+    def __init__(self, trial: Trial, config: ControllerConfig | None) -> None:
+        self.config = config or ControllerConfig()
+        self.at_s = armed_from_s(trial)
+
+    def initial(self) -> ControllerConfig:
+        if math.isinf(self.at_s):
+            return self.config
+        return dataclasses.replace(self.config, t_th_s=math.inf)
+
+    def before_step(self, ctl: HandoverController, t_s: float) -> None:
+        if ctl.config is not self.config and t_s >= self.at_s - 1e-9:
+            ctl.config = self.config
+            ctl.reset()
 
 
 def run_trial(
@@ -352,7 +384,8 @@ def run_trial(
     both."""
     sim = HandoverSim(trial, seed, sim_config)
     cfg = sim.config
-    ctl = HandoverController(model=model, config=controller_config)
+    arming = Arming(trial, controller_config)
+    ctl = HandoverController(model=model, config=arming.initial())
     period = cfg.frame_period_s
     # 1. Tare: nothing touches the fingertips.
     t_cal_end = cfg.tare_s + cfg.settle_s + cfg.calibration_s
@@ -423,6 +456,7 @@ def run_trial(
     while t < t_end - 1e-9:
         contacts = sim.contacts()
         frame = sim.frame(t, contacts)
+        arming.before_step(ctl, t)
         r = ctl.step(frame)
         if recorder is not None:
             recorder.write_frame(frame)

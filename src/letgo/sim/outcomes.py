@@ -16,7 +16,7 @@ import numpy as np
 
 from letgo.evaluation import DecisionSequence, release_time
 from letgo.sim.handover import SimConfig, TrialResult
-from letgo.sim.protocol import labelled_perturbation, must_release
+from letgo.sim.protocol import BEFORE_THE_PULL, labelled_perturbation, must_release
 from letgo.sim.scenario import Trial
 
 LIVE_HEADLINE = (
@@ -54,7 +54,7 @@ def _measures(rows: Sequence[tuple[Trial, TrialResult]]) -> dict[str, Any]:
         if must_release(trial):
             n_release += 1
             early = r.released and r.release_time is not None and r.release_time < pull.onset
-            if trial.label == "sequence":  # its phases before the pull must not release
+            if trial.label in BEFORE_THE_PULL:  # its phases before the pull must not release
                 n_no += 1
                 false += early
             if r.taken and not early:
@@ -121,6 +121,7 @@ def live_report(
         for shape in sorted({t.object.shape for _, t, _ in live})
     }
     out["insist"] = insist_measures(held)
+    out["approach"] = _measures([(t, r) for t, r in held if t.approach is not None])
     agree = compared = 0
     disagreements = []
     for at, trial, r in live:

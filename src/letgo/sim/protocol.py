@@ -11,13 +11,16 @@ on the pull only.
 from __future__ import annotations
 
 import itertools
+import math
 from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from letgo.controller import ControllerConfig
 from letgo.evaluation import DecisionSequence
-from letgo.sim.handover import TrialResult, grasp_friction_limit_N
+from letgo.sim.approach import PEAK_ACCELERATION_FACTOR
+from letgo.sim.handover import TrialResult, armed_from_s, grasp_friction_limit_N
 from letgo.sim.scenario import Perturbation, Scenario, Trial, parse_scenario
 
 PULL_CLASSES = ("back", "front", "up", "down")
@@ -48,6 +51,29 @@ def _insist(rng: np.random.Generator, onset: float) -> dict[str, Any]:
         "off_axis_deg": float(rng.uniform(0.0, 20.0)),
         "tremor": float(rng.uniform(0.0, 0.08)),
     }
+
+
+MAX_APPROACH_ACCELERATION_MPS2 = 4.0
+
+
+def _approach(rng: np.random.Generator) -> dict[str, Any]:
+    """The robot carries the object 0.2-0.6 m in a random direction, turning the hand by up to
+    30 degrees about a horizontal axis (the weight's direction in the hand changes) and up to
+    90 about the vertical, at most 4 m/s^2 (minimum jerk), then stops."""
+    d = rng.normal(size=3)
+    d *= float(rng.uniform(0.2, 0.6)) / np.linalg.norm(d)
+    fastest = math.sqrt(
+        PEAK_ACCELERATION_FACTOR * float(np.linalg.norm(d)) / MAX_APPROACH_ACCELERATION_MPS2
+    )
+    tilt = math.radians(float(rng.uniform(0.0, 30.0))) * _unit_horizontal(rng)
+    turn = np.degrees(tilt) + np.array([0.0, 0.0, float(rng.uniform(-90.0, 90.0))])
+    return {"duration": fastest * float(rng.uniform(1.0, 1.5)),
+            "displacement": d.tolist(), "turn_deg": turn.tolist()}  # fmt: skip
+
+
+def _unit_horizontal(rng: np.random.Generator) -> NDArray[np.float64]:
+    a = float(rng.uniform(0.0, 2.0 * math.pi))
+    return np.array([math.cos(a), math.sin(a), 0.0])
 
 
 def _object(
@@ -126,8 +152,9 @@ def protocol_scenario(
     sequences: bool = True,
     mass_range_kg: tuple[float, float] = MASS_RANGE_KG,
 ) -> Scenario:
-    """``per_class`` trials of each class (the four pulls, joint grasp, twists, bumps, and
-    receivers who insist, labelled ``back``) per object, plus (with ``sequences``) every
+    """``per_class`` trials of each class (the four pulls, joint grasp, twists, bumps,
+    receivers who insist, labelled ``back``, and approaches followed by a backward pull,
+    labelled ``approach``) per object, plus (with ``sequences``) every
     ordered pair of non-release perturbations followed by a backward pull, once per object.
     Masses vary over ``mass_range_kg``, friction over :data:`FRICTION_RANGE`."""
     rng = np.random.default_rng(seed)
@@ -147,6 +174,14 @@ def protocol_scenario(
                         "perturbations": [_perturbation(rng, label, 0.5)],
                     }
                 )
+        for k in range(per_class):  # carried to the person, then a backward pull
+            approach = _approach(rng)
+            settle = float(rng.uniform(0.5, 1.5))
+            p = _pull(rng, "back", approach["duration"] + settle)
+            p["magnitude"] = max(p["magnitude"], 2.0)
+            trials.append({"name": f"{shape}-approach-{k}", "label": "approach",
+                           "object": _object(rng, shape, mass_range_kg), "approach": approach,
+                           "perturbations": [p]})  # fmt: skip
         if sequences:
             for a, b in itertools.permutations(NON_RELEASE, 2):
                 p1 = _perturbation(rng, a, 0.5)
@@ -164,8 +199,11 @@ def protocol_scenario(
     return parse_scenario({"seed": seed, "trials": trials})
 
 
-MUST_RELEASE = ("back", "sequence")
-"""Labels of the trials that must release: a backward pull, a Sect. 3.3 sequence."""
+MUST_RELEASE = ("back", "sequence", "approach")
+"""Labels of the trials that must release: a backward pull, a Sect. 3.3 sequence, an
+approach followed by a backward pull."""
+BEFORE_THE_PULL = ("sequence", "approach")
+"""Labels whose phases before their pull must not release (Sect. 3.3; the transport)."""
 
 
 def must_release(trial: Trial) -> bool:
@@ -175,7 +213,7 @@ def must_release(trial: Trial) -> bool:
 
 def labelled_perturbation(trial: Trial) -> Perturbation:
     """The perturbation a trial's label names: a sequence's last (its pull), else its first."""
-    return trial.perturbations[-1 if trial.label == "sequence" else 0]
+    return trial.perturbations[-1 if trial.label in BEFORE_THE_PULL else 0]
 
 
 def decision_sequence(
@@ -219,4 +257,5 @@ def decision_sequence(
         release_input=list(s["release_input"]),
         release_event=np.asarray(s["release_event"], dtype=bool),
         new_episode=np.asarray(s["new_episode"], dtype=bool),
+        armed_from_s=armed_from_s(trial),
     )

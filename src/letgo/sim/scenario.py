@@ -133,6 +133,22 @@ class Perturbation(_Strict):
         return self.onset + self.duration
 
 
+class Approach(_Strict):
+    """The robot carries the object to the person before the handover: from the end of
+    calibration the forearm moves by ``displacement`` (m) and turns by the rotation vector
+    ``turn_deg`` (degrees; roll and pitch change the weight's direction in the hand) along a
+    minimum-jerk path over ``duration`` (s), and stops; the handover is armed at the stop.
+    Vectors in the hand's starting frame, which the receiver's directions keep."""
+
+    duration: Annotated[float, Field(gt=0.2, le=20.0)]
+    displacement: list[Annotated[float, Field(ge=-2.0, le=2.0)]] = Field(
+        default_factory=lambda: [0.0, 0.0, 0.0], min_length=3, max_length=3
+    )
+    turn_deg: list[Annotated[float, Field(ge=-90.0, le=90.0)]] = Field(
+        default_factory=lambda: [0.0, 0.0, 0.0], min_length=3, max_length=3
+    )
+
+
 class HandErrors(_Strict):
     """What a real hand's sensors add to the truth (magnitudes and their sources:
     ``docs/scenarios.md``; applied by :class:`letgo.sim.hand_errors.HandErrorModel`). Every
@@ -156,8 +172,17 @@ class Trial(_Strict):
     grasp_force: Annotated[float, Field(gt=0.1, le=10.0)] | None = None
     sensor_noise: Annotated[float, Field(ge=0.0, le=10.0)] = 1.0
     hand_errors: HandErrors | Literal[False] = HandErrors()
+    approach: Approach | None = None
     perturbations: list[Perturbation] = Field(min_length=1)
     label: str | None = None
+
+    @model_validator(mode="after")
+    def _after_the_approach(self) -> Trial:
+        if self.approach is not None and any(
+            p.onset < self.approach.duration for p in self.perturbations
+        ):
+            raise ValueError("the receiver acts only once the approach has stopped")
+        return self
 
 
 class Scenario(_Strict):

@@ -26,7 +26,7 @@ from letgo.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
 from letgo.controller import PULL_DIRECTION_KEY, ControllerConfig, HandoverController, StepResult
 from letgo.execution import Executor, Progress, map_trials
 from letgo.features import FEATURE_SETS, augment_contact_geometry
-from letgo.sim.handover import SimConfig, TrialResult, run_trial
+from letgo.sim.handover import Arming, SimConfig, TrialResult, run_trial
 from letgo.sim.scenario import Scenario, Trial, parse_scenario
 
 DIRECTIONAL = ("back", "front", "up", "down")
@@ -310,12 +310,18 @@ def replay_steps(
     rec = read_recording(path)
     meta = rec.metadata
     trial = Trial.model_validate(meta["trial"])
-    ctl = HandoverController(model=model, config=controller_config)
+    arming = Arming(trial, controller_config)  # armed when its approach stops, as it ran
+    ctl = HandoverController(model=model, config=arming.initial())
     tare = [f for f in rec.frames if f.timestamp_s < meta["tare_end_s"]]
     calib = [f for f in rec.frames if meta["calibration_start_s"] <= f.timestamp_s < 0.0]
     ctl.tare(tare)
     ctl.calibrate(calib, hold_efforts_Nm=np.asarray(meta["hold_efforts_Nm"]))
-    return trial, [ctl.step(f) for f in rec.frames if f.timestamp_s >= 0.0]
+    steps = []
+    for f in rec.frames:
+        if f.timestamp_s >= 0.0:
+            arming.before_step(ctl, f.timestamp_s)
+            steps.append(ctl.step(f))
+    return trial, steps
 
 
 def _samples_from(
