@@ -208,6 +208,7 @@ def _live_lines(live: dict[str, Any] | None) -> list[str]:
         return (
             f"| {name} | {m['n_trials']} | {num(m['handover_success_rate'], '.1f', 100)} "
             f"| {m['false_releases']} of {m['n_must_not_release_phases']} "
+            f"(bound {num(m['false_release_upper95'], '.2f', 100)} %) "
             f"| {m['drops']} | {num(on['mean'])} ({num(on['mean_plus_3sd'])}) "
             f"| {num(det['mean'])} ({num(det['mean_plus_3sd'])}) |"
         )
@@ -225,7 +226,8 @@ def _live_lines(live: dict[str, Any] | None) -> list[str]:
         f"{num(live['live_offline_agreement'], '.1f', 100)} % "
         f"of {live['n_live_compared']}.",
         "",
-        "| shape | trials | handed over (%) | false releases | drops | release after onset, "
+        "| shape | trials | handed over (%) | false releases (95% bound) | drops "
+        "| release after onset, "
         "mean (mean + 3 sd) (s) | after detection (s) |",
         "|---|---|---|---|---|---|---|",
         row("all", live),

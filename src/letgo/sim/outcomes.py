@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from letgo.evaluation import DecisionSequence, release_time
+from letgo.evaluation import DecisionSequence, clopper_pearson_upper, release_time
 from letgo.sim.handover import SimConfig, TrialResult
 from letgo.sim.protocol import BEFORE_THE_PULL, labelled_perturbation, must_release
 from letgo.sim.scenario import Trial
@@ -73,6 +73,7 @@ def _measures(rows: Sequence[tuple[Trial, TrialResult]]) -> dict[str, Any]:
         "handover_success_rate": taken / n_release if n_release else math.nan,
         "false_release_rate": false / n_no if n_no else math.nan,
         "false_releases": false,
+        "false_release_upper95": clopper_pearson_upper(false, n_no) if n_no else math.nan,
         "n_must_not_release_phases": n_no,
         "drop_rate": dropped / len(rows) if rows else math.nan,
         "drops": dropped,
