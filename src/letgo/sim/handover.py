@@ -320,17 +320,19 @@ class HandoverSim:
 
     def physics(self, t_trial_s: float, released: bool, n: int) -> None:
         """``n`` physics steps with the receiver acting on the object."""
-        m, d, b = self.model, self.data, self._obj_body
+        m, d, b, receiver = self.model, self.data, self._obj_body, self.receiver
         for i in range(n):
+            t = t_trial_s + i * self.dt
             if self.approach is not None:  # the robot carries the object: apparent gravity
-                m.opt.gravity[:] = self.approach.gravity(t_trial_s + i * self.dt)
-            pos = d.xpos[b]
-            quat = d.xquat[b]
-            vel = d.cvel[b][3:]  # linear velocity (com-based)
-            omega = d.cvel[b][:3]
-            f, tau = self.receiver.wrench(t_trial_s + i * self.dt, pos, quat, vel, omega, released)
-            d.xfrc_applied[b, :3] = f
-            d.xfrc_applied[b, 3:] = tau
+                m.opt.gravity[:] = self.approach.gravity(t)
+            if receiver.acting(t, released):
+                vel = d.cvel[b][3:]  # linear velocity (com-based)
+                omega = d.cvel[b][:3]
+                f, tau = receiver.wrench(t, d.xpos[b], d.xquat[b], vel, omega, released)
+                d.xfrc_applied[b, :3] = f
+                d.xfrc_applied[b, 3:] = tau
+            else:  # nobody touches the object (most steps): the wrench would be zero
+                d.xfrc_applied[b] = 0.0
             mujoco.mj_step(m, d)
 
     def object_height_drop_m(self) -> float:

@@ -169,6 +169,13 @@ class Receiver:
                 )
             )
 
+    def acting(self, t: float, released: bool) -> bool:
+        """Whether :meth:`wrench` can be non-zero at ``t`` (a cheap test; the campaigns spend
+        most physics steps with nobody touching the object)."""
+        if released:
+            return self.taken
+        return any(a.p.onset <= t < a.p.end for a in self._active)
+
     def pulling_back(self, t: float) -> bool:
         """Ground truth: is the receiver pulling the object towards itself right now? A
         ``pull`` from half way up its ramp, an ``insist`` for as long as it lasts."""
