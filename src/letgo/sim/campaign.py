@@ -137,14 +137,15 @@ class Evaluation:
             ``(index into sequences or None, trial, result)``; None where the trial has no
             sequence (not held at calibration, or an error).
         failed: the results of trials that ended in an error (never in ``sequences``).
-        not_held: results of trials whose grasp did not hold the object at calibration.
+        not_held: ``(scenario file index, result)`` of the trials whose grasp did not hold
+            the object at calibration.
     """
 
     sequences: list[DecisionSequence]
     drops: int
     live: list[tuple[int | None, Trial, TrialResult]] = field(default_factory=list)
     failed: list[TrialResult] = field(default_factory=list)
-    not_held: list[TrialResult] = field(default_factory=list)
+    not_held: list[tuple[int, TrialResult]] = field(default_factory=list)
 
 
 def _check_live_every(live_every: int) -> None:
@@ -184,7 +185,7 @@ def evaluate_scenarios(
     recorded = list(first)
     for k, r in zip(again, rerun, strict=True):
         recorded[k] = r
-    out = _evaluation([(rows[k][0], r) for k, r in enumerate(recorded)], model, config)
+    out = _evaluation([(rows[k][0], r) for k, r in enumerate(recorded)], model, config, files)
     position = _positions(recorded)
     for k, at in enumerate(position):
         if at is not None:  # which scenario file (--scenarios A B: 0, 1), for trials.jsonl
@@ -208,6 +209,7 @@ def _evaluation(
     pairs: list[tuple[Trial, TrialResult]],
     model: GaussianDirectionClassifier,
     config: ControllerConfig,
+    sources: list[int] | None = None,
 ) -> Evaluation:
     """The trials' decision sequences, the drops among those that must not release (with
     releasing disabled, a strong backward pull may take the object out of the hand: that is
@@ -215,11 +217,11 @@ def _evaluation(
     from letgo.sim.protocol import decision_sequence
 
     out = Evaluation([], 0)
-    for trial, r in pairs:
+    for k, (trial, r) in enumerate(pairs):
         if r.error is not None:
             out.failed.append(r)
         elif not r.held_at_calibration:
-            out.not_held.append(r)
+            out.not_held.append((0 if sources is None else sources[k], r))
         else:
             seq = decision_sequence(trial, r, model.classes, config)
             out.sequences.append(seq)
@@ -331,7 +333,10 @@ def evaluate_dataset(
     pairs = map_trials(_replayed, jobs, executor, progress)
     out = _evaluation(pairs, model, config)
     for r in skipped:  # recorded at collection: failed, or the grasp did not hold the object
-        (out.failed if r.get("error") else out.not_held).append(_skipped_result(r))
+        if r.get("error"):
+            out.failed.append(_skipped_result(r))
+        else:
+            out.not_held.append((0, _skipped_result(r)))
     seeds = np.random.SeedSequence(index["seed"]).generate_state(len(everything))
     chosen = [k for k, row in enumerate(rows) if int(row["trial"]) % live_every == 0]
     live = map_trials(

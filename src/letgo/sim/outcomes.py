@@ -16,7 +16,12 @@ import numpy as np
 
 from letgo.evaluation import DecisionSequence, clopper_pearson_upper, release_time
 from letgo.sim.handover import SimConfig, TrialResult
-from letgo.sim.protocol import BEFORE_THE_PULL, labelled_perturbation, must_release
+from letgo.sim.protocol import (
+    BEFORE_THE_PULL,
+    MUST_RELEASE,
+    labelled_perturbation,
+    must_release,
+)
 from letgo.sim.scenario import Trial
 
 LIVE_HEADLINE = (
@@ -152,10 +157,27 @@ def live_report(
     return out
 
 
-def trial_rows(sequences: Sequence[DecisionSequence]) -> list[dict[str, Any]]:
-    """``trials.jsonl``: every trial's offline outcome at the configuration's ``t_th``;
-    ``release_time_s`` on the clock of ``letgo simulate``'s ``release_time``."""
-    rows = []
+def trial_rows(
+    sequences: Sequence[DecisionSequence],
+    not_held: Sequence[tuple[int, TrialResult]] = (),
+) -> list[dict[str, Any]]:
+    """``trials.jsonl``: every trial's offline outcome at the configuration's ``t_th``, in
+    scenario order; ``release_time_s`` on the clock of ``letgo simulate``'s ``release_time``.
+    A trial not held at calibration is listed too (never released, ``held_at_calibration``
+    false); a trial that failed has no outcome."""
+    rows = [
+        {
+            "trial": r.trial,
+            "scenario": source,
+            "name": r.name,
+            "object": r.object,
+            "must_release": r.label in MUST_RELEASE,
+            "released": False,
+            "release_time_s": None,
+            "held_at_calibration": False,
+        }
+        for source, r in not_held
+    ]
     for s in sequences:
         t = release_time(s)
         rows.append(
@@ -167,6 +189,7 @@ def trial_rows(sequences: Sequence[DecisionSequence]) -> list[dict[str, Any]]:
                 "must_release": s.must_release,
                 "released": t is not None,
                 "release_time_s": t,
+                "held_at_calibration": True,
             }
         )
-    return rows
+    return sorted(rows, key=lambda row: (row["scenario"], row["trial"]))
