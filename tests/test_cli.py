@@ -86,7 +86,7 @@ def test_protocol_and_evaluate_write_the_report(tmp_path: Path) -> None:
         "sequence_false_releases",
     ):
         assert key in report
-    assert report["n_trials"] == 8 + 20  # one per class and object, 20 ordered pairs
+    assert report["n_trials"] == 9 + 20  # one per class and object, 20 ordered pairs
     assert set(report["confusion_by_tth"]["0.25"]) >= {"back", "front", "twist", "bump"}
     for name in ("report.md", "fig7_identification_time.png", "fig8_accuracy.png"):
         assert (out / name).stat().st_size > 500
@@ -130,12 +130,12 @@ def test_evaluate_on_a_collected_dataset_equals_simulating_it(tmp_path: Path) ->
         report.pop("command")
         reports.append(report)
         trials.append((out / "trials.jsonl").read_text())
-    assert reports[0]["n_trials"] == 8
+    assert reports[0]["n_trials"] == 9
     assert reports[0] == reports[1]
     assert trials[0] == trials[1]
-    assert reports[0]["live_offline_agreement"] == 1.0 and reports[0]["live"]["n_live"] == 8
+    assert reports[0]["live_offline_agreement"] == 1.0 and reports[0]["live"]["n_live"] == 9
     rows = [json.loads(line) for line in trials[0].splitlines()]
-    assert [r["trial"] for r in rows] == list(range(8))
+    assert [r["trial"] for r in rows] == list(range(9))
     assert {"name", "must_release", "released", "release_time_s"} <= set(rows[0])
 
 

@@ -143,4 +143,4 @@ def test_the_protocol_covers_five_shapes_masses_friction_and_insisting_receivers
     assert FRICTION_RANGE[0] <= min(friction) < 0.6 and 1.4 < max(friction) <= FRICTION_RANGE[1]
     insist = [t for t in sc.trials if t.perturbations[0].kind == "insist"]
     assert len(insist) == 4 * len(SHAPES) and all(t.label == "back" for t in insist)
-    assert len(sc.trials) == len(SHAPES) * (8 * 4 + 20)
+    assert len(sc.trials) == len(SHAPES) * (9 * 4 + 20)  # approaches too

@@ -392,9 +392,10 @@ def run_trial(
     # 1. Tare: nothing touches the fingertips.
     t_cal_end = cfg.tare_s + cfg.settle_s + cfg.calibration_s
     n_tare = round(cfg.tare_s / period)
-    # One frame more than calibration_s: a driver's stamps (hand_errors.frame_jitter_s) come a
-    # little late, and the calibration must still cover calibration_s of them.
-    calibration_start = -cfg.calibration_s - period - 1e-9
+    # With a driver's late stamps (hand_errors.frame_jitter_s) one frame more, so that the
+    # calibration still covers calibration_s of them; an exact hand calibrates as before.
+    late = trial.hand_errors is not False and trial.hand_errors.frame_jitter_s > 0.0
+    calibration_start = -cfg.calibration_s - (period if late else 0.0) - 1e-9
     tare = [sim.frame(k * period - t_cal_end, None) for k in range(n_tare)]
     ctl.tare(tare)
     if recorder is not None:
