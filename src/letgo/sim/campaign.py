@@ -337,12 +337,27 @@ def evaluate_dataset(
             out.failed.append(_skipped_result(r))
         else:
             out.not_held.append((0, _skipped_result(r)))
+    # Live: every live_every-th trial that ran (those not held at calibration too, as with
+    # --scenarios), in trial order; seeds as letgo simulate draws them.
     seeds = np.random.SeedSequence(index["seed"]).generate_state(len(everything))
-    chosen = [k for k, row in enumerate(rows) if int(row["trial"]) % live_every == 0]
+    position = dict(
+        zip((int(r["trial"]) for r in rows), _positions([r for _, r in pairs]), strict=True)
+    )
+    trials = {int(r["trial"]): t for r, (t, _) in zip(rows, pairs, strict=True)}
+    for r in skipped:
+        if not r.get("error"):
+            trials[int(r["trial"])] = _recorded_trial(dataset / r["file"])
+    chosen = sorted(i for i in trials if i % live_every == 0)
     live = map_trials(
-        _run, [(pairs[k][0], int(rows[k]["trial"]), int(seeds[int(rows[k]["trial"])]), md,
-                config, None, None) for k in chosen], executor, progress,
+        _run, [(trials[i], i, int(seeds[i]), md, config, None, None) for i in chosen],
+        executor, progress,
     )  # fmt: skip
-    position = _positions([r for _, r in pairs])
-    out.live = [(position[k], pairs[k][0], r) for k, r in zip(chosen, live, strict=True)]
+    out.live = [(position.get(i), trials[i], r) for i, r in zip(chosen, live, strict=True)]
     return out
+
+
+def _recorded_trial(path: Path) -> Trial:
+    """The trial a recording was made of (its metadata)."""
+    from letgo.recording import read_recording
+
+    return Trial.model_validate(read_recording(path).metadata["trial"])

@@ -69,4 +69,5 @@ class HandErrorModel:
         sd = self.spec.frame_jitter_s
         if sd == 0.0:
             return t_s
-        return t_s + min(abs(float(self._rng.normal(0.0, sd))), _MAX_DELAY_S)
+        # Whole nanoseconds, as ROS stamps are: a recording then gives back the same stamps.
+        return round(t_s + min(abs(float(self._rng.normal(0.0, sd))), _MAX_DELAY_S), 9)
