@@ -54,7 +54,10 @@ def test_protocol_and_evaluate_write_the_report(tmp_path: Path) -> None:
     model = train_model(training_scenario(seed=2, trials_per_class=2))
     model.save(tmp_path / "m.json")
     proto = tmp_path / "p.yaml"
-    assert main(["protocol", "--per-class", "1", "--shapes", "cube", "--out", str(proto)]) == 0
+    light = ["--masses", "0.05", "0.1"]  # all held by the protocol's squeeze
+    assert (
+        main(["protocol", "--per-class", "1", "--shapes", "cube", *light, "--out", str(proto)]) == 0
+    )
     out = tmp_path / "eval"
     assert (
         main(
@@ -83,7 +86,7 @@ def test_protocol_and_evaluate_write_the_report(tmp_path: Path) -> None:
         "sequence_false_releases",
     ):
         assert key in report
-    assert report["n_trials"] == 7 + 20  # one per class and object, 20 ordered pairs
+    assert report["n_trials"] == 9 + 20  # one per class and object, 20 ordered pairs
     assert set(report["confusion_by_tth"]["0.25"]) >= {"back", "front", "twist", "bump"}
     for name in ("report.md", "fig7_identification_time.png", "fig8_accuracy.png"):
         assert (out / name).stat().st_size > 500
@@ -97,7 +100,7 @@ def test_protocol_and_evaluate_write_the_report(tmp_path: Path) -> None:
     assert bumps["n_bumps"] == 1 and (out / "fig_bumps_friction.png").stat().st_size > 500
     (force_N, limit_N, _, _), trial = bumps["points"][0], _bump_trial(proto)
     assert force_N == trial.perturbations[0].magnitude
-    assert limit_N == pytest.approx(3.0 * trial.grasp_force)  # mu = 1 by default
+    assert limit_N == pytest.approx(3.0 * trial.object.friction * trial.grasp_force)
 
 
 def _bump_trial(protocol: Path):
@@ -112,20 +115,28 @@ def test_evaluate_on_a_collected_dataset_equals_simulating_it(tmp_path: Path) ->
     model = train_model(training_scenario(seed=3, trials_per_class=2))
     model.save(tmp_path / "m.json")
     proto = tmp_path / "p.yaml"
-    args = ["--per-class", "1", "--shapes", "cube", "--no-sequences", "--seed", "4"]
+    args = ["--per-class", "1", "--shapes", "cube", "--no-sequences", "--seed", "4",
+            "--masses", "0.05", "0.1"]  # fmt: skip
     assert main(["protocol", *args, "--out", str(proto)]) == 0
     assert main(["collect", "--scenario", str(proto), "--out", str(tmp_path / "data")]) == 0
     reports = []
+    trials = []
     for source in (["--scenarios", str(proto)], ["--dataset", str(tmp_path / "data")]):
         out = tmp_path / source[0].strip("-")
-        assert (
-            main(["evaluate", "--model", str(tmp_path / "m.json"), *source, "--out", str(out)]) == 0
-        )
+        every = ["--live-every", "1"]  # the dataset's default is every tenth
+        m = str(tmp_path / "m.json")
+        assert main(["evaluate", "--model", m, *source, *every, "--out", str(out)]) == 0
         report = json.loads((out / "report.json").read_text())
         report.pop("command")
         reports.append(report)
-    assert reports[0]["n_trials"] == 7
+        trials.append((out / "trials.jsonl").read_text())
+    assert reports[0]["n_trials"] == 9
     assert reports[0] == reports[1]
+    assert trials[0] == trials[1]
+    assert reports[0]["live_offline_agreement"] == 1.0 and reports[0]["live"]["n_live"] == 9
+    rows = [json.loads(line) for line in trials[0].splitlines()]
+    assert [r["trial"] for r in rows] == list(range(9))
+    assert {"name", "must_release", "released", "release_time_s"} <= set(rows[0])
 
 
 def test_evaluate_paper_runs_the_papers_method_throughout(tmp_path: Path) -> None:
@@ -136,13 +147,14 @@ def test_evaluate_paper_runs_the_papers_method_throughout(tmp_path: Path) -> Non
     model = train_model(training_scenario(seed=2, trials_per_class=2), ControllerConfig.paper())
     model.save(tmp_path / "m.json")
     scenario = protocol_scenario(5, ("cube",), 1, sequences=False)
-    paper, _ = evaluate_scenarios([scenario], model, ControllerConfig.paper())
-    ours, _ = evaluate_scenarios([scenario], model, ControllerConfig())
-    assert all(s.release_lock == () for s in paper)  # no letgo release lock
-    assert all(s.release_lock == ("front", "up", "down") for s in ours)
+    paper = evaluate_scenarios([scenario], model, ControllerConfig.paper(), live_every=10)
+    ours = evaluate_scenarios([scenario], model, ControllerConfig(), live_every=10)
+    # no letgo release lock
+    assert all(s.config.locked_directions() == () for s in paper.sequences)
+    assert all(s.config.locked_directions() == ("front", "up", "down") for s in ours.sequences)
     proto = tmp_path / "p.yaml"
     assert main(["protocol", "--per-class", "1", "--shapes", "cube", "--no-sequences",
-                 "--out", str(proto)]) == 0  # fmt: skip
+                 "--masses", "0.05", "0.1", "--out", str(proto)]) == 0  # fmt: skip
     out = tmp_path / "eval"
     args = ["evaluate", "--paper", "--model", str(tmp_path / "m.json"), "--scenarios", str(proto)]
     assert main([*args, "--out", str(out)]) == 0
@@ -157,7 +169,7 @@ def test_a_dataset_is_refused_under_other_effort_settings(tmp_path: Path, capsys
     model = train_model(training_scenario(seed=2, trials_per_class=2), ControllerConfig.paper())
     model.save(tmp_path / "m.json")
     proto = tmp_path / "p.yaml"
-    args = ["--per-class", "1", "--shapes", "cube", "--no-sequences"]
+    args = ["--per-class", "1", "--shapes", "cube", "--no-sequences", "--masses", "0.05", "0.1"]
     assert main(["protocol", *args, "--out", str(proto)]) == 0
     data = tmp_path / "data"
     assert main(["collect", "--paper", "--scenario", str(proto), "--out", str(data)]) == 0

@@ -72,6 +72,25 @@ def covered_s(timestamps_s: Sequence[float]) -> float:
     return float(times[-1] - times[0] + np.median(np.diff(times)))
 
 
+def release_rule(
+    config: ControllerConfig, classes: Sequence[str] | None
+) -> ReleaseRule | SequentialReleaseRule:
+    """The release rule ``config`` runs over a model of ``classes`` (None: no model), the one
+    the controller and the offline evaluation both build."""
+    lock = config.locked_directions()
+    if config.release_rule == "sequential":
+        if classes is None:  # no posterior: it never releases, like the t_th rule
+            return ReleaseRule(config.release_direction, config.t_th_s)
+        return SequentialReleaseRule(
+            config.release_direction, tuple(classes), config.sequential_alpha,
+            config.sequential_dependence_frames, lock, config.t_th_s, config.release_lock_after_s,
+        )  # fmt: skip
+    return ReleaseRule(
+        config.release_direction, config.t_th_s, config.release_min_event_frames, lock,
+        config.release_lock_after_s,
+    )  # fmt: skip
+
+
 class NotCalibratedError(RuntimeError):
     """``step`` called before ``tare`` and ``calibrate``."""
 
@@ -193,6 +212,9 @@ class ControllerConfig:
             many replicas with every finger's force change rotated by about
             ``training_rotation_deg`` and scaled by a log-normal factor of ``sigma``, so that a
             model trained on the cube carries to other contact geometries. 0 copies disables.
+        training_relax_class: beyond the paper, train a sixth class ``relax`` on the frames
+            of a pull's ramp-down (:data:`letgo.sim.training.RELAX`); the paper's five events
+            have none (:meth:`paper`).
         impact_rate_N_per_s: beyond the paper, a grip reflex: when the load force (newtons,
             as for ``min_pull_N``) changes faster than this between two consecutive frames,
             the object has been struck: the reference forces of Eq. 2 (feed-forward and
@@ -264,6 +286,7 @@ class ControllerConfig:
     training_augment_copies: int = 4
     training_rotation_deg: float = 45.0
     training_scale_sigma: float = 0.7
+    training_relax_class: bool = True
     impact_rate_N_per_s: float | None = 200.0
     impact_grip_gain: float = 1.5
     impact_hold_s: float = 0.15
@@ -275,10 +298,25 @@ class ControllerConfig:
 
     @classmethod
     def paper(cls, **changes: Any) -> ControllerConfig:
-        """The paper's method where letgo's defaults go beyond it: the angle features
+        """The paper's method, as close as the paper states it: the angle features
         (Sect. 2.4), classification on load-force-change frames only (Algorithm 1, line 14),
-        the plain ``t_th`` rule and one Gaussian per class with its own covariance
-        (Sect. 2.5). The other departures (``docs/design.md``) stay."""
+        its five events without letgo's ``relax`` class, Eq. 7-8 as a plain recursion (no
+        forgetting, no floor), one Gaussian per class with its own covariance (Sect. 2.5),
+        and the plain ``t_th`` rule with none of letgo's gates, lock or grip reflex (Sect.
+        2.6). What it cannot take from the paper stays letgo's: ``f_th`` on letgo's scale,
+        the episode reset after ``quiet_reset_s``, the covariance's small regularisation, the
+        effort law's gain (docs/design.md)."""
+        return cls.paper_like(
+            **{"posterior_forgetting": 1.0, "posterior_floor": 0.0, "min_pull_N": 0.0,
+               "training_relax_class": False, **changes}
+        )  # fmt: skip
+
+    @classmethod
+    def paper_like(cls, **changes: Any) -> ControllerConfig:
+        """The paper's pipeline with letgo's classifier details kept (posterior forgetting
+        and floor, the ``relax`` class, the ``min_pull_N`` gate): the angle features,
+        event frames, the plain ``t_th`` rule and one Gaussian per class. Beside
+        :meth:`paper` it shows which of those details matter."""
         base: dict[str, Any] = {
             "feature_set": "angles",
             "classify_on": "events",
@@ -370,6 +408,11 @@ class StepResult:
         struck: whether the grip reflex is active (an impact less than ``impact_hold_s``
             ago, ``ControllerConfig.impact_rate_N_per_s``); it locks the episode against a
             release (``letgo.release.STRUCK``).
+        release_input, release_event, new_episode: what this frame did to the release rule:
+            whether it started a new episode (``new_episode()``), and the direction and event
+            flag ``update()`` was called with (None: not called). The offline evaluation feeds
+            exactly these to a rule from :func:`release_rule` (``letgo.evaluation``), so live
+            and offline share every gate, lock and rule.
         release_time_s: timestamp of the release, or None.
         fault: the latched fault, or None.
         classified: whether this frame updated the posterior and the release rule (an event
@@ -396,6 +439,9 @@ class StepResult:
     pull_cos: float = 1.0
     in_contact: bool = True
     struck: bool = False
+    release_input: str | None = None
+    release_event: bool = False
+    new_episode: bool = False
 
 
 @dataclass
@@ -661,7 +707,7 @@ class HandoverController:
                 if self.model is not None
                 else None
             ),
-            release=self._make_release_rule(),
+            release=release_rule(self.config, None if self.model is None else self.model.classes),
             hold_jacobians=self._hold_jacobians,
             rest_load=cal.estimated_force_B_N.sum(axis=0),
             scaled_load_window=TimeWindow(cfg.window_s / 2, (3,)),
@@ -671,21 +717,6 @@ class HandoverController:
         )
         self.fault = None
         self.validator.reset()
-
-    def _make_release_rule(self) -> ReleaseRule | SequentialReleaseRule:
-        cfg = self.config
-        lock = cfg.locked_directions()
-        if cfg.release_rule == "sequential":
-            if self.model is None:  # no posterior: it never releases, like the t_th rule
-                return ReleaseRule(cfg.release_direction, cfg.t_th_s)
-            return SequentialReleaseRule(
-                cfg.release_direction, tuple(self.model.classes), cfg.sequential_alpha,
-                cfg.sequential_dependence_frames, lock, cfg.t_th_s, cfg.release_lock_after_s,
-            )  # fmt: skip
-        return ReleaseRule(
-            cfg.release_direction, cfg.t_th_s, cfg.release_min_event_frames, lock,
-            cfg.release_lock_after_s,
-        )  # fmt: skip
 
     def _make_filter(self) -> ConstantVelocityKalmanFilter:
         cfg, cal = self.config, self.calibration
@@ -799,6 +830,7 @@ class HandoverController:
         X = p.kalman.x  # a new array each step
 
         event = p.detector.is_event(change)  # line 14
+        new_episode, rule_in, rule_event = False, None, False  # what the release rule got
         if cfg.count_sustained_pull:
             assert p.scaled_load_window is not None
             p.scaled_load_window.push(t, p.load_N)
@@ -807,6 +839,7 @@ class HandoverController:
                 if p.bayes is not None:
                     p.bayes.reset()
                 p.release.new_episode()
+                new_episode = True
                 p.episode_load_N = p.prev_load_N if p.prev_load_N is not None else p.load_N
             p.last_event_t = t
         # Line 14, or beyond the paper every frame of an episode (ControllerConfig.classify_on).
@@ -852,11 +885,10 @@ class HandoverController:
                     and p.direction == cfg.release_direction
                     and (p.pull_N < cfg.min_pull_N or p.pull_cos < self._min_pull_cos)
                 ) or (cfg.release_needs_contact and not touching)
+                rule_in = STRUCK if struck else RETURNING if returning or weak else p.direction
+                rule_event = event
                 p.release.update(  # lines 17-21
-                    t,
-                    STRUCK if struck else RETURNING if returning or weak else p.direction,
-                    event,
-                    p.bayes.log_posterior if self._sequential else None,
+                    t, rule_in, event, p.bayes.log_posterior if self._sequential else None
                 )
                 if cfg.count_sustained_pull:
                     assert p.scaled_load_window is not None
@@ -871,10 +903,9 @@ class HandoverController:
             sustained = float(dev @ dev) >= cfg.min_sustained_pull_N**2 and (
                 float(dev @ ref) >= 0.5 * float(ref @ ref)
             )
-            if sustained:
-                p.release.update(t, cfg.release_direction)
-            else:
-                p.release.update(t, RETURNING)
+            rule_in, rule_event = cfg.release_direction if sustained else RETURNING, True
+            p.release.update(t, rule_in)
+            if not sustained:
                 p.counted_dev = None
 
         if p.release.released:
@@ -895,5 +926,5 @@ class HandoverController:
         return StepResult(
             t, f_E, f_B, load, change, event, X, p.posterior, p.direction, efforts,
             p.release.released, p.release.release_time_s, None, p.pull_N, classify, p.pull_B_N,
-            p.pull_cos, touching, struck,
+            p.pull_cos, touching, struck, rule_in, rule_event, new_episode,
         )  # fmt: skip

@@ -33,10 +33,12 @@ import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
+from letgo.calibration import CalibrationError
 from letgo.classifier import GaussianDirectionClassifier
 from letgo.controller import ControllerConfig, HandoverController, StepResult
 from letgo.frames import FINGERS, N_JOINTS, SensorFrame
 from letgo.messages import RECEIVER_WRENCH_TOPIC
+from letgo.sim.approach import ApproachPath
 from letgo.sim.biotac_emulator import (
     BiotacEmulator,
     BiotacEmulatorParams,
@@ -46,6 +48,7 @@ from letgo.sim.biotac_emulator import (
 )
 from letgo.sim.fingertips import HandIndex, fingertip_kinematics
 from letgo.sim.grasps import get_grasp
+from letgo.sim.hand_errors import HandErrorModel
 from letgo.sim.hand_model import TIP_GEOM
 from letgo.sim.objects import OBJECT_BODY, OBJECT_GEOM, get_object
 from letgo.sim.receiver import Receiver
@@ -108,6 +111,12 @@ class TrialResult:
     peak_contact_force_N: float
     peak_joint_effort_Nm: float
     fault: str | None
+    release_force_N: float | None = None
+    """The receiver's force on the object (N) in the physics step before the release."""
+    held_at_calibration: bool = True
+    """False: the grasp lost the object before the handover began (an outcome, no error)."""
+    error: str | None = None
+    """The traceback of a trial that failed (``letgo.sim.campaign``); nothing else is set."""
     series: dict[str, Any] = field(default_factory=dict)
     steps: list[StepResult] = field(default_factory=list, repr=False)
 
@@ -131,6 +140,9 @@ def decision_fields(r: StepResult) -> dict[str, Any]:
         "pull_cos": r.pull_cos,
         "in_contact": r.in_contact,
         "struck": r.struck,
+        "release_input": r.release_input,
+        "release_event": r.release_event,
+        "new_episode": r.new_episode,
     }
 
 
@@ -209,6 +221,15 @@ class HandoverSim:
             float(m.body_inertia[self._obj_body].min()),
             self.dt,
         )
+        # Drawn last: with hand_errors off the trial's other draws are those of before.
+        self.errors = (
+            None
+            if trial.hand_errors is False
+            else HandErrorModel(trial.hand_errors, 3, int(rng.integers(2**31)))
+        )
+        self.approach = (
+            None if trial.approach is None else ApproachPath(trial.approach, m.opt.gravity)
+        )
         self._force_buf = np.zeros(6)
         reset_to_grasp(self.model, self.data)
         self.q_ref = self.data.qpos[self.index.qpos_adr].copy()
@@ -278,6 +299,9 @@ class HandoverSim:
         )
         el, pdc = self.emulator.emulate(cs, t_s)
         q = self.data.qpos[self.index.qpos_adr]
+        if self.errors is not None:  # what a real hand's sensors make of the truth
+            el, pdc = self.errors.counts(el, pdc)
+            q, t_s = self.errors.joints(q), self.errors.stamp(t_s)
         return SensorFrame.from_arrays(t_s, pdc, el, q)
 
     # -- acting ------------------------------------------------------------------------------
@@ -296,19 +320,49 @@ class HandoverSim:
 
     def physics(self, t_trial_s: float, released: bool, n: int) -> None:
         """``n`` physics steps with the receiver acting on the object."""
-        m, d, b = self.model, self.data, self._obj_body
+        m, d, b, receiver = self.model, self.data, self._obj_body, self.receiver
         for i in range(n):
-            pos = d.xpos[b]
-            quat = d.xquat[b]
-            vel = d.cvel[b][3:]  # linear velocity (com-based)
-            omega = d.cvel[b][:3]
-            f, tau = self.receiver.wrench(t_trial_s + i * self.dt, pos, quat, vel, omega, released)
-            d.xfrc_applied[b, :3] = f
-            d.xfrc_applied[b, 3:] = tau
+            t = t_trial_s + i * self.dt
+            if self.approach is not None:  # the robot carries the object: apparent gravity
+                m.opt.gravity[:] = self.approach.gravity(t)
+            if receiver.acting(t, released):
+                vel = d.cvel[b][3:]  # linear velocity (com-based)
+                omega = d.cvel[b][:3]
+                f, tau = receiver.wrench(t, d.xpos[b], d.xquat[b], vel, omega, released)
+                d.xfrc_applied[b, :3] = f
+                d.xfrc_applied[b, 3:] = tau
+            else:  # nobody touches the object (most steps): the wrench would be zero
+                d.xfrc_applied[b] = 0.0
             mujoco.mj_step(m, d)
 
     def object_height_drop_m(self) -> float:
         return self.z0 - float(self.data.xpos[self._obj_body][2])
+
+
+def armed_from_s(trial: Trial) -> float:
+    """When the trial's handover is armed: at the stop of its approach, else from the start."""
+    return -math.inf if trial.approach is None else trial.approach.duration
+
+
+class Arming:
+    """The handover armed only once the arm has stopped, as the ROS node arms a goal: until
+    then the controller holds with ``t_th = inf`` (it never releases); at the first frame from
+    :func:`armed_from_s` on it takes the handover's configuration and restarts
+    (``HandoverController.reset``: fresh windows and filter, uniform priors, release clock)."""
+
+    def __init__(self, trial: Trial, config: ControllerConfig | None) -> None:
+        self.config = config or ControllerConfig()
+        self.at_s = armed_from_s(trial)
+
+    def initial(self) -> ControllerConfig:
+        if math.isinf(self.at_s):
+            return self.config
+        return dataclasses.replace(self.config, t_th_s=math.inf)
+
+    def before_step(self, ctl: HandoverController, t_s: float) -> None:
+        if ctl.config is not self.config and t_s >= self.at_s - 1e-9:
+            ctl.config = self.config
+            ctl.reset()
 
 
 def run_trial(
@@ -332,11 +386,16 @@ def run_trial(
     both."""
     sim = HandoverSim(trial, seed, sim_config)
     cfg = sim.config
-    ctl = HandoverController(model=model, config=controller_config)
+    arming = Arming(trial, controller_config)
+    ctl = HandoverController(model=model, config=arming.initial())
     period = cfg.frame_period_s
     # 1. Tare: nothing touches the fingertips.
     t_cal_end = cfg.tare_s + cfg.settle_s + cfg.calibration_s
     n_tare = round(cfg.tare_s / period)
+    # With a driver's late stamps (hand_errors.frame_jitter_s) one frame more, so that the
+    # calibration still covers calibration_s of them; an exact hand calibrates as before.
+    late = trial.hand_errors is not False and trial.hand_errors.frame_jitter_s > 0.0
+    calibration_start = -cfg.calibration_s - (period if late else 0.0) - 1e-9
     tare = [sim.frame(k * period - t_cal_end, None) for k in range(n_tare)]
     ctl.tare(tare)
     if recorder is not None:
@@ -347,7 +406,7 @@ def run_trial(
                 "seed": seed,
                 "label": trial.label,
                 "tare_end_s": cfg.tare_s - t_cal_end,
-                "calibration_start_s": -cfg.calibration_s - 1e-9,
+                "calibration_start_s": calibration_start,
                 "hold_efforts_Nm": sim.grasp_efforts_Nm.tolist(),
                 "sim_config": dataclasses.asdict(cfg),
             }
@@ -367,18 +426,32 @@ def run_trial(
         frame = sim.frame(t, sim.contacts())
         if recorder is not None:
             recorder.write_frame(frame)
-        if t >= -cfg.calibration_s - 1e-9:
+        if t >= calibration_start:
             calib.append(frame)
-    ctl.calibrate(calib, hold_efforts_Nm=sim.grasp_efforts_Nm)
+    try:
+        if sim.object_height_drop_m() >= cfg.drop_height_m:
+            raise CalibrationError("the object fell out of the grasp before calibration ended")
+        ctl.calibrate(calib, hold_efforts_Nm=sim.grasp_efforts_Nm)
+    except CalibrationError as exc:  # the grasp could not hold this object: an outcome
+        if recorder is not None:
+            recorder.update_metadata({"held_at_calibration": False, "calibration": str(exc)})
+        return TrialResult(
+            trial=index, name=trial.name, label=trial.label, object=trial.object.shape,
+            released=False, release_time=None, dropped=True, taken=False, false_release=False,
+            peak_contact_force_N=math.nan, peak_joint_effort_Nm=math.nan, fault=str(exc),
+            held_at_calibration=False,
+        )  # fmt: skip
     # 3. Handover.
     t_end = max(p.end for p in trial.perturbations) + cfg.tail_s
     series: dict[str, list[Any]] = {
         k: [] for k in ("t", "force_E_N", "true_force_N", "load_change", "event", "posterior",
                         "direction", "pull_N", "object_pos_m", "efforts_Nm", "classified",
-                        "pull_cos", "in_contact", "struck")
+                        "pull_cos", "in_contact", "struck", "release_input", "release_event",
+                        "new_episode")
     }  # fmt: skip
     steps: list[StepResult] = []
     release_t: float | None = None
+    release_force: float | None = None
     peak_force = 0.0
     peak_effort = 0.0
     t = 0.0
@@ -386,6 +459,7 @@ def run_trial(
     while t < t_end - 1e-9:
         contacts = sim.contacts()
         frame = sim.frame(t, contacts)
+        arming.before_step(ctl, t)
         r = ctl.step(frame)
         if recorder is not None:
             recorder.write_frame(frame)
@@ -399,6 +473,7 @@ def run_trial(
             frame_hook(sim, t)
         if r.released and release_t is None:
             release_t = r.release_time_s
+            release_force = float(np.linalg.norm(sim.data.xfrc_applied[sim._obj_body][:3]))
             sim.receiver.on_release(t, sim.data.xpos[sim._obj_body].copy())
             t_end = min(t_end, t + cfg.after_release_s)
         true_f = sim.true_tip_forces_N(contacts)
@@ -439,6 +514,7 @@ def run_trial(
         peak_contact_force_N=peak_force,
         peak_joint_effort_Nm=peak_effort,
         fault=None if ctl.fault is None else ctl.fault.message,
+        release_force_N=release_force,
         series=series,
         steps=steps,
     )

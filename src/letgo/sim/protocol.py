@@ -15,11 +15,13 @@ import math
 from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
+from letgo.controller import ControllerConfig
 from letgo.evaluation import DecisionSequence
-from letgo.release import STRUCK
-from letgo.sim.handover import TrialResult, grasp_friction_limit_N
-from letgo.sim.scenario import Scenario, Trial, parse_scenario
+from letgo.sim.approach import PEAK_ACCELERATION_FACTOR
+from letgo.sim.handover import TrialResult, armed_from_s, grasp_friction_limit_N
+from letgo.sim.scenario import Perturbation, Scenario, Trial, parse_scenario
 
 PULL_CLASSES = ("back", "front", "up", "down")
 GRASP_FORCE_RANGE_N = (1.7, 2.3)
@@ -27,6 +29,58 @@ GRASP_FORCE_RANGE_N = (1.7, 2.3)
 only up to about 2-2.5 N in the simulator: squeezed harder, the cylinder rolls out of the pinch
 (even with nobody touching it), so the range stops there."""
 NON_RELEASE = ("front", "up", "down", "twist", "bump")
+MASS_RANGE_KG = (0.05, 0.5)
+FRICTION_RANGE = (0.5, 1.5)
+"""Objects' mass and sliding friction drawn uniformly over these ranges. Heavy objects are
+not all held by the protocol's squeeze: a trial whose grasp loses the object (or a contact)
+before calibration ends is recorded as not held at calibration, an outcome."""
+INSIST = "insist"
+"""The protocol's class of receivers who pull back harder until the object comes (labelled
+``back``: they must be handed the object)."""
+
+
+def _insist(rng: np.random.Generator, onset: float) -> dict[str, Any]:
+    """A receiver who pulls back harder at 2-10 N/s up to 4-8 N and gives up after 3 s."""
+    return {
+        "kind": "insist",
+        "direction": "back",
+        "rate": float(rng.uniform(2.0, 10.0)),
+        "magnitude": float(rng.uniform(4.0, 8.0)),
+        "onset": onset,
+        "duration": 3.0,
+        "off_axis_deg": float(rng.uniform(0.0, 20.0)),
+        "tremor": float(rng.uniform(0.0, 0.08)),
+    }
+
+
+MAX_APPROACH_ACCELERATION_MPS2 = 4.0
+
+
+def _approach(rng: np.random.Generator) -> dict[str, Any]:
+    """The robot carries the object 0.2-0.6 m in a random direction, turning the hand by up to
+    30 degrees about a horizontal axis (the weight's direction in the hand changes) and up to
+    90 about the vertical, at most 4 m/s^2 (minimum jerk), then stops."""
+    d = rng.normal(size=3)
+    d *= float(rng.uniform(0.2, 0.6)) / np.linalg.norm(d)
+    fastest = math.sqrt(
+        PEAK_ACCELERATION_FACTOR * float(np.linalg.norm(d)) / MAX_APPROACH_ACCELERATION_MPS2
+    )
+    tilt = math.radians(float(rng.uniform(0.0, 30.0))) * _unit_horizontal(rng)
+    turn = np.degrees(tilt) + np.array([0.0, 0.0, float(rng.uniform(-90.0, 90.0))])
+    return {"duration": fastest * float(rng.uniform(1.0, 1.5)),
+            "displacement": d.tolist(), "turn_deg": turn.tolist()}  # fmt: skip
+
+
+def _unit_horizontal(rng: np.random.Generator) -> NDArray[np.float64]:
+    a = float(rng.uniform(0.0, 2.0 * math.pi))
+    return np.array([math.cos(a), math.sin(a), 0.0])
+
+
+def _object(
+    rng: np.random.Generator, shape: str, mass_range_kg: tuple[float, float]
+) -> dict[str, Any]:
+    return {"shape": shape, "mass": float(rng.uniform(*mass_range_kg)),
+            "friction": float(rng.uniform(*FRICTION_RANGE))}  # fmt: skip
 
 
 def _pull(rng: np.random.Generator, direction: str, onset: float) -> dict[str, Any]:
@@ -80,6 +134,8 @@ def _hold(rng: np.random.Generator, onset: float) -> dict[str, Any]:
 
 
 def _perturbation(rng: np.random.Generator, label: str, onset: float) -> dict[str, Any]:
+    if label == INSIST:
+        return _insist(rng, onset)
     if label in PULL_CLASSES:
         return _pull(rng, label, onset)
     if label == "twist":
@@ -90,21 +146,27 @@ def _perturbation(rng: np.random.Generator, label: str, onset: float) -> dict[st
 
 
 def protocol_scenario(
-    seed: int, shapes: tuple[str, ...], per_class: int, sequences: bool = True
+    seed: int,
+    shapes: tuple[str, ...],
+    per_class: int,
+    sequences: bool = True,
+    mass_range_kg: tuple[float, float] = MASS_RANGE_KG,
 ) -> Scenario:
-    """``per_class`` trials of each class (the four pulls, joint grasp, twists, bumps) per
-    object, plus (with ``sequences``) every ordered pair of non-release perturbations followed
-    by a backward pull, once per object."""
+    """``per_class`` trials of each class (the four pulls, joint grasp, twists, bumps,
+    receivers who insist, labelled ``back``, and approaches followed by a backward pull,
+    labelled ``approach``) per object, plus (with ``sequences``) every
+    ordered pair of non-release perturbations followed by a backward pull, once per object.
+    Masses vary over ``mass_range_kg``, friction over :data:`FRICTION_RANGE`."""
     rng = np.random.default_rng(seed)
     trials: list[dict[str, Any]] = []
     for shape in shapes:
-        for label in (*PULL_CLASSES, "joint_grasp", "twist", "bump"):
+        for label in (*PULL_CLASSES, "joint_grasp", "twist", "bump", INSIST):
             for k in range(per_class):
                 trials.append(
                     {
                         "name": f"{shape}-{label}-{k}",
-                        "label": label,
-                        "object": {"shape": shape, "mass": float(rng.uniform(0.04, 0.1))},
+                        "label": "back" if label == INSIST else label,
+                        "object": _object(rng, shape, mass_range_kg),
                         "grasp_force": float(
                             rng.uniform(GRASP_FORCE_RANGE_N[0], GRASP_FORCE_RANGE_N[1])
                         ),
@@ -112,6 +174,14 @@ def protocol_scenario(
                         "perturbations": [_perturbation(rng, label, 0.5)],
                     }
                 )
+        for k in range(per_class):  # carried to the person, then a backward pull
+            approach = _approach(rng)
+            settle = float(rng.uniform(0.5, 1.5))
+            p = _pull(rng, "back", approach["duration"] + settle)
+            p["magnitude"] = max(p["magnitude"], 2.0)
+            trials.append({"name": f"{shape}-approach-{k}", "label": "approach",
+                           "object": _object(rng, shape, mass_range_kg), "approach": approach,
+                           "perturbations": [p]})  # fmt: skip
         if sequences:
             for a, b in itertools.permutations(NON_RELEASE, 2):
                 p1 = _perturbation(rng, a, 0.5)
@@ -122,61 +192,50 @@ def protocol_scenario(
                     {
                         "name": f"{shape}-sequence-{a}-{b}",
                         "label": "sequence",
-                        "object": {"shape": shape, "mass": float(rng.uniform(0.04, 0.1))},
+                        "object": _object(rng, shape, mass_range_kg),
                         "perturbations": [p1, p2, p3],
                     }
                 )
     return parse_scenario({"seed": seed, "trials": trials})
 
 
+MUST_RELEASE = ("back", "sequence", "approach")
+"""Labels of the trials that must release: a backward pull, a Sect. 3.3 sequence, an
+approach followed by a backward pull."""
+BEFORE_THE_PULL = ("sequence", "approach")
+"""Labels whose phases before their pull must not release (Sect. 3.3; the transport)."""
+
+
+def must_release(trial: Trial) -> bool:
+    """Whether releasing is right in this trial (on its labelled pull only)."""
+    return trial.label in MUST_RELEASE
+
+
+def labelled_perturbation(trial: Trial) -> Perturbation:
+    """The perturbation a trial's label names: a sequence's last (its pull), else its first."""
+    return trial.perturbations[-1 if trial.label in BEFORE_THE_PULL else 0]
+
+
 def decision_sequence(
-    trial: Trial,
-    result: TrialResult,
-    classes: tuple[str, ...],
-    release_direction: str = "back",
-    min_pull_N: float = 0.0,
-    min_event_frames: int = 1,
-    max_angle_deg: float | None = None,
-    needs_contact: bool = False,
-    lock_on: tuple[str, ...] = (),
-    lock_after_s: float | None = None,
+    trial: Trial, result: TrialResult, classes: tuple[str, ...], config: ControllerConfig
 ) -> DecisionSequence:
-    """A trial's per-frame decisions and its ground truth."""
+    """A trial's per-frame decisions and its ground truth; ``config``: the settings it ran
+    with (the evaluation rebuilds its release rule from them)."""
     label = trial.label or "unlabelled"
     s = result.series
-    n = len(s["t"])
-    logp = np.full((n, len(classes)), np.nan)
+    logp = np.full((len(s["t"]), len(classes)), np.nan)
     for i, p in enumerate(s["posterior"]):
         if p is not None:
             logp[i] = np.log(np.maximum(p, 1e-300))
-    last = trial.perturbations[-1]
-    must_release = label in ("back", "sequence")
-    labelled = last if label == "sequence" else trial.perturbations[0]
-    onset = labelled.onset
+    labelled = labelled_perturbation(trial)
     # The frames the classifier updated on: event frames (the paper), or every frame of an
-    # episode (ControllerConfig.classify_on="episode"); series without the flag are the former.
-    classified = s.get("classified") or s["event"]
+    # episode (ControllerConfig.classify_on="episode").
+    classified = s["classified"]
     directions = [d if c else None for d, c in zip(s["direction"], classified, strict=True)]
-    # The controller's pull gate (ControllerConfig.min_pull_N) as its release rule saw it.
-    min_cos = -math.inf if max_angle_deg is None else math.cos(math.radians(max_angle_deg))
-    cosines = s.get("pull_cos") or [1.0] * n
-    contact = s.get("in_contact") or [True] * n
-    struck = s.get("struck") or [False] * n  # the grip reflex stops h* from counting
-    gated = [
-        STRUCK
-        if hit and d is not None
-        else "<weak>"
-        if d == release_direction
-        and (pull < min_pull_N or c < min_cos or (needs_contact and not touching))
-        else d
-        for d, pull, c, touching, hit in zip(
-            directions, s["pull_N"], cosines, contact, struck, strict=True
-        )
-    ]
     return DecisionSequence(
         label=label,
-        onset_s=onset,
-        must_release=must_release,
+        onset_s=labelled.onset,
+        must_release=must_release(trial),
         t_s=np.asarray(s["t"], dtype=np.float64),
         event=np.asarray(s["event"], dtype=bool),
         direction=directions,
@@ -185,6 +244,7 @@ def decision_sequence(
         meta={
             "object": trial.object.shape,
             "name": trial.name,
+            "trial": result.trial,
             "dropped": result.dropped,
             "rise_s": labelled.rise,
             "magnitude": labelled.magnitude,
@@ -192,9 +252,10 @@ def decision_sequence(
             "direction": labelled.direction if isinstance(labelled.direction, str) else None,
             "friction_limit_N": grasp_friction_limit_N(trial),
         },
-        release_direction=gated,
         classified=np.asarray(classified, dtype=bool),
-        min_event_frames=min_event_frames,
-        release_lock=tuple(lock_on),  # ControllerConfig.locked_directions(): without h*
-        release_lock_after_s=lock_after_s,
+        config=config,
+        release_input=list(s["release_input"]),
+        release_event=np.asarray(s["release_event"], dtype=bool),
+        new_episode=np.asarray(s["new_episode"], dtype=bool),
+        armed_from_s=armed_from_s(trial),
     )

@@ -86,10 +86,12 @@ class ObjectConfig(_Strict):
 
 
 class Perturbation(_Strict):
-    """One thing the receiver does. Force magnitudes in N (``pull``, ``impulse``, ``hold``),
-    torque magnitudes in N m (``torque``); times in s from the end of calibration."""
+    """One thing the receiver does. Force magnitudes in N (``pull``, ``impulse``, ``hold``;
+    for ``insist`` the force it rises to), torque magnitudes in N m (``torque``); times in s
+    from the end of calibration. ``insist``: a receiver who pulls harder until the object
+    comes, at ``rate`` N/s up to ``magnitude``, giving up after ``duration``."""
 
-    kind: Literal["pull", "torque", "impulse", "hold"]
+    kind: Literal["pull", "torque", "impulse", "hold", "insist"]
     direction: str | list[float] | None = None
     axis: str | list[float] | None = None
     magnitude: Annotated[float, Field(ge=0.0, le=50.0)]
@@ -98,6 +100,7 @@ class Perturbation(_Strict):
     rise: Annotated[float, Field(ge=0.0, le=10.0)] = 0.2
     off_axis_deg: Annotated[float, Field(ge=0.0, le=90.0)] = 0.0
     tremor: Annotated[float, Field(ge=0.0, le=5.0)] = 0.0
+    rate: Annotated[float, Field(gt=0.0, le=1000.0, description="N/s")] | None = None
 
     @field_validator("direction")
     @classmethod
@@ -111,8 +114,10 @@ class Perturbation(_Strict):
 
     @model_validator(mode="after")
     def _needs(self) -> Perturbation:
-        if self.kind in ("pull", "impulse") and self.direction is None:
+        if self.kind in ("pull", "impulse", "insist") and self.direction is None:
             raise ValueError(f"a {self.kind} needs a direction")
+        if (self.kind == "insist") != (self.rate is not None):
+            raise ValueError("an insist needs a rate (N/s), and only an insist has one")
         if self.kind == "torque" and self.axis is None:
             raise ValueError("a torque needs an axis")
         if self.kind != "torque" and self.axis is not None:
@@ -128,16 +133,56 @@ class Perturbation(_Strict):
         return self.onset + self.duration
 
 
+class Approach(_Strict):
+    """The robot carries the object to the person before the handover: from the end of
+    calibration the forearm moves by ``displacement`` (m) and turns by the rotation vector
+    ``turn_deg`` (degrees; roll and pitch change the weight's direction in the hand) along a
+    minimum-jerk path over ``duration`` (s), and stops; the handover is armed at the stop.
+    Vectors in the hand's starting frame, which the receiver's directions keep."""
+
+    duration: Annotated[float, Field(gt=0.2, le=20.0)]
+    displacement: list[Annotated[float, Field(ge=-2.0, le=2.0)]] = Field(
+        default_factory=lambda: [0.0, 0.0, 0.0], min_length=3, max_length=3
+    )
+    turn_deg: list[Annotated[float, Field(ge=-90.0, le=90.0)]] = Field(
+        default_factory=lambda: [0.0, 0.0, 0.0], min_length=3, max_length=3
+    )
+
+
+class HandErrors(_Strict):
+    """What a real hand's sensors add to the truth (magnitudes and their sources:
+    ``docs/scenarios.md``; applied by :class:`letgo.sim.hand_errors.HandErrorModel`). Every
+    trial gets these defaults unless it says otherwise; ``hand_errors: off`` turns them all
+    off (the exact joint angles and identical sensors of the earlier campaigns)."""
+
+    encoder_noise_deg: Annotated[float, Field(ge=0.0, le=10.0)] = 0.1
+    encoder_bias_deg: Annotated[float, Field(ge=0.0, le=20.0)] = 2.0
+    encoder_backlash_deg: Annotated[float, Field(ge=0.0, le=10.0)] = 1.0
+    biotac_gain_spread: Annotated[float, Field(ge=0.0, le=1.0)] = 0.2
+    biotac_offset_counts: Annotated[float, Field(ge=0.0, le=500.0)] = 70.0
+    frame_jitter_s: Annotated[float, Field(ge=0.0, le=0.004)] = 0.001
+
+
 class Trial(_Strict):
     """One handover: an object, an optional grasp force (N per finger, default the stored
-    grasp's) and sensor-noise scale, and what the receiver does."""
+    grasp's) and sensor-noise scale, the hand's sensor errors, and what the receiver does."""
 
     name: str | None = None
     object: ObjectConfig
     grasp_force: Annotated[float, Field(gt=0.1, le=10.0)] | None = None
     sensor_noise: Annotated[float, Field(ge=0.0, le=10.0)] = 1.0
+    hand_errors: HandErrors | Literal[False] = HandErrors()
+    approach: Approach | None = None
     perturbations: list[Perturbation] = Field(min_length=1)
     label: str | None = None
+
+    @model_validator(mode="after")
+    def _after_the_approach(self) -> Trial:
+        if self.approach is not None and any(
+            p.onset < self.approach.duration for p in self.perturbations
+        ):
+            raise ValueError("the receiver acts only once the approach has stopped")
+        return self
 
 
 class Scenario(_Strict):

@@ -26,7 +26,7 @@ from letgo.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
 from letgo.controller import PULL_DIRECTION_KEY, ControllerConfig, HandoverController, StepResult
 from letgo.execution import Executor, Progress, map_trials
 from letgo.features import FEATURE_SETS, augment_contact_geometry
-from letgo.sim.handover import SimConfig, TrialResult, run_trial
+from letgo.sim.handover import Arming, SimConfig, TrialResult, run_trial
 from letgo.sim.scenario import Scenario, Trial, parse_scenario
 
 DIRECTIONAL = ("back", "front", "up", "down")
@@ -76,7 +76,7 @@ RELAX_TAIL_S = 0.3
 
 
 def training_samples(
-    trial: Trial, result: TrialResult | Sequence[StepResult]
+    trial: Trial, result: TrialResult | Sequence[StepResult], relax: bool = True
 ) -> tuple[NDArray[np.float64], list[str]]:
     """Feature vectors of one training trial and their labels (see the module docstring).
 
@@ -99,7 +99,7 @@ def training_samples(
             elif r.classified and p.onset <= t < p.end - p.rise:
                 X.append(r.features)
                 y.append(label)
-            elif r.classified and p.end - p.rise <= t < p.end + RELAX_TAIL_S:
+            elif relax and r.classified and p.end - p.rise <= t < p.end + RELAX_TAIL_S:
                 X.append(r.features)
                 y.append(RELAX)
     dim = len(steps[0].features) if steps else 12
@@ -122,7 +122,7 @@ def fit_model(
 def _classifier(ccfg: ControllerConfig) -> GaussianDirectionClassifier:
     """An unfitted classifier for the features and fitting choices of ``ccfg``."""
     return GaussianDirectionClassifier(
-        TRAINING_CLASSES,
+        TRAINING_CLASSES if ccfg.training_relax_class else DEFAULT_CLASSES,
         regularization=ccfg.covariance_regularization,
         feature_names=FEATURE_SETS[ccfg.feature_set],
         pooling=ccfg.covariance_pooling,
@@ -166,7 +166,8 @@ def _run_one(
 ) -> tuple[NDArray, list[str], list[NDArray]]:
     trial, index, seed, ccfg, scfg = args
     result = run_trial(trial, index, seed, None, ccfg, scfg)
-    return (*training_samples(trial, result), pull_vectors(trial, result.steps, ccfg))
+    samples = training_samples(trial, result, ccfg.training_relax_class)
+    return (*samples, pull_vectors(trial, result.steps, ccfg))
 
 
 def train_model(
@@ -252,10 +253,17 @@ def _collect_one(args: tuple[Trial, int, int, str, ControllerConfig, SimConfig])
     from letgo.recording import RecordingWriter
 
     trial, index, seed, path, ccfg, scfg = args
-    with RecordingWriter(path, {"dataset": "letgo collect"}) as rec:
-        result = run_trial(trial, index, seed, None, ccfg, scfg, recorder=rec)
-    return {"file": Path(path).name, "trial": index, "name": trial.name, "label": trial.label,
-            "object": trial.object.shape, "dropped": result.dropped}  # fmt: skip
+    row = {"file": Path(path).name, "trial": index, "name": trial.name, "label": trial.label,
+           "object": trial.object.shape}  # fmt: skip
+    try:
+        with RecordingWriter(path, {"dataset": "letgo collect"}) as rec:
+            result = run_trial(trial, index, seed, None, ccfg, scfg, recorder=rec)
+    except Exception:  # written down, and the campaign goes on (letgo collect exits 1)
+        import traceback
+
+        return {**row, "dropped": False, "held_at_calibration": False,
+                "error": traceback.format_exc()}  # fmt: skip
+    return {**row, "dropped": result.dropped, "held_at_calibration": result.held_at_calibration}
 
 
 def collect_dataset(
@@ -302,19 +310,26 @@ def replay_steps(
     rec = read_recording(path)
     meta = rec.metadata
     trial = Trial.model_validate(meta["trial"])
-    ctl = HandoverController(model=model, config=controller_config)
+    arming = Arming(trial, controller_config)  # armed when its approach stops, as it ran
+    ctl = HandoverController(model=model, config=arming.initial())
     tare = [f for f in rec.frames if f.timestamp_s < meta["tare_end_s"]]
     calib = [f for f in rec.frames if meta["calibration_start_s"] <= f.timestamp_s < 0.0]
     ctl.tare(tare)
     ctl.calibrate(calib, hold_efforts_Nm=np.asarray(meta["hold_efforts_Nm"]))
-    return trial, [ctl.step(f) for f in rec.frames if f.timestamp_s >= 0.0]
+    steps = []
+    for f in rec.frames:
+        if f.timestamp_s >= 0.0:
+            arming.before_step(ctl, f.timestamp_s)
+            steps.append(ctl.step(f))
+    return trial, steps
 
 
 def _samples_from(
     args: tuple[Path, ControllerConfig],
 ) -> tuple[NDArray, list[str], list[NDArray]]:
     trial, steps = replay_steps(*args)
-    return (*training_samples(trial, steps), pull_vectors(trial, steps, args[1]))
+    samples = training_samples(trial, steps, args[1].training_relax_class)
+    return (*samples, pull_vectors(trial, steps, args[1]))
 
 
 def train_from_dataset(
