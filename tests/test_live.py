@@ -240,4 +240,6 @@ def test_streaming_rate(view: LiveView) -> None:
     rate = received / wall
     print(f"\nlive view: {sent} messages logged in {logging:.3f} s, {received} received by "
           f"{wall:.3f} s ({rate:.0f} messages/s received)")  # fmt: skip
-    assert received >= 0.9 * sent and rate > 5 * 800
+    # Real time is 800 messages/s (100 Hz, 8 each); measured 5,000-10,000 (less on a busy
+    # machine). Only falling behind real time fails: a 10x regression, never machine load.
+    assert received >= 0.9 * sent and rate > 800

@@ -302,7 +302,9 @@ def test_write_and_read_speed(tmp_path: Path) -> None:
         f"\n1300-frame trial: write {t_write:.3f} s, read {t_read:.3f} s, "
         f"{path.stat().st_size / 1e3:.0f} kB"
     )
-    assert t_write < 1.0 and t_read < 1.5  # measured ~0.15 s and ~0.17 s; generous for CI
+    # Measured ~0.15 s and ~0.17 s idle, ~0.45 s with both cores busy: only a 10x regression
+    # fails here, never machine load.
+    assert t_write < 1.5 and t_read < 1.7
 
 
 # -- other readers -------------------------------------------------------------------------------
