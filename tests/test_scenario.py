@@ -89,6 +89,7 @@ def mutated(path: list, value) -> dict:
         (["trials", 0, "perturbations", 1, "axis"], [0, 0, 0], r"non-zero 3-vector"),
         (["trials", 0, "perturbations", 0, "duration"], 0.0, r"perturbations\.0\.duration"),
         (["trials", 0, "perturbations", 0, "rise"], 5.0, r"rise must not exceed duration"),
+        (["trials", 0, "perturbations", 2, "rise"], 0.01, r"an impulse has no rise"),
         (["seed"], KeyError, r"seed: Field required"),
         (["trials"], [], r"trials"),
     ],
@@ -96,6 +97,15 @@ def mutated(path: list, value) -> dict:
 def test_bad_scenarios_are_refused_naming_the_field(path: list, value, message: str) -> None:
     with pytest.raises(ScenarioError, match=message):
         parse_scenario(mutated(path, value))
+
+
+def test_an_impulse_needs_no_rise() -> None:
+    """docs/scenarios.md writes a bump as ``duration: 0.02`` alone; ``rise: 0.0`` (what
+    ``letgo protocol`` writes) is the same pulse."""
+    without = parse_scenario(mutated(["trials", 0, "perturbations", 2, "rise"], KeyError))
+    assert without == parse_scenario(GOOD)
+    assert without.trials[0].perturbations[2].rise == 0.0
+    assert without.trials[0].perturbations[0].rise == 0.2  # a pull keeps its default ramp
 
 
 def test_load_from_yaml(tmp_path: Path) -> None:

@@ -95,9 +95,18 @@ class Perturbation(_Strict):
     magnitude: Annotated[float, Field(ge=0.0, le=50.0)]
     onset: Annotated[float, Field(ge=0.0, le=120.0)]
     duration: Annotated[float, Field(gt=0.0, le=60.0)]
-    rise: Annotated[float, Field(ge=0.0, le=10.0)] = 0.2
+    rise: Annotated[float, Field(ge=0.0, le=10.0)] = 0.2  # an impulse: 0 (it has none)
     off_axis_deg: Annotated[float, Field(ge=0.0, le=90.0)] = 0.0
     tremor: Annotated[float, Field(ge=0.0, le=5.0)] = 0.0
+
+    @model_validator(mode="before")
+    @classmethod
+    def _impulse_rise(cls, data: object) -> object:
+        # An impulse is a half-sine pulse over its duration: the ramp's default means nothing
+        # for it (and exceeded a 20 ms pulse's duration), so its rise defaults to 0.
+        if isinstance(data, dict) and data.get("kind") == "impulse" and "rise" not in data:
+            return {**data, "rise": 0.0}
+        return data
 
     @field_validator("direction")
     @classmethod
@@ -119,6 +128,8 @@ class Perturbation(_Strict):
             raise ValueError(f"a {self.kind} has no axis (use direction)")
         if self.kind in ("torque", "hold") and self.direction is not None:
             raise ValueError(f"a {self.kind} has no direction")
+        if self.kind == "impulse" and self.rise > 0.0:
+            raise ValueError("an impulse has no rise (a half-sine pulse over its duration)")
         if self.rise > self.duration:
             raise ValueError("rise must not exceed duration")
         return self
