@@ -144,6 +144,14 @@ def faulty(kind: str, frame: SensorFrame, prev_t: float) -> SensorFrame:
         t = prev_t
     elif kind == "gap":
         t = prev_t + 0.2
+    elif kind == "joint_50_rad_off":
+        q[3] += 50.0
+    elif kind == "joint_jump":  # FFJ3 0.3 rad in 10 ms: in range, 0.3 rad from the grasp
+        q[3] += 0.3
+    elif kind == "joints_all_zero":  # inside every range, far from the grasp
+        q[:] = 0.0
+    elif kind == "joints_stale":
+        return SensorFrame(t, pdc, el, q, joint_timestamp_s=t - 0.2)
     return SensorFrame(t, pdc, el, q)
 
 
@@ -158,6 +166,10 @@ def faulty(kind: str, frame: SensorFrame, prev_t: float) -> SensorFrame:
         ("time_back", FaultKind.TIME_NOT_INCREASING),
         ("time_repeat", FaultKind.TIME_NOT_INCREASING),
         ("gap", FaultKind.GAP),
+        ("joint_50_rad_off", FaultKind.JOINT_RANGE),
+        ("joint_jump", FaultKind.JOINT_JUMP),
+        ("joints_all_zero", FaultKind.GRASP_CHANGED),
+        ("joints_stale", FaultKind.JOINTS_STALE),
     ],
 )
 def test_bad_input_faults_holds_and_never_releases(
@@ -180,6 +192,42 @@ def test_bad_input_faults_holds_and_never_releases(
         np.testing.assert_allclose(r.efforts_Nm, hold)  # the feed-forward squeeze
     ctl.clear_fault()
     assert ctl.fault is None
+
+
+@pytest.mark.parametrize("push", ["front", "down"])
+@pytest.mark.parametrize("bad", ["joint_50_rad_off", "joints_all_zero"])
+def test_bad_joints_through_a_push_never_release(
+    model: GaussianDirectionClassifier, push: str, bad: str
+) -> None:
+    """The issue's case: with every frame's joints 50 rad off (or all zero) the base-frame
+    forces of a push read as anything; the first such frame faults and the hand holds."""
+    ctl = calibrated(model)
+    frames = perturbation(6.0 + DT, push, np.random.default_rng(24))
+    results = [ctl.step(faulty(bad, f, 0.0)) for f in frames]
+    assert results[0].fault is not None and not any(r.released for r in results)
+
+
+def test_joint_checks_pass_clean_motion_and_judge_the_joint_states_own_time() -> None:
+    """A grasp that moves 2 rad/s (the fastest seen in simulated bumps) and joint states
+    40 ms old or 40 ms ahead raise nothing; a slow drift trips the grasp check, not the jump."""
+    ctl = calibrated()
+    rng = np.random.default_rng(25)
+    frames = grasp_frames(6.0 + DT, 1.0, rng)
+    for k, f in enumerate(frames[:40]):
+        q = f.joint_positions_rad.copy()
+        q[3] += 0.02 * min(k % 20, 20 - k % 20)  # FFJ3 2 rad/s up and down, up to 0.2 rad
+        age = 0.04 if k % 2 else -0.04
+        r = ctl.step(SensorFrame(f.timestamp_s, f.pdc_counts, f.electrodes_counts, q,
+                                 joint_timestamp_s=f.timestamp_s - age))  # fmt: skip
+        assert r.fault is None, (k, r.fault)
+    drift = []
+    for k, f in enumerate(frames[40:]):
+        q = f.joint_positions_rad.copy()
+        q[11] -= 0.02 * (k + 1)  # THJ4, 2 rad/s away from the grasp (inside its range)
+        drift.append(ctl.step(SensorFrame(f.timestamp_s, f.pdc_counts, f.electrodes_counts, q)))
+    first = next(r for r in drift if r.fault is not None)
+    assert first.fault.kind is FaultKind.GRASP_CHANGED and "THJ4" in first.fault.message
+    assert drift.index(first) == 25  # 0.52 rad: the first frame beyond 0.5 rad
 
 
 def test_frozen_sensor_faults() -> None:

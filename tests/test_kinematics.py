@@ -98,3 +98,14 @@ def test_mujoco_compiled_kinematics_equals_numpy_reference(seed: int) -> None:
     before = b.jacobians[0].copy()
     mj.fingertips(np.zeros_like(q))
     np.testing.assert_array_equal(b.jacobians[0], before)
+
+
+def test_both_kinematics_give_the_tables_joint_ranges() -> None:
+    """The core's joint-range fault reads them: MuJoCo's own ``jnt_range`` would hold the
+    table's radians read as degrees."""
+    from letgo.kinematics import SHADOW_LINKS, ShadowHandKinematics
+    from letgo.kinematics_mj import MujocoHandKinematics
+
+    table = np.array([link.range_rad for link in SHADOW_LINKS])
+    np.testing.assert_array_equal(MujocoHandKinematics().joint_ranges_rad, table)
+    np.testing.assert_array_equal(ShadowHandKinematics().joint_ranges_rad, table)

@@ -274,6 +274,23 @@ def test_sensor_loss_mid_pull_holds_and_never_releases(
     assert not any(d["released"] for d in summary["decisions"])
 
 
+def test_joint_states_stopping_mid_pull_holds_and_never_releases(
+    ros_env: dict[str, str], recording: Path, tmp_path: Path
+) -> None:
+    """The joint driver stalls while the tactile stream goes on: the frames wait for joint
+    states of their time, and the watchdog declares the joint topic lost."""
+    stop_at = PULL_ONSET_S + 0.15  # before the offline release (> 0.7 s, the test above)
+    summary, _, _ = _handover(
+        ros_env, recording, tmp_path / "run", "--stop-joints-after", str(stop_at)
+    )
+    states = [s for _, s in summary["states"]]
+    assert "handover" in states and "fault" in states and "released" not in states, states
+    assert summary["faults"][0].startswith("sensor stream lost: no joint states for")
+    assert summary["action"]["status"] == "aborted" and summary["release_s"] is None
+    assert not any(d["released"] for d in summary["decisions"])
+    assert all(v > 0 for v in summary["efforts"]["ffj3"]["values"])  # flexing: holding
+
+
 def test_cancelled_handover_keeps_holding_through_the_pull(
     ros_env: dict[str, str], recording: Path, tmp_path: Path
 ) -> None:

@@ -103,6 +103,18 @@ class ControllerConfig:
         min_contact_force_N: a finger whose window-mean force is weaker has no usable direction;
             its angles are not measured (the filter only predicts).
         max_gap_s, frozen_after_s: see :class:`letgo.faults.FrameValidator`.
+        joint_range_margin_rad, max_joint_speed_rad_per_s, joint_jump_allowance_rad,
+            max_grasp_deviation_rad, max_joint_age_s: the joint-angle faults
+            (:class:`letgo.faults.FrameValidator`). Measured on 70 clean simulated trials (the
+            protocol's pulls, twists, bumps and holds on the five shapes, seed 5) until release:
+            joints at most 0.015 rad beyond their published ranges (the pinch pose has FFJ1 at
+            -0.001), at most 2.3 rad/s (a 10 N bump on the octagonal prism; 0.023 rad between
+            frames), at most 0.15 rad from the calibrated grasp (a dropped object: 0.31-0.35
+            rad). The limits, 0.1 rad beyond range, 10 rad/s plus 0.05 rad of encoder noise per
+            frame, 0.5 rad from the grasp (an all-zero joint vector is 1.2 rad off on FFJ3),
+            leave room for real encoders' noise, bias and backlash (hundredths of a radian).
+            A joint state more than 50 ms (``max_gap_s``, five frames) from its frame's time is
+            stale: at 2 rad/s that is 0.1 rad of configuration the base frame would miss.
         release_only_outward: beyond the paper, count a frame towards ``t_th`` only while the
             load force moves away from its resting value,
             ``(<W^2> - f_L0) . (<W^2> - <W^1>) > 0``. When a receiver stops pushing, the
@@ -237,6 +249,11 @@ class ControllerConfig:
     min_contact_force_N: float = 0.02
     max_gap_s: float = 0.05
     frozen_after_s: float = 0.2
+    joint_range_margin_rad: float = 0.1
+    max_joint_speed_rad_per_s: float = 10.0
+    joint_jump_allowance_rad: float = 0.05
+    max_grasp_deviation_rad: float = 0.5
+    max_joint_age_s: float = 0.05
     release_only_outward: bool = False
     count_sustained_pull: bool = False
     min_pull_N: float = 0.5
@@ -465,18 +482,26 @@ class HandoverController:
             self.config.force_gain,
             effort_limits_vector(self.config.effort_limits_Nm),
         )
-        self.validator = FrameValidator(self.config.max_gap_s, self.config.frozen_after_s)
+        self.validator = self._validator(self.config.frozen_after_s)
         self.sensor_rest: SensorRest | None = None
         self.calibration: Calibration | None = None
         self.fault: Fault | None = None
         self._p: _Pipeline | None = None
         self._hold_jacobians: tuple[NDArray[np.float64], ...] = ()
 
+    def _validator(self, frozen_after_s: float) -> FrameValidator:
+        c = self.config
+        return FrameValidator(
+            c.max_gap_s, frozen_after_s, self.kinematics.joint_ranges_rad,
+            c.joint_range_margin_rad, c.max_joint_speed_rad_per_s, c.joint_jump_allowance_rad,
+            c.max_grasp_deviation_rad, c.max_joint_age_s,
+        )  # fmt: skip
+
     # -- rest and calibration ----------------------------------------------------------------
     def _checked(self, frames: Sequence[SensorFrame], min_s: float, what: str) -> None:
         if len(frames) < 2:
             raise CalibrationError(f"{what} needs frames, got {len(frames)}")
-        validator = FrameValidator(self.config.max_gap_s, math.inf)
+        validator = self._validator(math.inf)  # no grasp to compare with yet
         for fr in frames:
             fault = validator.check(fr)
             if fault is not None:
@@ -610,6 +635,7 @@ class HandoverController:
             feature_noise_covs={"load": R_load, "fingers": R_fingers},
         )
         self._hold_jacobians = forces[-1][2]
+        self.validator.grasp_joints_rad = np.mean([f.joint_positions_rad for f in frames], axis=0)
         self.reset()
         return self.calibration
 
@@ -620,6 +646,7 @@ class HandoverController:
         self.sensor_rest = calibration.sensor_rest
         self.calibration = calibration
         self._hold_jacobians = self.kinematics.fingertips(hold_joint_positions_rad).jacobians
+        self.validator.grasp_joints_rad = np.array(hold_joint_positions_rad, dtype=np.float64)
         self.reset()
 
     # -- running -----------------------------------------------------------------------------
@@ -730,7 +757,8 @@ class HandoverController:
         if self._p is None or self.calibration is None:
             raise NotCalibratedError("tare() and calibrate() before step()")
         p, cfg, cal = self._p, self.config, self.calibration
-        fault = self.validator.check(frame)  # raises FrameError on wrong shapes
+        # Raises FrameError on wrong shapes. Once released the hand opens: the grasp is gone.
+        fault = self.validator.check(frame, grasp=not p.release.released)
         if fault is not None and self.fault is None:
             self.fault = fault
         if p.release.released or self.fault is not None:

@@ -13,8 +13,16 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 
-from letgo.frames import ADC_MAX_COUNTS, FINGERS, N_FINGERS, SensorFrame, check_frame_shapes
+from letgo.frames import (
+    ADC_MAX_COUNTS,
+    FINGERS,
+    JOINT_NAMES,
+    N_FINGERS,
+    SensorFrame,
+    check_frame_shapes,
+)
 
 _NONE_SAME = (False,) * N_FINGERS
 
@@ -29,6 +37,10 @@ class FaultKind(enum.Enum):
     TIME_NOT_INCREASING = "timestamp did not increase"
     GAP = "gap in time"
     SENSOR_LOST = "sensor stream lost"  # raised by a driver (the ROS node), not by the validator
+    JOINT_RANGE = "joint angle out of range"
+    JOINT_JUMP = "joint angle jumped"
+    GRASP_CHANGED = "grasp configuration far from the calibrated one"
+    JOINTS_STALE = "joint state too old"
 
 
 @dataclass(frozen=True, slots=True)
@@ -46,28 +58,79 @@ class FrameValidator:
     * a finger whose 20 channels are bit-identical for ``frozen_after_s`` (a live BioTAC always
       shows a count or two of noise; a frozen driver repeats the last frame);
     * a timestamp that does not increase;
-    * a gap of more than ``max_gap_s`` between frames.
+    * a gap of more than ``max_gap_s`` between frames;
+    * joint angles (every base-frame force depends on them, so a bad encoder or a stalled
+      driver is a path to a false release): outside ``joint_ranges_rad`` widened by
+      ``joint_range_margin_rad``; a change between two frames beyond
+      ``max_joint_speed_rad_per_s * dt + joint_jump_allowance_rad`` (faster than the hand
+      moves); any joint further than ``max_grasp_deviation_rad`` from
+      :attr:`grasp_joints_rad` (the calibrated grasp, set by the controller; not checked while
+      ``grasp=False``, e.g. once released and opening); a joint state whose own time
+      (``SensorFrame.joint_timestamp_s``) is more than ``max_joint_age_s`` from the frame's.
 
     Args:
         max_gap_s: largest accepted time between consecutive frames.
         frozen_after_s: how long identical channels are tolerated.
+        joint_ranges_rad: ``(15, 2)`` lower and upper limit per joint, or None (no range check).
+        joint_range_margin_rad, max_joint_speed_rad_per_s, joint_jump_allowance_rad,
+        max_grasp_deviation_rad, max_joint_age_s: the joint thresholds above (the values and
+            their reasons: :class:`letgo.controller.ControllerConfig`).
     """
 
-    def __init__(self, max_gap_s: float = 0.05, frozen_after_s: float = 0.2) -> None:
+    def __init__(
+        self,
+        max_gap_s: float = 0.05,
+        frozen_after_s: float = 0.2,
+        joint_ranges_rad: NDArray[np.float64] | None = None,
+        joint_range_margin_rad: float = 0.1,
+        max_joint_speed_rad_per_s: float = 10.0,
+        joint_jump_allowance_rad: float = 0.05,
+        max_grasp_deviation_rad: float = 0.5,
+        max_joint_age_s: float = 0.05,
+    ) -> None:
         self.max_gap_s = max_gap_s
         self.frozen_after_s = frozen_after_s
+        self._lo = np.full(len(JOINT_NAMES), -math.inf)
+        self._hi = np.full(len(JOINT_NAMES), math.inf)
+        if joint_ranges_rad is not None:
+            r = np.asarray(joint_ranges_rad, dtype=np.float64)
+            self._lo, self._hi = r[:, 0] - joint_range_margin_rad, r[:, 1] + joint_range_margin_rad
+        self.max_joint_speed_rad_per_s = max_joint_speed_rad_per_s
+        self.joint_jump_allowance_rad = joint_jump_allowance_rad
+        self.max_grasp_deviation_rad = max_grasp_deviation_rad
+        self.max_joint_age_s = max_joint_age_s
+        self.grasp_joints_rad = None
         self.reset()
+
+    @property
+    def grasp_joints_rad(self) -> NDArray[np.float64] | None:
+        """The calibrated grasp's joint angles (kept across :meth:`reset`), or None."""
+        return self._grasp
+
+    @grasp_joints_rad.setter
+    def grasp_joints_rad(self, q: NDArray[np.float64] | None) -> None:
+        self._grasp = None if q is None else np.array(q, dtype=np.float64)
+        # Per joint, as Python floats (a loop over 15 is cheaper than numpy's calls): the
+        # accepted interval, without and with the grasp's.
+        self._bounds = list(zip(self._lo.tolist(), self._hi.tolist(), strict=True))
+        self._grasp_bounds = self._bounds
+        if self._grasp is not None:
+            d = self.max_grasp_deviation_rad
+            lo, hi = np.maximum(self._lo, self._grasp - d), np.minimum(self._hi, self._grasp + d)
+            self._grasp_bounds = list(zip(lo.tolist(), hi.tolist(), strict=True))
 
     def reset(self) -> None:
         self._last_t: float | None = None
         self._last_el: np.ndarray | None = None
         self._last_pdc: np.ndarray | None = None
+        self._last_q: list[float] | None = None
+        self._q: list[float] = []
         # Per finger, as Python floats (three of them: cheaper than numpy at this size): the
         # channel sum of the last frame and the time since which its channels are unchanged.
         self._last_sums = [math.nan] * N_FINGERS
         self._unchanged_since = [0.0] * N_FINGERS
 
-    def check(self, frame: SensorFrame) -> Fault | None:
+    def check(self, frame: SensorFrame, grasp: bool = True) -> Fault | None:
         check_frame_shapes(frame)
         t = frame.timestamp_s
         el, pdc, q = frame.electrodes_counts, frame.pdc_counts, frame.joint_positions_rad
@@ -103,6 +166,9 @@ class FrameValidator:
                     t,
                 )
             assert self._last_el is not None and self._last_pdc is not None
+            fault = self._joint_fault(t, q, frame.joint_timestamp_s, dt, grasp)
+            if fault is not None:
+                return fault
             # Cheap screen: a frozen finger repeats its channel sum exactly; only then compare
             # every channel.
             last = self._last_sums
@@ -126,12 +192,73 @@ class FrameValidator:
             else:
                 self._unchanged_since = [t] * N_FINGERS
         else:
+            fault = self._joint_fault(t, q, frame.joint_timestamp_s, None, grasp)
+            if fault is not None:
+                return fault
             self._unchanged_since = [t] * N_FINGERS
         self._last_sums = sums
         self._last_t = t
         self._last_el = el
         self._last_pdc = pdc
+        self._last_q = self._q
         return None
+
+    def _joint_fault(
+        self, t: float, q: NDArray[np.float64], joint_t: float | None, dt: float | None, grasp: bool
+    ) -> Fault | None:
+        """The joint checks (class docstring); ``dt`` since the last frame, None on the first."""
+        if joint_t is not None:
+            age = t - joint_t
+            if not -self.max_joint_age_s <= age <= self.max_joint_age_s:  # NaN: not within
+                return Fault(
+                    FaultKind.JOINTS_STALE,
+                    f"joint state {age * 1e3:.0f} ms from the frame's time "
+                    f"(max {self.max_joint_age_s * 1e3:.0f} ms)",
+                    t,
+                )
+        ql = self._q = q.tolist()
+        last = self._last_q
+        thr = math.inf
+        if dt is not None and last is not None:
+            thr = self.max_joint_speed_rad_per_s * dt + self.joint_jump_allowance_rad
+        else:
+            last = ql
+        bounds = self._grasp_bounds if grasp else self._bounds
+        for x, (lo, hi), x0 in zip(ql, bounds, last, strict=True):
+            if not (lo <= x <= hi and -thr <= x - x0 <= thr):
+                return self._classify_joints(t, q, dt, grasp)
+        return None
+
+    def _classify_joints(
+        self, t: float, q: NDArray[np.float64], dt: float | None, grasp: bool
+    ) -> Fault:
+        """Which joint check failed (the fast loop only knows that one did)."""
+        out = (q < self._lo) | (q > self._hi)
+        if out.any():
+            return Fault(
+                FaultKind.JOINT_RANGE,
+                f"{_named(q, out)} beyond the joints' ranges by more than the margin",
+                t,
+            )
+        ref = self._grasp
+        if grasp and ref is not None:
+            far = np.abs(q - ref) > self.max_grasp_deviation_rad
+            if far.any():
+                return Fault(
+                    FaultKind.GRASP_CHANGED,
+                    f"{_named(q - ref, far)} from the calibrated grasp "
+                    f"(max {self.max_grasp_deviation_rad} rad)",
+                    t,
+                )
+        assert dt is not None and self._last_q is not None
+        d = q - np.array(self._last_q)
+        jump = np.abs(d) > self.max_joint_speed_rad_per_s * dt + self.joint_jump_allowance_rad
+        return Fault(
+            FaultKind.JOINT_JUMP,
+            f"{_named(d, jump)} changed in {dt * 1e3:.0f} ms, faster than "
+            f"{self.max_joint_speed_rad_per_s} rad/s",
+            t,
+        )
 
     @staticmethod
     def _classify_bad(frame: SensorFrame) -> Fault:
@@ -150,3 +277,8 @@ class FrameValidator:
         rails |= (pdc <= 0) | (pdc >= ADC_MAX_COUNTS)
         names = [FINGERS[j] for j in np.flatnonzero(rails)]
         return Fault(FaultKind.SATURATED, f"BioTAC channel at 0 or 4095 counts on {names}", t)
+
+
+def _named(values: NDArray[np.float64], which: NDArray[np.bool_]) -> str:
+    """``FFJ3 1.253 rad, ...`` for the flagged joints."""
+    return ", ".join(f"{JOINT_NAMES[k]} {values[k]:+.3f} rad" for k in np.flatnonzero(which))

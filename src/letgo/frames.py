@@ -46,12 +46,17 @@ class SensorFrame:
         pdc_counts: ``(3,)`` static pressure per finger (TH, FF, MF), raw 12-bit counts.
         electrodes_counts: ``(3, 19)`` electrode impedances E1..E19 per finger, raw counts.
         joint_positions_rad: ``(15,)`` joint angles in the order of :data:`JOINT_NAMES`.
+        joint_timestamp_s: when the joint angles were measured, on the clock of
+            ``timestamp_s`` (a driver pairs each tactile reading with the latest joint state,
+            which may be old: a stalled joint driver). None when the source does not say (a
+            recording); then the core cannot judge their age.
     """
 
     timestamp_s: float
     pdc_counts: NDArray[np.float64]
     electrodes_counts: NDArray[np.float64]
     joint_positions_rad: NDArray[np.float64]
+    joint_timestamp_s: float | None = None
 
     @classmethod
     def from_arrays(
@@ -60,6 +65,7 @@ class SensorFrame:
         pdc_counts: ArrayLike,
         electrodes_counts: ArrayLike,
         joint_positions_rad: ArrayLike,
+        joint_timestamp_s: float | None = None,
     ) -> SensorFrame:
         """Build a frame, checking shapes (raises :class:`FrameError`). Values are not judged
         here: NaN or saturated channels are the controller's fault checks' business."""
@@ -76,7 +82,12 @@ class SensorFrame:
             t = float(timestamp_s)
         except (TypeError, ValueError) as exc:
             raise FrameError(f"timestamp_s must be a number, got {timestamp_s!r}") from exc
-        return cls(t, pdc, el, q)
+        try:
+            tj = None if joint_timestamp_s is None else float(joint_timestamp_s)
+        except (TypeError, ValueError) as exc:
+            msg = f"joint_timestamp_s must be a number, got {joint_timestamp_s!r}"
+            raise FrameError(msg) from exc
+        return cls(t, pdc, el, q, tj)
 
 
 def check_frame_shapes(frame: SensorFrame) -> None:

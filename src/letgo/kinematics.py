@@ -60,6 +60,9 @@ class HandKinematics(Protocol):
     finger_joints: tuple[tuple[int, ...], ...]
     """Per finger (TH, FF, MF), the indices into the joint vector of its controlled joints."""
 
+    joint_ranges_rad: NDArray[np.float64]
+    """``(15, 2)`` each joint's lower and upper limit (order of ``letgo.frames.JOINT_NAMES``)."""
+
     def fingertips(self, joint_positions_rad: NDArray[np.float64]) -> FingertipKinematics:
         """Fingertip poses and Jacobians for a ``(15,)`` joint vector (order of
         :data:`letgo.frames.JOINT_NAMES`)."""

@@ -82,7 +82,9 @@ class MujocoHandKinematics:
         self._sites = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, f"{f}_tip") for f in FINGERS]
         self._site_index = np.array(self._sites)  # for ``take``: one gathering copy per output
         self._jac_shape = (len(self._sites), 3, m.nv)  # (m.nv is a slow binding lookup)
-        self.joint_ranges_rad = m.jnt_range.copy()
+        # From the table, not m.jnt_range: the spec compiles ranges as degrees (unused here,
+        # no simulation), so jnt_range holds them divided by 57.3.
+        self.joint_ranges_rad = np.array([link.range_rad for link in links], dtype=np.float64)
 
     def fingertips(self, joint_positions_rad: NDArray[np.float64]) -> FingertipKinematics:
         if joint_positions_rad.shape != (N_JOINTS,):

@@ -102,7 +102,8 @@ class NodeParams:
         effort_units_per_Nm: driver effort units per newton metre (1: the driver takes N m).
         tare_s: no-contact data for ``tare`` (the core needs at least 0.5 s).
         calibration_s: steady-grasp data for ``calibrate`` (the core needs at least 5 s).
-        sensor_timeout_s: no tactile message for this long while running is a fault.
+        sensor_timeout_s: no tactile or no joint-state message for this long while running is
+            a fault (``SENSOR_LOST``).
         watchdog_hz: how often the watchdog looks, and republishes holding efforts in a fault.
         feedback_hz: action feedback rate.
         direction, t_th_s: defaults for a goal that leaves them empty.
@@ -217,6 +218,14 @@ class HandoverNode:
         self._lock = threading.RLock()  # always through _locked()
         self.state = State.IDLE
         self._q: np.ndarray | None = None
+        # The recent joint states (header stamp, angles), and the tactile messages (with their
+        # stamps) waiting for a joint state of their time: the two topics arrive on two
+        # threads, and after a stall (the end of a calibration takes ~40 ms) one lags the
+        # other. Each tactile frame is stepped, in order, once a joint state at or after its
+        # stamp has come, with the joint state nearest to it in time.
+        self._joint_history: deque[tuple[Any, np.ndarray]] = deque(maxlen=64)
+        self._waiting: deque[tuple[Any, Any]] = deque()
+        self._last_joints = time.monotonic()
         self._effort: np.ndarray | None = None
         self._last_tactile = time.monotonic()
         self._buffer: list[SensorFrame] = []
@@ -330,7 +339,7 @@ class HandoverNode:
         self.ctl.clear_fault()  # keeps a release that happened before the fault
         self._set_state(State.RELEASED if self.ctl.released else State.HOLDING)
         self._pub_fault.publish(self._String(""))
-        self._last_tactile = time.monotonic()
+        self._last_tactile = self._last_joints = time.monotonic()  # both must come (again)
         return True, "fault cleared: holding, no handover armed"
 
     # -- action ------------------------------------------------------------------------------
@@ -406,10 +415,14 @@ class HandoverNode:
         except BridgeError as exc:
             self._rospy.logerr_throttle(1.0, f"letgo: {exc}")
             return
+        stamp = msg.header.stamp if not msg.header.stamp.is_zero() else self._rospy.Time.now()
         with self._locked():
             self._q, self._effort = q, tau
+            self._joint_history.append((stamp, q))
+            self._last_joints = time.monotonic()
+            self._drain()
 
-    def _frame(self, msg) -> SensorFrame:
+    def _frame(self, msg, stamp) -> SensorFrame:
         """A core frame, its time in seconds since the node's first tactile message.
 
         Relative, because a float of seconds since 1970 resolves only about 0.2 us, which is
@@ -417,7 +430,6 @@ class HandoverNode:
         exact to the nanosecond.
         """
         pdc, el = biotac_arrays(msg)
-        stamp = msg.header.stamp if not msg.header.stamp.is_zero() else self._rospy.Time.now()
         if self._origin is None:
             self._origin = stamp
             if self._foxglove_port is not None:
@@ -425,30 +437,55 @@ class HandoverNode:
 
                 self.live = LiveView(self._foxglove_port, time_base_ns=stamp.to_nsec())
                 self._rospy.loginfo(f"letgo: Foxglove live view on {self.live.url}")
-        assert self._q is not None
-        return SensorFrame.from_arrays((stamp - self._origin).to_sec(), pdc, el, self._q)
+        # The joint state nearest in time, with its own time: the core refuses joint angles too
+        # far from the frame's time (a driver that stalls, or stamps old data).
+        q_stamp, q = self._joint_history[-1]
+        for js in reversed(self._joint_history):  # newest first: stop at the first not after
+            if abs((js[0] - stamp).to_sec()) < abs((q_stamp - stamp).to_sec()):
+                q_stamp, q = js
+            if js[0] <= stamp:
+                break
+        t_s, joints_t_s = (stamp - self._origin).to_sec(), (q_stamp - self._origin).to_sec()
+        return SensorFrame.from_arrays(t_s, pdc, el, q, joints_t_s)
 
     def _on_tactile(self, msg) -> None:
+        stamp = msg.header.stamp if not msg.header.stamp.is_zero() else self._rospy.Time.now()
         with self._locked():
             self._last_tactile = time.monotonic()
-            if self._q is None:
+            if not self._joint_history:
                 self._rospy.logwarn_throttle(1.0, "letgo: tactile data but no joint states yet")
                 return
-            try:
-                frame = self._frame(msg)
-            except (BridgeError, FrameError) as exc:
-                self._problem(f"bad tactile message: {exc}", FaultKind.NONFINITE)
-                return
-            if self.live is not None:
-                self.live.write_frame(frame)
-            if self.state is State.TARING:
-                self._collect(frame, self.params.tare_s, self._finish_tare)
-            elif self.state is State.CALIBRATING:
-                if self._effort is not None:
-                    self._buffer_efforts.append(self._effort)
-                self._collect(frame, self.params.calibration_s, self._finish_calibration)
-            elif self.state in RUNNING:
-                self._run(frame, msg.header.stamp)
+            self._waiting.append((msg, stamp))
+            self._drain()
+
+    def _drain(self, force: bool = False) -> None:
+        """Step the waiting tactile messages whose joint state has come (all with ``force``,
+        or in a fault, where the core holds whatever the frames say)."""
+        newest = self._joint_history[-1][0] if self._joint_history else None
+        while self._waiting:
+            msg, stamp = self._waiting[0]
+            if not force and self.state is not State.FAULT and (newest is None or newest < stamp):
+                return  # the joint topic's silence is the watchdog's business
+            self._waiting.popleft()
+            self._take(msg, stamp)
+
+    def _take(self, msg, stamp) -> None:
+        """One tactile message with the joint state of its time."""
+        try:
+            frame = self._frame(msg, stamp)
+        except (BridgeError, FrameError) as exc:
+            self._problem(f"bad tactile message: {exc}", FaultKind.NONFINITE)
+            return
+        if self.live is not None:
+            self.live.write_frame(frame)
+        if self.state is State.TARING:
+            self._collect(frame, self.params.tare_s, self._finish_tare)
+        elif self.state is State.CALIBRATING:
+            if self._effort is not None:
+                self._buffer_efforts.append(self._effort)
+            self._collect(frame, self.params.calibration_s, self._finish_calibration)
+        elif self.state in RUNNING:
+            self._run(frame, msg.header.stamp)
 
     def _collect(self, frame: SensorFrame, duration_s: float, finish) -> None:
         self._buffer.append(frame)
@@ -488,7 +525,7 @@ class HandoverNode:
             return
         self._hold_efforts = hold
         self._calib_frames = frames
-        self._last_tactile = time.monotonic()
+        self._last_tactile = self._last_joints = time.monotonic()
         self._set_state(State.HOLDING)
         self._open_recording()
         if self._pending is not None and self._server.is_active():
@@ -540,14 +577,19 @@ class HandoverNode:
 
     def _watchdog(self, _event) -> None:
         with self._locked():
-            silent = time.monotonic() - self._last_tactile
-            if silent <= self.params.sensor_timeout_s:
-                return
+            now, timeout = time.monotonic(), self.params.sensor_timeout_s
+            # Either stream: without joint states the frames would carry stale angles.
+            what, silent = "tactile data", now - self._last_tactile
+            if silent <= timeout:
+                what, silent = "joint states", now - self._last_joints
+                if silent <= timeout:
+                    return
             if self.state is State.FAULT:  # keep holding while nothing else commands
                 assert self.ctl.fault is not None
                 self._publish_efforts(self.ctl.latch_fault(self.ctl.fault))
-            elif self.state in RUNNING or self._buffer:
-                self._problem(f"no tactile data for {silent:.3f} s", FaultKind.SENSOR_LOST)
+            elif self.state in RUNNING or self._buffer or self._waiting:
+                self._problem(f"no {what} for {silent:.3f} s", FaultKind.SENSOR_LOST)
+            self._drain(force=True)  # frames that waited for joint states: held in the fault
 
     # -- output ------------------------------------------------------------------------------
     def _publish_efforts(self, r: StepResult) -> None:

@@ -139,6 +139,7 @@ def play(
     effort_topic: str = DEFAULT_EFFORT_TOPIC,
     wait_s: float = 10.0,
     cancel_after_s: float | None = None,
+    stop_joints_after_s: float | None = None,
 ) -> dict[str, Any]:
     """Play one recording into a running node (see the module docstring); returns the summary.
 
@@ -148,6 +149,8 @@ def play(
         speed: wall-clock speed-up of the publishing.
         stop_after_s: stop publishing at this handover time (a sensor-loss test).
         cancel_after_s: cancel the goal at this handover time (and play on).
+        stop_joints_after_s: stop publishing ``/joint_states`` at this handover time while the
+            tactile stream goes on (a stalled joint driver).
         direction, t_th_s: the goal (empty / 0: the node's defaults).
         wait_s: how long to wait for the node to come up, and for the result after the last
             frame.
@@ -208,7 +211,8 @@ def play(
         stamp = rospy.Time.from_sec(base_s + f.timestamp_s)
         js = JointState(name=joint_names, position=f.joint_positions_rad.tolist(), effort=hold_list)
         js.header.stamp = stamp
-        joints.publish(js)
+        if f.timestamp_s < (math.inf if stop_joints_after_s is None else stop_joints_after_s):
+            joints.publish(js)
         sent[stamp.to_nsec()] = time.monotonic()
         tactile.publish(_biotac_all(sr, f, stamp))
     last_frame_wall = listener.now()
@@ -284,6 +288,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--speed", type=float, default=1.0, help="wall-clock speed-up")
     parser.add_argument("--stop-after", type=float, default=None, help="stop at this time (s)")
     parser.add_argument("--cancel-after", type=float, default=None, help="cancel at this time")
+    parser.add_argument(
+        "--stop-joints-after", type=float, default=None, help="stop /joint_states at this time"
+    )
     parser.add_argument("--direction", default="", help="goal direction (default: the node's)")
     parser.add_argument("--t-th", type=float, default=0.0, help="goal t_th (default: node's)")
     parser.add_argument("--out", help="write the summary JSON here (default: stdout)")
@@ -291,7 +298,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     rospy.init_node("letgo_player", anonymous=True, disable_signals=True)
     summary = play(
         args.recording, args.speed, args.stop_after, args.direction, args.t_th,
-        cancel_after_s=args.cancel_after,
+        cancel_after_s=args.cancel_after, stop_joints_after_s=args.stop_joints_after,
     )  # fmt: skip
     text = json.dumps(summary)
     if args.out:
