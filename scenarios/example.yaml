@@ -16,3 +16,9 @@ trials:
     object: {shape: octagonal_prism, mass: 0.05}
     perturbations:
       - {kind: pull, direction: back, magnitude: 2.5, onset: 1.0, duration: 2.0, rise: 0.6, off_axis_deg: 15, tremor: 0.05}
+  - name: cube, the thumb's BioTAC freezes during a pull back, held
+    object: {shape: cube, mass: 0.06}
+    perturbations:
+      - {kind: pull, direction: back, magnitude: 3.0, onset: 1.0, duration: 2.0, rise: 0.7}
+    faults:
+      - {kind: frozen, finger: TH, onset: 1.1, duration: 1.5}

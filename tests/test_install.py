@@ -79,8 +79,9 @@ def test_simulate_the_example_scenario_and_replay_its_recording(fresh_letgo) -> 
     _ok(_run([letgo, "simulate", example, "--model", RESULTS_MODEL, "--out", out, "--record",
               rec, "--workers", "1"], work, env))  # fmt: skip
     rows = [json.loads(x) for x in (out / "results.jsonl").read_text().splitlines()]
-    assert [r["trial"] for r in rows] == [0, 1, 2]
+    assert [r["trial"] for r in rows] == [0, 1, 2, 3]
     assert all(isinstance(r["released"], bool) and not r["false_release"] for r in rows)
+    assert rows[3]["faults"][0]["kind"] == "frozen" and not rows[3]["released"]
     first = sorted(rec.glob("*.mcap"))[0]
     _ok(_run([letgo, "replay", first, "--model", RESULTS_MODEL, "--out", work / "replay"],
              work, env))  # fmt: skip

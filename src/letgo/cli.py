@@ -202,7 +202,8 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     released = sum(r.released for r in results)
     console.print(
         f"{len(results)} trials: {released} released, {sum(r.dropped for r in results)} dropped, "
-        f"{sum(r.false_release for r in results)} false releases -> {path}"
+        f"{sum(r.false_release for r in results)} false releases, "
+        f"{sum(bool(r.faults) for r in results)} with a fault -> {path}"
     )
     if record is not None:
         console.print(f"recordings: {record}/trial-*.mcap (docs/recordings.md)")

@@ -44,6 +44,7 @@ from letgo.sim.biotac_emulator import (
     combine_contacts,
     contact_from_mujoco,
 )
+from letgo.sim.fault_injection import FaultInjector
 from letgo.sim.fingertips import HandIndex, fingertip_kinematics
 from letgo.sim.grasps import get_grasp
 from letgo.sim.hand_model import TIP_GEOM
@@ -109,6 +110,9 @@ class TrialResult:
     peak_joint_effort_Nm: float
     fault: str | None
     series: dict[str, Any] = field(default_factory=dict)
+    faults: list[dict[str, Any]] = field(default_factory=list)
+    """The faults the controller raised: ``{"kind": FaultKind name, lower case, "t_s": trial
+    time of the frame that raised it}`` (one: a fault latches)."""
     steps: list[StepResult] = field(default_factory=list, repr=False)
 
     def to_json(self, with_series: bool = True) -> dict[str, Any]:
@@ -278,7 +282,7 @@ class HandoverSim:
         )
         el, pdc = self.emulator.emulate(cs, t_s)
         q = self.data.qpos[self.index.qpos_adr]
-        return SensorFrame.from_arrays(t_s, pdc, el, q)
+        return SensorFrame.from_arrays(t_s, pdc, el, q, t_s)  # joints measured with the frame
 
     # -- acting ------------------------------------------------------------------------------
     def apply_efforts(self, efforts_Nm: NDArray[np.float64]) -> None:
@@ -383,10 +387,22 @@ def run_trial(
     peak_effort = 0.0
     t = 0.0
     max_drop = 0.0
+    injector = FaultInjector(trial.faults) if trial.faults else None
+    last_efforts, released_now, raised = sim.grasp_efforts_Nm, False, []
     while t < t_end - 1e-9:
         contacts = sim.contacts()
         frame = sim.frame(t, contacts)
+        if injector is not None and (frame := injector.apply(t, frame)) is None:
+            # A dropout: no frame reaches the core; the hand's last efforts stay applied.
+            sim.apply_efforts(last_efforts)
+            sim.physics(t, released_now, sim.substeps)
+            t = round(t + period, 9)
+            max_drop = max(max_drop, sim.object_height_drop_m())
+            continue
         r = ctl.step(frame)
+        if r.fault is not None and not raised:
+            raised.append({"kind": r.fault.kind.name.lower(), "t_s": t})
+        last_efforts, released_now = r.efforts_Nm, r.released
         if recorder is not None:
             recorder.write_frame(frame)
             recorder.write_step(r, ctl.model.classes if ctl.model is not None else ())
@@ -440,5 +456,6 @@ def run_trial(
         peak_joint_effort_Nm=peak_effort,
         fault=None if ctl.fault is None else ctl.fault.message,
         series=series,
+        faults=raised,
         steps=steps,
     )

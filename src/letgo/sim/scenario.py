@@ -14,6 +14,7 @@ reverses one.
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -21,6 +22,8 @@ import numpy as np
 import yaml
 from numpy.typing import NDArray
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+from letgo.frames import FINGERS, JOINT_NAMES
 
 DIRECTIONS: dict[str, tuple[float, float, float]] = {
     "back": (1.0, 0.0, 0.0),
@@ -139,6 +142,56 @@ class Perturbation(_Strict):
         return self.onset + self.duration
 
 
+SENSOR_FAULTS = ("nan", "frozen", "saturated")
+"""Fault kinds of one finger's BioTAC (they need ``finger``)."""
+
+VALUE_FAULTS = {"clock_jump": (-60.0, 60.0, "s"), "joint_offset": (-10.0, 10.0, "rad")}
+"""Fault kinds that need a ``value``, its bounds and unit."""
+
+
+class Fault(_Strict):
+    """Something wrong with the hand's data, injected between the simulated hand and the core
+    (``letgo.sim.fault_injection``); times in s from the end of calibration, as perturbations.
+    ``clock_jump`` shifts the timestamps by ``value`` from ``onset`` on (until ``onset +
+    duration`` if a duration is given, the end of the trial otherwise)."""
+
+    kind: Literal[
+        "nan", "frozen", "saturated", "dropout", "clock_jump", "joints_stale", "joint_offset"
+    ]
+    onset: Annotated[float, Field(ge=0.0, le=120.0)]
+    duration: Annotated[float, Field(gt=0.0, le=60.0)] | None = None
+    finger: Literal["TH", "FF", "MF"] | None = None
+    joint: str | None = None
+    value: float | None = None
+
+    @model_validator(mode="after")
+    def _needs(self) -> Fault:
+        if self.duration is None and self.kind != "clock_jump":
+            raise ValueError(f"a {self.kind} fault needs a duration")
+        if self.kind in SENSOR_FAULTS and self.finger is None:
+            raise ValueError(f"a {self.kind} fault needs a finger (one of {list(FINGERS)})")
+        if self.kind not in SENSOR_FAULTS and self.finger is not None:
+            raise ValueError(f"a {self.kind} fault has no finger")
+        if self.kind == "joint_offset" and self.joint not in JOINT_NAMES:
+            raise ValueError(f"a joint_offset needs a joint, one of {list(JOINT_NAMES)}")
+        if self.kind != "joint_offset" and self.joint is not None:
+            raise ValueError(f"a {self.kind} fault has no joint")
+        if self.kind in VALUE_FAULTS:
+            lo, hi, unit = VALUE_FAULTS[self.kind]
+            if self.value is None or not lo <= self.value <= hi:
+                raise ValueError(f"a {self.kind} needs a value in [{lo}, {hi}] {unit}")
+        elif self.value is not None:
+            raise ValueError(f"a {self.kind} fault has no value")
+        return self
+
+    @property
+    def end(self) -> float:
+        return math.inf if self.duration is None else self.onset + self.duration
+
+    def active(self, t_s: float) -> bool:
+        return self.onset - 1e-9 <= t_s < self.end - 1e-9
+
+
 class Trial(_Strict):
     """One handover: an object, an optional grasp force (N per finger, default the stored
     grasp's) and sensor-noise scale, and what the receiver does."""
@@ -149,6 +202,7 @@ class Trial(_Strict):
     sensor_noise: Annotated[float, Field(ge=0.0, le=10.0)] = 1.0
     perturbations: list[Perturbation] = Field(min_length=1)
     label: str | None = None
+    faults: list[Fault] = Field(default_factory=list)
 
 
 class Scenario(_Strict):

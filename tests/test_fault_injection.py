@@ -1,0 +1,121 @@
+"""Faults in scenarios: the schema, what the injector does to frames, and simulated trials in
+which a fault during a backward pull holds the object instead of releasing it."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from conftest import GRASP_FORCE_E, RESULTS_MODEL, make_frame
+from letgo.classifier import GaussianDirectionClassifier
+from letgo.sim.fault_injection import FaultInjector
+from letgo.sim.handover import run_trial
+from letgo.sim.scenario import Fault, ScenarioError, parse_scenario
+
+PULL = {"kind": "pull", "direction": "back", "magnitude": 3.0, "onset": 0.5, "duration": 1.5,
+        "rise": 0.4}  # fmt: skip
+"""Released about 0.9 s after calibration without a fault."""
+
+
+def scenario(*faults: dict) -> dict:
+    trial = {"object": {"shape": "cube", "mass": 0.06}, "perturbations": [PULL]}
+    return {"seed": 1, "trials": [{**trial, "faults": list(faults)}]}
+
+
+@pytest.mark.parametrize(
+    ("fault", "message"),
+    [
+        ({"kind": "nan", "onset": 1, "duration": 1}, r"needs a finger"),
+        ({"kind": "dropout", "onset": 1, "duration": 1, "finger": "TH"}, r"has no finger"),
+        ({"kind": "frozen", "onset": 1, "duration": 1, "finger": "RF"}, r"faults\.0\.finger"),
+        ({"kind": "joint_offset", "onset": 1, "duration": 1, "value": 0.3}, r"needs a joint"),
+        (
+            {"kind": "joint_offset", "onset": 1, "duration": 1, "joint": "XXJ1", "value": 0.3},
+            r"needs a joint",
+        ),
+        ({"kind": "joints_stale", "onset": 1, "duration": 1, "joint": "FFJ3"}, r"has no joint"),
+        ({"kind": "clock_jump", "onset": 1}, r"needs a value"),
+        ({"kind": "frozen", "onset": 1, "duration": 1, "finger": "TH", "value": 2}, r"no value"),
+        ({"kind": "saturated", "onset": 1, "finger": "TH"}, r"needs a duration"),
+        ({"kind": "dropout", "onset": 1, "duration": 1, "lenght": 2}, r"lenght: unknown field"),
+        ({"kind": "stuck", "onset": 1, "duration": 1}, r"faults\.0\.kind"),
+    ],
+)
+def test_bad_faults_are_refused_naming_the_field(fault: dict, message: str) -> None:
+    with pytest.raises(ScenarioError, match=message):
+        parse_scenario(scenario(fault))
+
+
+def test_a_clock_jump_lasts_to_the_end_unless_given_a_duration() -> None:
+    sc = parse_scenario(scenario({"kind": "clock_jump", "onset": 1, "value": 0.3}))
+    f = sc.trials[0].faults[0]
+    assert f.active(1.0) and f.active(100.0) and not f.active(0.99) and f.end == math.inf
+    g = Fault(kind="clock_jump", onset=1, duration=0.5, value=-0.2)
+    assert g.active(1.49) and not g.active(1.5)
+
+
+def test_the_injector_changes_only_what_each_fault_names() -> None:
+    rng = np.random.default_rng(0)
+    frames = [make_frame(0.01 * k, GRASP_FORCE_E, rng=rng) for k in range(6)]
+    frames = [
+        type(f)(f.timestamp_s, f.pdc_counts, f.electrodes_counts, f.joint_positions_rad,
+                f.timestamp_s) for f in frames
+    ]  # fmt: skip
+    faults = [
+        Fault(kind="frozen", onset=0.02, duration=1, finger="FF"),
+        Fault(kind="joint_offset", onset=0.03, duration=0.02, joint="THJ2", value=0.3),
+        Fault(kind="joints_stale", onset=0.04, duration=1),
+    ]
+    inj = FaultInjector(faults)
+    out = [inj.apply(f.timestamp_s, f) for f in frames]
+    assert out[0] is frames[0] and out[1] is frames[1]
+    for k in (2, 3, 4, 5):  # FF repeats frame 1's channels, TH and MF are live
+        np.testing.assert_array_equal(out[k].electrodes_counts[1], frames[1].electrodes_counts[1])
+        np.testing.assert_array_equal(out[k].electrodes_counts[[0, 2]],
+                                      frames[k].electrodes_counts[[0, 2]])  # fmt: skip
+    assert out[3].joint_positions_rad[13] == pytest.approx(frames[3].joint_positions_rad[13] + 0.3)
+    assert out[4].joint_timestamp_s == out[5].joint_timestamp_s == frames[3].timestamp_s
+    assert (
+        FaultInjector([Fault(kind="dropout", onset=0.0, duration=0.1)]).apply(0, frames[0]) is None
+    )
+
+
+@pytest.fixture(scope="module")
+def model() -> GaussianDirectionClassifier:
+    return GaussianDirectionClassifier.load(RESULTS_MODEL)
+
+
+ONSET_S = 0.55  # during the pull's rise, before its release at about 0.9 s
+
+
+@pytest.mark.parametrize(
+    ("fault", "raised"),
+    [
+        ({"kind": "nan", "finger": "TH"}, "nonfinite"),
+        ({"kind": "frozen", "finger": "FF"}, "frozen"),
+        ({"kind": "saturated", "finger": "MF"}, "saturated"),
+        ({"kind": "dropout"}, "gap"),
+        ({"kind": "clock_jump", "value": 0.5}, "gap"),
+        ({"kind": "clock_jump", "value": -0.5}, "time_not_increasing"),
+        ({"kind": "joints_stale"}, "joints_stale"),
+        ({"kind": "joint_offset", "joint": "FFJ3", "value": 0.3}, "joint_jump"),
+    ],
+)
+def test_a_fault_during_a_back_pull_holds_and_is_recorded(
+    model: GaussianDirectionClassifier, fault: dict, raised: str
+) -> None:
+    (trial,) = parse_scenario(scenario({**fault, "onset": ONSET_S, "duration": 0.5})).trials
+    r = run_trial(trial, 0, 5, model)
+    assert not r.released and not r.dropped
+    (got,) = r.faults
+    assert got["kind"] == raised and ONSET_S <= got["t_s"] <= ONSET_S + 0.55
+    assert r.to_json(with_series=False)["faults"] == r.faults
+
+
+def test_the_same_pull_without_a_fault_releases(model: GaussianDirectionClassifier) -> None:
+    """The comparison that makes the test above mean something: the pull is a real one."""
+    (trial,) = parse_scenario(scenario()).trials
+    r = run_trial(trial, 0, 5, model)
+    assert r.released and r.taken and r.faults == [] and r.release_time > ONSET_S
