@@ -230,6 +230,26 @@ def test_joint_checks_pass_clean_motion_and_judge_the_joint_states_own_time() ->
     assert drift.index(first) == 25  # 0.52 rad: the first frame beyond 0.5 rad
 
 
+def test_no_release_while_a_frozen_sensor_is_being_confirmed(
+    model: GaussianDirectionClassifier,
+) -> None:
+    """A finger that repeats its channels is frozen only after 0.2 s; until then its frames
+    count towards no release (the same back pull releases when the finger is live)."""
+    frames = perturbation(6.0 + DT, "back", np.random.default_rng(23), 0.3, 0.6)
+    live = run(calibrated(model), frames)
+    assert any(r.released for r in live)
+    ctl = calibrated(model, frozen_after_s=10.0)  # confirmation never comes: only the hold-off
+    stuck = frames[5]
+    frozen = [
+        SensorFrame(f.timestamp_s, f.pdc_counts.copy(), f.electrodes_counts.copy(),
+                    f.joint_positions_rad) for f in frames
+    ]  # fmt: skip
+    for f in frozen[6:]:
+        f.electrodes_counts[1], f.pdc_counts[1] = stuck.electrodes_counts[1], stuck.pdc_counts[1]
+    results = run(ctl, frozen)
+    assert not any(r.released for r in results) and all(r.fault is None for r in results)
+
+
 def test_frozen_sensor_faults() -> None:
     ctl = calibrated(frozen_after_s=0.1)
     frame = make_frame(6.0 + DT, GRASP_FORCE_E, rng=np.random.default_rng(1))

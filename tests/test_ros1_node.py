@@ -114,10 +114,11 @@ def _handover(
     out: Path,
     *player_args: str,
     foxglove_port: int | None = None,
-    during: Callable[[], Any] | None = None,
+    during: Callable[[subprocess.Popen, subprocess.Popen], Any] | None = None,
 ) -> tuple[dict, Path, Any]:
-    """Start the node, play the recording into it (running ``during()`` meanwhile), stop the
-    node; the player's summary, the node's recording folder and what ``during`` returned."""
+    """Start the node, play the recording into it (running ``during(node, player)``
+    meanwhile), stop the node; the player's summary, the node's recording folder and what
+    ``during`` returned."""
     assert ROS_PY is not None
     out.mkdir()
     record = out / "node-recording"
@@ -138,7 +139,7 @@ def _handover(
             start_new_session=True,
         )  # fmt: skip
         try:
-            seen = during() if during is not None else None
+            seen = during(node, player) if during is not None else None
             _, player_err = player.communicate(timeout=120)
         finally:
             _stop(player, signal.SIGTERM)
@@ -200,7 +201,7 @@ def test_handover_through_real_ros_topics_and_the_action(
     port = _free_port()
     summary, record, live = _handover(
         ros_env, recording, tmp_path / "run", foxglove_port=port,
-        during=lambda: _first_live_decision(port),
+        during=lambda _node, _player: _first_live_decision(port),
     )  # fmt: skip
     states = [s for _, s in summary["states"]]
     want = ["idle", "taring", "tared", "calibrating", "holding", "handover", "released"]
@@ -305,4 +306,72 @@ def test_cancelled_handover_keeps_holding_through_the_pull(
     assert action["status"] == "preempted" and action["released"] is False
     assert summary["release_s"] is None
     assert not any(d["released"] for d in summary["decisions"])
+    assert all(v > 0 for v in summary["efforts"]["ffj3"]["values"])  # flexing: holding
+
+
+SOAK_S = float(os.environ.get("LETGO_SOAK_S", "120"))
+"""The soak's length in the suite; ``LETGO_SOAK_S=1800 pytest tests/test_ros1_node.py -k soak``
+runs it longer (docs/ros1.md)."""
+
+
+def _rss_kB(pid: int) -> int:
+    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1])
+    raise RuntimeError(f"no VmRSS for {pid}")
+
+
+def test_soak_at_100_hz_every_frame_in_order_and_flat_memory(
+    ros_env: dict[str, str], recording: Path, tmp_path: Path
+) -> None:
+    """The player drives the node at the hand's 100 Hz for SOAK_S s of holding (the
+    calibration's frames back and forth): the node's own recording holds every frame, in
+    order, at the recording's spacing, no fault comes, and the node's memory stays flat."""
+
+    def sample(node: subprocess.Popen, player: subprocess.Popen) -> list[tuple[float, int]]:
+        got, t0 = [], time.monotonic()
+        while player.poll() is None and node.poll() is None:
+            got.append((time.monotonic() - t0, _rss_kB(node.pid)))
+            time.sleep(1.0)
+        return got
+
+    summary, record, rss = _handover(
+        ros_env, recording, tmp_path / "run", "--speed", "1", "--soak", str(SOAK_S),
+        during=sample,
+    )  # fmt: skip
+    states = [s for t, s in summary["states"] if t <= summary["last_frame_wall_s"]]
+    assert states[-1] == "holding" and "fault" not in states, states
+    (rec_file,) = sorted(record.glob("*.mcap"))
+    held = [f.timestamp_s for f in read_recording(rec_file).frames if f.timestamp_s >= -1e-6]
+    n = round(SOAK_S / 0.01)
+    assert len(held) == n, (len(held), n)  # every frame stepped: none dropped
+    np.testing.assert_allclose(np.diff(held), 0.01, atol=1e-6)  # in order, no gap
+    # Memory after the first quarter (imports, buffers, the recorder's first chunks) is flat.
+    late = [kb for t, kb in rss if t >= 0.25 * SOAK_S]
+    growth_MB = (max(late) - late[0]) / 1024
+    print(f"soak {SOAK_S:.0f} s: {n} frames, node RSS {late[0] / 1024:.1f} MB, "
+          f"growth {growth_MB:.2f} MB after the first quarter")  # fmt: skip
+    assert growth_MB < 8.0
+
+
+@pytest.mark.parametrize("topic", ["tactile", "joints"])
+def test_a_topic_that_stops_and_comes_back_holds_until_the_fault_is_cleared(
+    ros_env: dict[str, str], recording: Path, tmp_path: Path, topic: str
+) -> None:
+    """A topic stops for 2.5 s of recording time (1.25 s at speed 2, beyond the watchdog's
+    1 s) during the pull and comes back: the node faults, holds and does not re-arm when the
+    data return; once the fault is cleared it holds again, with no handover armed."""
+    summary, _, _ = _handover(
+        ros_env, recording, tmp_path / "run", "--pause", topic, "0.1", "2.5",
+        "--clear-fault-at", "2.75",
+    )  # fmt: skip
+    what = "tactile data" if topic == "tactile" else "joint states"
+    assert summary["faults"][0].startswith(f"sensor stream lost: no {what}"), summary["faults"]
+    assert summary["calls"]["clear_fault"].startswith("fault cleared")
+    states = [s for t, s in summary["states"] if t <= summary["last_frame_wall_s"]]
+    assert states[-3:] == ["handover", "fault", "holding"] and "released" not in states, states
+    assert summary["action"]["status"] == "aborted" and summary["release_s"] is None
+    # After the clear the frames are stepped without a fault again.
+    late = [d for d in summary["decisions"] if d["t"] > 2.8]
+    assert late and not any(d["fault"] or d["released"] for d in late)
     assert all(v > 0 for v in summary["efforts"]["ffj3"]["values"])  # flexing: holding

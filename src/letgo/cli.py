@@ -163,6 +163,35 @@ def _cmd_demo(args: argparse.Namespace) -> int:
     return 0 if outcome.ok else 1
 
 
+def _cmd_faults(args: argparse.Namespace) -> int:
+    import shlex
+    from pathlib import Path
+
+    from rich.console import Console
+
+    from letgo.sim.fault_campaign import campaign_trials, run_fault_campaign, write_report
+
+    config = _config(args)
+    executor = _executor(args)
+    model = _load_model(args.model, config, executor)
+    trials = campaign_trials(args.seed, args.draws)
+    bar, update = _progress(f"fault campaign: {len(trials)} trials")
+    with bar:
+        rows = run_fault_campaign(trials, model, config, executor, update)
+    command = "letgo faults " + shlex.join(
+        [f"--seed={args.seed}", f"--draws={args.draws}", *(["--model", args.model] if args.model
+                                                            else [])]
+    )  # fmt: skip
+    summary = write_report(rows, Path(args.out), command)
+    during = sum(k["released_during_fault"] for k in summary["by_kind"].values())
+    caused = sum(k["drops_the_fault_caused"] for k in summary["by_kind"].values())
+    Console().print(
+        f"{len(rows)} trials: {during} released during a fault, {caused} drops the faults "
+        f"caused -> {Path(args.out) / 'report.md'}"
+    )
+    return 0
+
+
 def _cmd_simulate(args: argparse.Namespace) -> int:
     from pathlib import Path
 
@@ -491,6 +520,17 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--record", metavar="DIR", help="also record each trial as MCAP into DIR")
     _add_live_options(sim, "each trial as it is simulated (one at a time)")
     sim.set_defaults(func=_cmd_simulate)
+
+    faults = sub.add_parser("faults", help="the fault campaign: every fault kind in handovers")
+    faults.add_argument("--out", required=True, help="output folder (report.md, report.json)")
+    faults.add_argument("--model", help="a model file (default: the cached default model)")
+    faults.add_argument("--seed", type=int, default=15)
+    faults.add_argument(
+        "--draws", type=int, default=5, help="base trials per shape and context (5: 2,200 trials)"
+    )
+    _add_execution_args(faults)
+    _add_config_args(faults)
+    faults.set_defaults(func=_cmd_faults)
 
     fig2 = sub.add_parser("fig2", help="the paper's Fig. 2: position vs effort control")
     fig2.add_argument("--push-mm", type=float, default=3.0, help="push into the finger (mm)")

@@ -857,10 +857,14 @@ class HandoverController:
                     <= 0.0
                 )
                 weak = (
-                    gate
-                    and p.direction == cfg.release_direction
-                    and (p.pull_N < cfg.min_pull_N or p.pull_cos < self._min_pull_cos)
-                ) or (cfg.release_needs_contact and not touching)
+                    (
+                        gate
+                        and p.direction == cfg.release_direction
+                        and (p.pull_N < cfg.min_pull_N or p.pull_cos < self._min_pull_cos)
+                    )
+                    or (cfg.release_needs_contact and not touching)
+                    or self.validator.suspect  # a fault not confirmed yet (frozen, stale)
+                )
                 p.release.update(  # lines 17-21
                     t,
                     STRUCK if struck else RETURNING if returning or weak else p.direction,

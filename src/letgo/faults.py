@@ -125,6 +125,13 @@ class FrameValidator:
         self._last_pdc: np.ndarray | None = None
         self._last_q: list[float] | None = None
         self._q: list[float] = []
+        self.suspect = False
+        """Whether the last accepted frame looked like the start of a fault that its check
+        confirms only later: a finger's channels identical to the previous frame's (frozen
+        after ``frozen_after_s``), or a joint state older than half ``max_joint_age_s``. The
+        controller lets no such frame count towards a release, so that nothing releases
+        while a fault is still being confirmed."""
+        self._joint_suspect = False
         # Per finger, as Python floats (three of them: cheaper than numpy at this size): the
         # channel sum of the last frame and the time since which its channels are unchanged.
         self._last_sums = [math.nan] * N_FINGERS
@@ -189,13 +196,16 @@ class FrameValidator:
                         t,
                     )
                 self._unchanged_since = [since[j] if same[j] else t for j in range(N_FINGERS)]
+                self.suspect = True
             else:
                 self._unchanged_since = [t] * N_FINGERS
+                self.suspect = self._joint_suspect
         else:
             fault = self._joint_fault(t, q, frame.joint_timestamp_s, None, grasp)
             if fault is not None:
                 return fault
             self._unchanged_since = [t] * N_FINGERS
+            self.suspect = self._joint_suspect
         self._last_sums = sums
         self._last_t = t
         self._last_el = el
@@ -216,6 +226,7 @@ class FrameValidator:
                     f"(max {self.max_joint_age_s * 1e3:.0f} ms)",
                     t,
                 )
+            self._joint_suspect = age > 0.5 * self.max_joint_age_s
         ql = self._q = q.tolist()
         last = self._last_q
         thr = math.inf

@@ -222,8 +222,9 @@ class HandoverNode:
         # stamps) waiting for a joint state of their time: the two topics arrive on two
         # threads, and after a stall (the end of a calibration takes ~40 ms) one lags the
         # other. Each tactile frame is stepped, in order, once a joint state at or after its
-        # stamp has come, with the joint state nearest to it in time.
-        self._joint_history: deque[tuple[Any, np.ndarray]] = deque(maxlen=64)
+        # stamp has come, with the joint state nearest to it in time; if none comes within
+        # sensor_timeout_s the joint topic is lost (a fault) and the waiting frames are dropped.
+        self._joint_history: deque[tuple[int, np.ndarray]] = deque(maxlen=512)  # stamps in ns
         self._waiting: deque[tuple[Any, Any]] = deque()
         self._last_joints = time.monotonic()
         self._effort: np.ndarray | None = None
@@ -270,8 +271,8 @@ class HandoverNode:
             ("clear_fault", self._srv_clear_fault),
         ):
             rospy.Service(f"/letgo/{name}", Trigger, self._trigger(fn))
-        rospy.Subscriber(
-            params.joint_states_topic, JointState, self._on_joints, queue_size=10,
+        rospy.Subscriber(  # 100, as the tactile: a dropped joint state leaves a frame unpaired
+            params.joint_states_topic, JointState, self._on_joints, queue_size=100,
             tcp_nodelay=True,
         )  # fmt: skip
         rospy.Subscriber(
@@ -418,7 +419,7 @@ class HandoverNode:
         stamp = msg.header.stamp if not msg.header.stamp.is_zero() else self._rospy.Time.now()
         with self._locked():
             self._q, self._effort = q, tau
-            self._joint_history.append((stamp, q))
+            self._joint_history.append((stamp.to_nsec(), q))  # ints: cheap to compare
             self._last_joints = time.monotonic()
             self._drain()
 
@@ -439,13 +440,15 @@ class HandoverNode:
                 self._rospy.loginfo(f"letgo: Foxglove live view on {self.live.url}")
         # The joint state nearest in time, with its own time: the core refuses joint angles too
         # far from the frame's time (a driver that stalls, or stamps old data).
-        q_stamp, q = self._joint_history[-1]
+        t_ns = stamp.to_nsec()
+        q_ns, q = self._joint_history[-1]
         for js in reversed(self._joint_history):  # newest first: stop at the first not after
-            if abs((js[0] - stamp).to_sec()) < abs((q_stamp - stamp).to_sec()):
-                q_stamp, q = js
-            if js[0] <= stamp:
+            if abs(js[0] - t_ns) < abs(q_ns - t_ns):
+                q_ns, q = js
+            if js[0] <= t_ns:
                 break
-        t_s, joints_t_s = (stamp - self._origin).to_sec(), (q_stamp - self._origin).to_sec()
+        t_s = (stamp - self._origin).to_sec()
+        joints_t_s = t_s + (q_ns - t_ns) * 1e-9
         return SensorFrame.from_arrays(t_s, pdc, el, q, joints_t_s)
 
     def _on_tactile(self, msg) -> None:
@@ -458,13 +461,14 @@ class HandoverNode:
             self._waiting.append((msg, stamp))
             self._drain()
 
-    def _drain(self, force: bool = False) -> None:
-        """Step the waiting tactile messages whose joint state has come (all with ``force``,
-        or in a fault, where the core holds whatever the frames say)."""
+    def _drain(self) -> None:
+        """Step the waiting tactile messages whose joint state has come (all in a fault, where
+        the core holds whatever the frames say)."""
         newest = self._joint_history[-1][0] if self._joint_history else None
         while self._waiting:
             msg, stamp = self._waiting[0]
-            if not force and self.state is not State.FAULT and (newest is None or newest < stamp):
+            late = newest is None or newest < stamp.to_nsec()
+            if self.state is not State.FAULT and late:
                 return  # the joint topic's silence is the watchdog's business
             self._waiting.popleft()
             self._take(msg, stamp)
@@ -589,7 +593,9 @@ class HandoverNode:
                 self._publish_efforts(self.ctl.latch_fault(self.ctl.fault))
             elif self.state in RUNNING or self._buffer or self._waiting:
                 self._problem(f"no {what} for {silent:.3f} s", FaultKind.SENSOR_LOST)
-            self._drain(force=True)  # frames that waited for joint states: held in the fault
+            if self._waiting:  # frames whose joint states never came: nothing to step them on
+                self._rospy.logwarn(f"letgo: {len(self._waiting)} frames had no joint state")
+                self._waiting.clear()
 
     # -- output ------------------------------------------------------------------------------
     def _publish_efforts(self, r: StepResult) -> None:

@@ -15,6 +15,7 @@ so ``--speed 2`` halves the wall time without changing what the core sees.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import threading
@@ -130,6 +131,21 @@ def _biotac_all(cls: dict[str, Any], frame: SensorFrame, stamp) -> Any:
     return msg
 
 
+def _soak_frames(
+    frames: list[SensorFrame], calibration_start_s: float, soak_s: float
+) -> list[SensorFrame]:
+    """The frames up to the end of calibration, then the calibration's frames forwards and
+    backwards (no jump in any signal) for ``soak_s``, stamped on at the recording's spacing."""
+    head = [f for f in frames if f.timestamp_s < 0.0]
+    calib = [f for f in head if f.timestamp_s >= calibration_start_s]
+    cycle = calib + calib[-2:0:-1]  # the turning frames once: never two identical in a row
+    dt = float(np.median(np.diff([f.timestamp_s for f in calib])))
+    n = round(soak_s / dt)
+    return head + [
+        dataclasses.replace(cycle[k % len(cycle)], timestamp_s=round(k * dt, 9)) for k in range(n)
+    ]
+
+
 def play(
     recording: str | Path,
     speed: float = 1.0,
@@ -140,6 +156,9 @@ def play(
     wait_s: float = 10.0,
     cancel_after_s: float | None = None,
     stop_joints_after_s: float | None = None,
+    pause: tuple[str, float, float] | None = None,
+    clear_fault_at_s: float | None = None,
+    soak_s: float | None = None,
 ) -> dict[str, Any]:
     """Play one recording into a running node (see the module docstring); returns the summary.
 
@@ -151,6 +170,12 @@ def play(
         cancel_after_s: cancel the goal at this handover time (and play on).
         stop_joints_after_s: stop publishing ``/joint_states`` at this handover time while the
             tactile stream goes on (a stalled joint driver).
+        pause: ``(topic, at_s, for_s)``: do not publish ``tactile`` or ``joints`` from handover
+            time ``at_s`` for ``for_s`` seconds, then go on (a topic that stops and comes back).
+        clear_fault_at_s: call ``/letgo/clear_fault`` at this handover time.
+        soak_s: a soak test: after the calibration, play its frames back and forth (continuous
+            signals, fresh stamps at the recording's spacing) for this long instead of the
+            handover, and send no goal: the node holds throughout.
         direction, t_th_s: the goal (empty / 0: the node's defaults).
         wait_s: how long to wait for the node to come up, and for the result after the last
             frame.
@@ -164,17 +189,23 @@ def play(
 
     from letgo.ros1.messages import letgo_msgs, sr_robot_msgs
 
+    if pause is not None and pause[0] not in ("tactile", "joints"):
+        raise ValueError(f"pause: topic must be tactile or joints, got {pause[0]!r}")
     rec = read_recording(recording)
     meta = rec.metadata
     hold_list = [float(x) for x in meta["hold_efforts_Nm"]]
     sr, lg = sr_robot_msgs(), letgo_msgs()
     frames = [f for f in rec.frames if stop_after_s is None or f.timestamp_s < stop_after_s]
+    if soak_s is not None:
+        frames = _soak_frames(frames, meta["calibration_start_s"], soak_s)
     start = time.monotonic()
     base_s = rospy.get_time() - frames[0].timestamp_s + 0.5
     listener = _Listener(base_s, effort_topic)
     tactile = rospy.Publisher(TACTILE_TOPIC, sr["BiotacAll"], queue_size=100)
     joints = rospy.Publisher(JOINT_STATES_TOPIC, JointState, queue_size=100)
-    services = {n: rospy.ServiceProxy(f"/letgo/{n}", Trigger) for n in ("tare", "calibrate")}
+    services = {
+        n: rospy.ServiceProxy(f"/letgo/{n}", Trigger) for n in ("tare", "calibrate", "clear_fault")
+    }
     client = actionlib.SimpleActionClient("/letgo/handover", lg["HandoverAction"])
     for n in services:
         rospy.wait_for_service(f"/letgo/{n}", timeout=wait_s)
@@ -185,7 +216,11 @@ def play(
         if time.monotonic() > deadline:
             raise TimeoutError("the node did not subscribe to the tactile and joint topics")
         time.sleep(0.02)
-    time.sleep(0.3)  # let the node's own subscriptions (and latched state) settle
+    while not listener.states:  # the latched state: the node's topics reach the listener
+        if time.monotonic() > deadline:
+            raise TimeoutError("no /letgo/state from the node")
+        time.sleep(0.02)
+    time.sleep(0.3)  # let the node's own subscriptions settle
 
     calls: dict[str, Any] = {}
     joint_names = ["rh_" + j for j in JOINT_NAMES]
@@ -198,7 +233,9 @@ def play(
             calls["tare"] = services["tare"]().message
         if "calibrate" not in calls and f.timestamp_s >= meta["calibration_start_s"]:
             calls["calibrate"] = services["calibrate"]().message
-        if not goal_sent and f.timestamp_s >= 0.0:
+        if "clear_fault" not in calls and f.timestamp_s >= (clear_fault_at_s or math.inf):
+            calls["clear_fault"] = services["clear_fault"]().message
+        if not goal_sent and soak_s is None and f.timestamp_s >= 0.0:
             goal = lg["HandoverGoal"](direction=direction, t_th=t_th_s)
             client.send_goal(goal)
             goal_sent = True
@@ -211,10 +248,12 @@ def play(
         stamp = rospy.Time.from_sec(base_s + f.timestamp_s)
         js = JointState(name=joint_names, position=f.joint_positions_rad.tolist(), effort=hold_list)
         js.header.stamp = stamp
-        if f.timestamp_s < (math.inf if stop_joints_after_s is None else stop_joints_after_s):
+        paused = pause[0] if pause and pause[1] <= f.timestamp_s < pause[1] + pause[2] else None
+        if paused != "joints" and f.timestamp_s < (stop_joints_after_s or math.inf):
             joints.publish(js)
-        sent[stamp.to_nsec()] = time.monotonic()
-        tactile.publish(_biotac_all(sr, f, stamp))
+        if paused != "tactile":
+            sent[stamp.to_nsec()] = time.monotonic()
+            tactile.publish(_biotac_all(sr, f, stamp))
     last_frame_wall = listener.now()
     result: dict[str, Any] = {"status": None}
     if goal_sent and client.wait_for_result(rospy.Duration(wait_s)):
@@ -291,6 +330,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument(
         "--stop-joints-after", type=float, default=None, help="stop /joint_states at this time"
     )
+    parser.add_argument(
+        "--pause", nargs=3, metavar=("TOPIC", "AT", "FOR"), default=None,
+        help="stop publishing TOPIC (tactile or joints) at AT s for FOR s, then go on",
+    )  # fmt: skip
+    parser.add_argument("--clear-fault-at", type=float, default=None, help="clear a fault then")
+    parser.add_argument(
+        "--soak", type=float, default=None, metavar="S",
+        help="hold for S s on the calibration's frames played back and forth (no goal)",
+    )  # fmt: skip
     parser.add_argument("--direction", default="", help="goal direction (default: the node's)")
     parser.add_argument("--t-th", type=float, default=0.0, help="goal t_th (default: node's)")
     parser.add_argument("--out", help="write the summary JSON here (default: stdout)")
@@ -299,6 +347,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     summary = play(
         args.recording, args.speed, args.stop_after, args.direction, args.t_th,
         cancel_after_s=args.cancel_after, stop_joints_after_s=args.stop_joints_after,
+        pause=None if args.pause is None else (args.pause[0], float(args.pause[1]),
+                                               float(args.pause[2])),
+        clear_fault_at_s=args.clear_fault_at, soak_s=args.soak,
     )  # fmt: skip
     text = json.dumps(summary)
     if args.out:
