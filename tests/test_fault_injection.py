@@ -119,3 +119,38 @@ def test_the_same_pull_without_a_fault_releases(model: GaussianDirectionClassifi
     (trial,) = parse_scenario(scenario()).trials
     r = run_trial(trial, 0, 5, model)
     assert r.released and r.taken and r.faults == [] and r.release_time > ONSET_S
+
+
+def test_the_campaign_pairs_every_faulty_trial_with_its_clean_one() -> None:
+    from letgo.sim.fault_campaign import CONTEXTS, FAULT_ONSETS_S, KINDS, campaign_trials
+    from letgo.sim.scenario import SHAPES
+
+    trials = campaign_trials(seed=3, draws=1)
+    per_base = 1 + len(KINDS) * len(FAULT_ONSETS_S)
+    assert len(trials) == len(SHAPES) * len(CONTEXTS) * per_base
+    assert len(campaign_trials(seed=3, draws=5)) >= 2000  # the documented full size
+    for b in range(len(trials) // per_base):
+        group = trials[b * per_base : (b + 1) * per_base]
+        clean = group[0]
+        assert clean.kind is None and not clean.trial.faults
+        for ct in group[1:]:  # the same trial and seed, with one fault
+            assert ct.seed == clean.seed and ct.base == b and len(ct.trial.faults) == 1
+            assert ct.trial.model_copy(update={"faults": []}) == clean.trial
+    kinds = {ct.trial.faults[0].kind for ct in trials if ct.kind}
+    assert kinds == set(KINDS)
+
+
+def test_the_campaign_summary_counts_what_the_fault_caused(
+    model: GaussianDirectionClassifier,
+) -> None:
+    from letgo.sim.fault_campaign import campaign_trials, run_fault_campaign, summarize
+
+    trials = campaign_trials(seed=3, draws=1, shapes=("cube",))
+    back = next(ct.base for ct in trials if ct.context == "back")
+    pair = [ct for ct in trials if ct.base == back and ct.kind in (None, "nan")][:2]
+    rows = run_fault_campaign(pair, model)
+    s = summarize(rows)
+    assert s["trials"] == 2 and s["without_fault"]["faults_raised"] == 0
+    nan = s["by_kind"]["nan"]
+    assert nan["trials"] == 1 and nan["detected"] == 1 and nan["released_after_detection"] == 0
+    assert nan["handovers_held_instead"] == int(rows[0]["taken"] and not rows[1]["taken"])

@@ -344,8 +344,13 @@ def test_soak_at_100_hz_every_frame_in_order_and_flat_memory(
     (rec_file,) = sorted(record.glob("*.mcap"))
     held = [f.timestamp_s for f in read_recording(rec_file).frames if f.timestamp_s >= -1e-6]
     n = round(SOAK_S / 0.01)
-    assert len(held) == n, (len(held), n)  # every frame stepped: none dropped
-    np.testing.assert_allclose(np.diff(held), 0.01, atol=1e-6)  # in order, no gap
+    # Stepped frames, 10 ms apart (none dropped, none reordered), up to the player's last:
+    # all n of the soak (and the calibration's last few, if the node finished calibrating
+    # a frame or two before the player's last calibration frame).
+    np.testing.assert_allclose(np.diff(held), 0.01, atol=1e-6)
+    assert n <= len(held) <= n + 10, (len(held), n)
+    last = max(d["t"] for d in summary["decisions"])
+    assert last == pytest.approx((n - 1) * 0.01, abs=1e-6)
     # Memory after the first quarter (imports, buffers, the recorder's first chunks) is flat.
     late = [kb for t, kb in rss if t >= 0.25 * SOAK_S]
     growth_MB = (max(late) - late[0]) / 1024

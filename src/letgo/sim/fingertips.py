@@ -76,6 +76,7 @@ class SimHandKinematics:
         self._model = model
         self._data = mujoco.MjData(model)
         self._index = HandIndex(model)
+        self.joint_ranges_rad = np.array([model.joint(n).range for n in JOINT_NAMES])
 
     def fingertips(self, joint_positions_rad: NDArray[np.float64]) -> FingertipKinematics:
         q = np.asarray(joint_positions_rad, dtype=np.float64)
