@@ -5,11 +5,11 @@
 Runs the protocol's pulls, twists, bumps and holds (no sequences) on the five shapes with
 ``docs/results/model.json`` and prints, up to each trial's release, how far the (true)
 joints go beyond their ranges, how fast they move and how far from the first handover frame,
-and any fault the core raised on the joint readings it got: the figures behind ``ControllerConfig.joint_range_margin_rad`` and the fields
-after it (docs/design.md, Faults). ``--encoder-errors`` reads the joints through a simple
-encoder model (Gaussian noise 0.01 rad, a bias uniform in +-0.05 rad per joint and trial,
-0.02 rad of backlash) to check the thresholds leave room for one; the evaluation's own
-encoder model is issue 13's.
+and any fault the core raised on the joint readings it got: the figures behind
+``ControllerConfig.joint_range_margin_rad`` and the fields after it (docs/design.md, Faults).
+``--encoder-errors`` reads the joints through a simple encoder model (Gaussian noise
+0.01 rad, a bias uniform in +-0.05 rad per joint and trial, 0.02 rad of backlash) to check
+that the thresholds leave room for one; the evaluation's own encoder model is issue 13's.
 """
 
 from __future__ import annotations
