@@ -102,7 +102,8 @@ class NodeParams:
         effort_units_per_Nm: driver effort units per newton metre (1: the driver takes N m).
         tare_s: no-contact data for ``tare`` (the core needs at least 0.5 s).
         calibration_s: steady-grasp data for ``calibrate`` (the core needs at least 5 s).
-        sensor_timeout_s: no tactile message for this long while running is a fault.
+        sensor_timeout_s: no tactile or no joint-state message for this long while running is
+            a fault (``SENSOR_LOST``).
         watchdog_hz: how often the watchdog looks, and republishes holding efforts in a fault.
         feedback_hz: action feedback rate.
         direction, t_th_s: defaults for a goal that leaves them empty.
@@ -217,6 +218,15 @@ class HandoverNode:
         self._lock = threading.RLock()  # always through _locked()
         self.state = State.IDLE
         self._q: np.ndarray | None = None
+        # The recent joint states (header stamp, angles), and the tactile messages (with their
+        # stamps) waiting for a joint state of their time: the two topics arrive on two
+        # threads, and after a stall (the end of a calibration takes ~40 ms) one lags the
+        # other. Each tactile frame is stepped, in order, once a joint state at or after its
+        # stamp has come, with the joint state nearest to it in time; if none comes within
+        # sensor_timeout_s the joint topic is lost (a fault) and the waiting frames are dropped.
+        self._joint_history: deque[tuple[int, np.ndarray]] = deque(maxlen=512)  # stamps in ns
+        self._waiting: deque[tuple[Any, Any]] = deque()
+        self._last_joints = time.monotonic()
         self._effort: np.ndarray | None = None
         self._last_tactile = time.monotonic()
         self._buffer: list[SensorFrame] = []
@@ -261,8 +271,8 @@ class HandoverNode:
             ("clear_fault", self._srv_clear_fault),
         ):
             rospy.Service(f"/letgo/{name}", Trigger, self._trigger(fn))
-        rospy.Subscriber(
-            params.joint_states_topic, JointState, self._on_joints, queue_size=10,
+        rospy.Subscriber(  # 100, as the tactile: a dropped joint state leaves a frame unpaired
+            params.joint_states_topic, JointState, self._on_joints, queue_size=100,
             tcp_nodelay=True,
         )  # fmt: skip
         rospy.Subscriber(
@@ -330,7 +340,7 @@ class HandoverNode:
         self.ctl.clear_fault()  # keeps a release that happened before the fault
         self._set_state(State.RELEASED if self.ctl.released else State.HOLDING)
         self._pub_fault.publish(self._String(""))
-        self._last_tactile = time.monotonic()
+        self._last_tactile = self._last_joints = time.monotonic()  # both must come (again)
         return True, "fault cleared: holding, no handover armed"
 
     # -- action ------------------------------------------------------------------------------
@@ -406,10 +416,14 @@ class HandoverNode:
         except BridgeError as exc:
             self._rospy.logerr_throttle(1.0, f"letgo: {exc}")
             return
+        stamp = msg.header.stamp if not msg.header.stamp.is_zero() else self._rospy.Time.now()
         with self._locked():
             self._q, self._effort = q, tau
+            self._joint_history.append((stamp.to_nsec(), q))  # ints: cheap to compare
+            self._last_joints = time.monotonic()
+            self._drain()
 
-    def _frame(self, msg) -> SensorFrame:
+    def _frame(self, msg, stamp) -> SensorFrame:
         """A core frame, its time in seconds since the node's first tactile message.
 
         Relative, because a float of seconds since 1970 resolves only about 0.2 us, which is
@@ -417,7 +431,6 @@ class HandoverNode:
         exact to the nanosecond.
         """
         pdc, el = biotac_arrays(msg)
-        stamp = msg.header.stamp if not msg.header.stamp.is_zero() else self._rospy.Time.now()
         if self._origin is None:
             self._origin = stamp
             if self._foxglove_port is not None:
@@ -425,30 +438,58 @@ class HandoverNode:
 
                 self.live = LiveView(self._foxglove_port, time_base_ns=stamp.to_nsec())
                 self._rospy.loginfo(f"letgo: Foxglove live view on {self.live.url}")
-        assert self._q is not None
-        return SensorFrame.from_arrays((stamp - self._origin).to_sec(), pdc, el, self._q)
+        # The joint state nearest in time, with its own time: the core refuses joint angles too
+        # far from the frame's time (a driver that stalls, or stamps old data).
+        t_ns = stamp.to_nsec()
+        q_ns, q = self._joint_history[-1]
+        for js in reversed(self._joint_history):  # newest first: stop at the first not after
+            if abs(js[0] - t_ns) < abs(q_ns - t_ns):
+                q_ns, q = js
+            if js[0] <= t_ns:
+                break
+        t_s = (stamp - self._origin).to_sec()
+        joints_t_s = t_s + (q_ns - t_ns) * 1e-9
+        return SensorFrame.from_arrays(t_s, pdc, el, q, joints_t_s)
 
     def _on_tactile(self, msg) -> None:
+        stamp = msg.header.stamp if not msg.header.stamp.is_zero() else self._rospy.Time.now()
         with self._locked():
             self._last_tactile = time.monotonic()
-            if self._q is None:
+            if not self._joint_history:
                 self._rospy.logwarn_throttle(1.0, "letgo: tactile data but no joint states yet")
                 return
-            try:
-                frame = self._frame(msg)
-            except (BridgeError, FrameError) as exc:
-                self._problem(f"bad tactile message: {exc}", FaultKind.NONFINITE)
-                return
-            if self.live is not None:
-                self.live.write_frame(frame)
-            if self.state is State.TARING:
-                self._collect(frame, self.params.tare_s, self._finish_tare)
-            elif self.state is State.CALIBRATING:
-                if self._effort is not None:
-                    self._buffer_efforts.append(self._effort)
-                self._collect(frame, self.params.calibration_s, self._finish_calibration)
-            elif self.state in RUNNING:
-                self._run(frame, msg.header.stamp)
+            self._waiting.append((msg, stamp))
+            self._drain()
+
+    def _drain(self) -> None:
+        """Step the waiting tactile messages whose joint state has come (all in a fault, where
+        the core holds whatever the frames say)."""
+        newest = self._joint_history[-1][0] if self._joint_history else None
+        while self._waiting:
+            msg, stamp = self._waiting[0]
+            late = newest is None or newest < stamp.to_nsec()
+            if self.state is not State.FAULT and late:
+                return  # the joint topic's silence is the watchdog's business
+            self._waiting.popleft()
+            self._take(msg, stamp)
+
+    def _take(self, msg, stamp) -> None:
+        """One tactile message with the joint state of its time."""
+        try:
+            frame = self._frame(msg, stamp)
+        except (BridgeError, FrameError) as exc:
+            self._problem(f"bad tactile message: {exc}", FaultKind.NONFINITE)
+            return
+        if self.live is not None:
+            self.live.write_frame(frame)
+        if self.state is State.TARING:
+            self._collect(frame, self.params.tare_s, self._finish_tare)
+        elif self.state is State.CALIBRATING:
+            if self._effort is not None:
+                self._buffer_efforts.append(self._effort)
+            self._collect(frame, self.params.calibration_s, self._finish_calibration)
+        elif self.state in RUNNING:
+            self._run(frame, msg.header.stamp)
 
     def _collect(self, frame: SensorFrame, duration_s: float, finish) -> None:
         self._buffer.append(frame)
@@ -488,7 +529,7 @@ class HandoverNode:
             return
         self._hold_efforts = hold
         self._calib_frames = frames
-        self._last_tactile = time.monotonic()
+        self._last_tactile = self._last_joints = time.monotonic()
         self._set_state(State.HOLDING)
         self._open_recording()
         if self._pending is not None and self._server.is_active():
@@ -540,14 +581,21 @@ class HandoverNode:
 
     def _watchdog(self, _event) -> None:
         with self._locked():
-            silent = time.monotonic() - self._last_tactile
-            if silent <= self.params.sensor_timeout_s:
-                return
+            now, timeout = time.monotonic(), self.params.sensor_timeout_s
+            # Either stream: without joint states the frames would carry stale angles.
+            what, silent = "tactile data", now - self._last_tactile
+            if silent <= timeout:
+                what, silent = "joint states", now - self._last_joints
+                if silent <= timeout:
+                    return
             if self.state is State.FAULT:  # keep holding while nothing else commands
                 assert self.ctl.fault is not None
                 self._publish_efforts(self.ctl.latch_fault(self.ctl.fault))
-            elif self.state in RUNNING or self._buffer:
-                self._problem(f"no tactile data for {silent:.3f} s", FaultKind.SENSOR_LOST)
+            elif self.state in RUNNING or self._buffer or self._waiting:
+                self._problem(f"no {what} for {silent:.3f} s", FaultKind.SENSOR_LOST)
+            if self._waiting:  # frames whose joint states never came: nothing to step them on
+                self._rospy.logwarn(f"letgo: {len(self._waiting)} frames had no joint state")
+                self._waiting.clear()
 
     # -- output ------------------------------------------------------------------------------
     def _publish_efforts(self, r: StepResult) -> None:
