@@ -61,6 +61,15 @@ Names in brackets are fields of :class:`BiotacEmulatorParams`.
    deterministic function of ``t_s`` (evaluated every ``drift_update_interval_s``); white
    noise; rounding to integer counts and clipping to ``0..4095``.
 
+Optional terms, all off by default (``docs/force/emulator.md`` fits them to real BioTACs
+pressed on a force sensor, :data:`letgo.sim.force_check.BIOTAC_FT_PARAMS`): a second, wide
+skin-stretch dipole for the lateral drag (the sleeve turning about the core,
+[``sleeve_gain_m_per_n``, ``sleeve_sigma_m``]); the pressed spot moving along the drag
+[``pressure_shift_m_per_n``]; a uniform skin lift once pressed, ``g_max tanh(F_n / F_g)``, and a
+uniform thinning per newton [``inflation_m``, ``inflation_force_n``, ``tension_m_per_n``]; and
+log-normal per-sensor and per-electrode gains on ``h_i / h_0 - 1`` [``sensor_gain_spread``,
+``electrode_gain_spread``, drawn after the rest levels, which they leave unchanged].
+
 Steps 1-7 are linear in per-sensor quantities up to one ``exp`` and the divider, so a call for
 three sensors is one small matrix product and about fifteen numpy operations (see
 :meth:`BiotacEmulator._contact_levels`); it costs a few tens of microseconds.
@@ -170,8 +179,40 @@ class BiotacEmulatorParams:
     ``0.61 k_t`` = 0.24 mm per newton, ``sigma`` from the contact, about +-110 counts per newton
     on the leading and trailing electrodes of a 2 N pad press."""
 
+    sleeve_gain_m_per_n: float = 0.0
+    """``k_s``: a second, wide skin-stretch dipole for the **lateral** part of the drag (its
+    component across the finger): the skin sleeve turns about the core, anchored along the
+    finger at the nail and the base. Real ``biotac_ft`` sensors: a lateral shear moves the
+    side electrodes by 140-500 counts/N, up to 13 mm from the contact, a longitudinal one the
+    tip electrodes by 70-100 counts/N only (``docs/force/emulator.md``)."""
+    sleeve_sigma_m: float = 10.0e-3
+    """``sigma_s``: width of the lateral sleeve dipole (m)."""
+    pressure_shift_m_per_n: float = 0.0
+    """``k_c``: the pressed spot moves along the drag, ``c -> c + k_c F_t`` (m/N), before
+    steps 1-5: a soft pad on a round probe carries more of the load on the side the skin is
+    dragged towards (real ``biotac_ft``: a drag towards the finger's base lifts the tip
+    electrodes E7-E10 by 70-100 counts/N)."""
+    inflation_m: float = 0.0
+    """``g_max``: uniform skin lift over every electrode once the skin is pressed (m),
+    ``g = g_max tanh(F_n / F_g)``: the fluid pushed out of the contact lifts the whole sleeve
+    (on the real ``biotac_ft`` sensors every electrode reads 150-350 counts above its tare at
+    light contact)."""
+    inflation_force_n: float = 0.5
+    """``F_g`` of the inflation (N)."""
+    tension_m_per_n: float = 0.0
+    """Uniform skin thinning per newton of normal force (m/N): the indented pad pulls the
+    sleeve onto the core (real: electrodes 10 mm from the contact drop 10-25 counts/N)."""
+    sensor_gain_spread: float = 0.0
+    """Log-normal spread of a sensor's overall mechanical gain (the thickness changes of
+    steps 3-6 and the inflation scale by ``exp(sigma z)``, one ``z`` per sensor)."""
+    electrode_gain_spread: float = 0.0
+    """Log-normal spread of each electrode's gain within a sensor (same, one ``z`` per
+    electrode)."""
+
     def __post_init__(self) -> None:
         for name in (
+            "sleeve_sigma_m",
+            "inflation_force_n",
             "electrode_rest_spread_counts",
             "drift_update_interval_s",
             "pdc_saturation_counts",
@@ -192,6 +233,12 @@ class BiotacEmulatorParams:
             "drift_rate_counts_per_min",
             "bulge_gain_m",
             "shear_gain_m_per_n",
+            "sleeve_gain_m_per_n",
+            "pressure_shift_m_per_n",
+            "inflation_m",
+            "tension_m_per_n",
+            "sensor_gain_spread",
+            "electrode_gain_spread",
         ):
             if not getattr(self, name) >= 0:
                 raise ValueError(f"{name} must be non-negative, got {getattr(self, name)!r}")
@@ -387,6 +434,7 @@ class BiotacEmulator:
         rest = np.empty((n_sensors, n_ch))
         omega = np.empty((2, n_sensors, n_ch))
         phase = np.empty((2, n_sensors, n_ch))
+        gain = np.ones((ne, n_sensors))  # per-electrode mechanical gain, channel-major
         for k in range(n_sensors):
             g = np.random.default_rng(children[k])
             mean = g.uniform(*p.electrode_rest_mean_range_counts)
@@ -397,6 +445,14 @@ class BiotacEmulator:
             rest[k, ne] = g.uniform(*p.pdc_rest_range_counts)
             omega[:, k] = 2.0 * math.pi / g.uniform(*p.drift_period_range_s, size=(2, n_ch))
             phase[:, k] = g.uniform(0.0, 2.0 * math.pi, size=(2, n_ch))
+            # Drawn last, so that the rest levels and drift do not depend on them.
+            z_sensor, z_el = g.standard_normal(), g.standard_normal(ne)
+            gain[:, k] = np.exp(p.sensor_gain_spread * z_sensor + p.electrode_gain_spread * z_el)
+        self._gain_cm = gain if (p.sensor_gain_spread or p.electrode_gain_spread) else None
+        self._extra = (
+            bool(p.sleeve_gain_m_per_n or p.inflation_m or p.tension_m_per_n)
+            or self._gain_cm is not None
+        )
         self._noise_rng = np.random.default_rng(children[n_sensors])
         # Internally channel-major, (20, n): row blocks of small arrays are contiguous, which
         # halves the cost of each numpy operation at this size.
@@ -588,6 +644,26 @@ class BiotacEmulator:
             self._base_cm = self._rest_cm + self._drift_cm
             self._drift_key = key
 
+    def _extra_terms(
+        self, h: NDArray[np.float64], a: NDArray[np.float64], x: NDArray[np.float64]
+    ) -> NDArray[np.float64]:
+        """``h / h_0`` with the optional terms (sleeve, inflation, tension, gains).
+
+        ``a``: ``-d_i^2 / (2 sigma^2)`` (19, n); ``x`` (8, n) per sensor: the scaled lateral
+        drag ``t_s F_lat`` with ``t_s = -k_s / sigma_s``, the core point ``c'``, the uniform
+        lift (m) and 1 for a contact.
+        """
+        p = self.params
+        inv_h0 = 1.0 / p.fluid_thickness_m
+        if p.sleeve_gain_m_per_n:  # s_i = t' F_lat . (p_i - c') exp(-d_i^2 / 2 sigma_s^2)
+            wide = np.exp(a * (p.deformation_sigma_m / p.sleeve_sigma_m) ** 2)
+            drag = ELECTRODE_POSITIONS_M @ x[0:3] - (x[0:3] * x[3:6]).sum(0)
+            h = h + inv_h0 * drag * wide
+        h = h + inv_h0 * x[6]
+        if self._gain_cm is not None:  # each electrode's deviation from rest, scaled
+            h = 1.0 + self._gain_cm * (h - 1.0)
+        return h
+
     def _contact_levels(
         self, rows: list[tuple[float, ...] | None], depths: NDArray[np.float64] | None
     ) -> NDArray[np.float64]:
@@ -602,12 +678,21 @@ class BiotacEmulator:
         d_ref, f_ref, expo = p.indentation_ref_m, p.indentation_ref_force_n, p.indentation_exponent
         b_scale = p.bulge_gain_m / a_pdc
         t = -p.shear_gain_m_per_n / p.deformation_sigma_m
+        t_wide = -p.sleeve_gain_m_per_n / p.sleeve_sigma_m
+        shift = p.pressure_shift_m_per_n
+        extra: list[tuple[float, ...]] = []
         u: list[float] = []
         for pdc0, r in zip(self._pdc0, rows, strict=True):
             if r is None:  # no contact: h_i = h_0 exactly, e_i = e_0i
                 u += (0.0, 0.0, -1.0, 1.0, 1.0, 0, 0, 0, 0, 0, 0, 0, 0, 0, pdc0)
+                extra.append((0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0))
                 continue
             x, y, z, nx, ny, nz, fn, fx, fy, fz = r
+            if shift:  # along the tangential part of the drag
+                f_n = fx * nx + fy * ny + fz * nz
+                x += shift * (fx - f_n * nx)
+                y += shift * (fy - f_n * ny)
+                z += shift * (fz - f_n * nz)
             cx, cy, cz = _core_point(x, y, z)
             norm = math.sqrt(nx * nx + ny * ny + nz * nz)
             if norm > 0.0:
@@ -615,6 +700,11 @@ class BiotacEmulator:
             else:
                 nx, ny, nz = 0.0, 0.0, -1.0
             f_n = fx * nx + fy * ny + fz * nz  # drop any normal part of the shear input
+            if self._extra:
+                # The lateral part of the drag: without its component along the finger (x).
+                sy, sz = t_wide * (fy - f_n * ny), t_wide * (fz - f_n * nz)
+                lift = p.inflation_m * math.tanh(fn / p.inflation_force_n) - p.tension_m_per_n * fn
+                extra.append((0.0, sy, sz, cx, cy, cz, lift, 1.0))
             fx, fy, fz = t * (fx - f_n * nx), t * (fy - f_n * ny), t * (fz - f_n * nz)
             dpdc = a_pdc * math.tanh(fn / f_sat)
             b = b_scale * dpdc
@@ -639,6 +729,8 @@ class BiotacEmulator:
         h = g[2 * ne + 1 :]
         h *= shape
         h += g[ne + 1 : 2 * ne + 1]  # h_i / h_0 = B_i + S_i D_i
+        if self._extra:
+            h = self._extra_terms(h, g[:ne], np.array(extra).T)
         np.maximum(h, p.min_fluid_fraction, out=h)
         # e_i = V / (1 + r_i / (h_i / h_0)) = V h / (h + r_i), written over the A rows.
         levels = g[: ne + 1]
