@@ -17,8 +17,8 @@ from letgo.sim.force_check import (
 )
 from test_force_model import FT, needs_ft  # the shared data's place and skip reason
 
-# Measured with these settings (docs/force/emulator.md): emulated -> real 0.86 N, 1.35 N,
-# 12.2 deg; real -> emulated 0.79 N, 0.87 N, 7.6 deg. The default emulator: 3.0 N, 6.5 N,
+# Measured with these settings (docs/force/emulator.md): emulated -> real 0.94 N, 1.37 N,
+# 12.2 deg; real -> emulated 0.71 N, 0.74 N, 7.1 deg. The default emulator: 3.0 N, 6.5 N,
 # 55 deg emulated -> real.
 E2R_NORMAL, E2R_SHEAR, E2R_DIR = 1.2, 1.8, 16.0
 R2E_NORMAL, R2E_SHEAR, R2E_DIR = 1.1, 1.15, 9.5

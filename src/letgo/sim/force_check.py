@@ -15,7 +15,7 @@ compared with the real-to-real cross-sensor error of the same fit.
 
 Sampling (all in the fingertip frame ``E``; :func:`sample_contacts`):
 
-* contact point on the core's pad between E17 and E10 (``x = -2 mm``), spread 0.1 mm along the
+* contact point on the core's pad between E17 and E10 (``x = -2.4 mm``), spread 0.1 mm along the
   finger and 2.7 degrees about its axis (fitted with the physics; wider spreads make a model
   fitted on emulated frames brittle, ``docs/force/emulator.md``); the contact normal is the
   core's surface normal there (the common normal of a round probe and the fingertip);
@@ -63,7 +63,7 @@ SCORES = ("normal_rmse_N", "shear_rmse_N", "direction_median_deg")
 class Sampling:
     """How emulated presses and rubs are drawn (units in the names; module docstring)."""
 
-    centre_x_m: float = -2.0e-3
+    centre_x_m: float = -2.4e-3
     """Mean contact position along the finger (m): between E17 (-2.8 mm) and E10 (1.3 mm)."""
     spread_x_m: float = 0.1e-3
     """Standard deviation of the contact position along the finger (m)."""
@@ -110,17 +110,17 @@ BIOTAC_FT_REST = {
 the sensors being emulated, not physics."""
 
 BIOTAC_FT_PHYSICS: dict[str, float] = {
-    "deformation_sigma_m": 4.95e-3,
+    "deformation_sigma_m": 4.9e-3,
     "indentation_ref_m": 3.3e-3,
     "indentation_exponent": 0.5,
-    "bulge_gain_m": 1.26e-3,
-    "shear_gain_m_per_n": 0.96e-3,
-    "sleeve_gain_m_per_n": 1.5e-3,
-    "sleeve_sigma_m": 27e-3,
-    "pressure_shift_m_per_n": 0.3e-3,
-    "inflation_m": 1.27e-3,
+    "bulge_gain_m": 1.18e-3,
+    "shear_gain_m_per_n": 0.95e-3,
+    "sleeve_gain_m_per_n": 1.33e-3,
+    "sleeve_sigma_m": 25e-3,
+    "pressure_shift_m_per_n": 0.24e-3,
+    "inflation_m": 1.29e-3,
     "inflation_force_n": 0.57,
-    "tension_m_per_n": 0.023e-3,
+    "tension_m_per_n": 0.018e-3,
 }
 """The emulator's physics fitted to the real ``biotac_ft`` sensors (``docs/force/emulator.md``)."""
 
@@ -194,7 +194,8 @@ def emulated_recordings(
     """One :class:`Recording` per emulated sensor (module docstring), 100 Hz frames.
 
     ``force_N`` is the force on the BioTAC in that recording's force-sensor axes, as in the
-    real files; the force the finger exerts in ``E`` is ``-force_N @ sensor_R_E(angle)``.
+    real files; the force the finger exerts in ``E`` is ``-force_N @ sensor_R_E(*frame)``
+    with ``frame`` the recording's entry of :func:`recording_frames`.
     """
     rng = np.random.default_rng([seed, 12])
     emu = BiotacEmulator(n_sensors, params, seed=seed)
@@ -252,7 +253,7 @@ def _worst(scores: dict[str, dict[str, float]]) -> dict[str, float]:
 
 def targets() -> dict[str, float]:
     """``TARGET_FACTOR`` times the real-to-real figure (mean of both directions), per score:
-    0.64 N normal, 0.98 N shear, 8.5 degrees."""
+    0.64 N normal, 0.975 N shear, 8.5 degrees."""
     return {
         k: TARGET_FACTOR * float(np.mean([v[k] for v in REAL_TO_REAL.values()])) for k in SCORES
     }
