@@ -50,8 +50,8 @@ from letgo.force_model import ForceModel, Recording, rotation_aligned_errors, ta
 from letgo.sim.biotac_emulator import CORE_RADIUS_M, BiotacEmulator, BiotacEmulatorParams
 
 REAL_TO_REAL = {
-    "1->2": {"normal_rmse_N": 0.46, "shear_rmse_N": 0.69, "direction_median_deg": 4.7},
-    "2->1": {"normal_rmse_N": 0.39, "shear_rmse_N": 0.61, "direction_median_deg": 6.6},
+    "1->2": {"normal_rmse_N": 0.47, "shear_rmse_N": 0.69, "direction_median_deg": 4.8},
+    "2->1": {"normal_rmse_N": 0.38, "shear_rmse_N": 0.56, "direction_median_deg": 6.3},
 }
 """The real-to-real cross-sensor error of ``ForceModel.fit`` (``docs/force/README.md``)."""
 TARGET_FACTOR = 1.5
@@ -253,7 +253,7 @@ def _worst(scores: dict[str, dict[str, float]]) -> dict[str, float]:
 
 def targets() -> dict[str, float]:
     """``TARGET_FACTOR`` times the real-to-real figure (mean of both directions), per score:
-    0.64 N normal, 0.975 N shear, 8.5 degrees."""
+    0.64 N normal, 0.94 N shear, 8.3 degrees."""
     return {
         k: TARGET_FACTOR * float(np.mean([v[k] for v in REAL_TO_REAL.values()])) for k in SCORES
     }
