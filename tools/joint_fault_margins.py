@@ -72,6 +72,8 @@ def _one(args: tuple) -> dict:
     end = len(ts) if r.release_time is None else int(np.searchsorted(ts, r.release_time)) + 1
     q, t = np.array(qs[:end]), np.array(ts[:end])
     lo, hi = ShadowHandKinematics().joint_ranges_rad.T
+    if len(q) < 2:  # not held at calibration: no handover frames to measure
+        return {"name": trial.name, "dropped": True, "faults": r.faults}
     return {
         "name": trial.name, "dropped": r.dropped, "faults": r.faults,
         "beyond_range": float(np.maximum(lo - q, q - hi).max()),
@@ -92,7 +94,8 @@ def main() -> None:
     with ProcessPoolExecutor(2) as ex:
         rows = list(ex.map(_one, jobs))
     held = [r for r in rows if not r["dropped"]]
-    print(f"{len(rows)} trials ({len(rows) - len(held)} dropped, left out of the maxima)")
+    print(f"{len(rows)} trials ({len(rows) - len(held)} dropped or not held at calibration, "
+          "left out of the maxima)")  # fmt: skip
     for key, unit in (("beyond_range", "rad"), ("speed", "rad/s"), ("from_grasp", "rad")):
         worst = max(held, key=lambda r: r[key])
         print(f"  {key}: max {worst[key]:+.3f} {unit} ({worst['name']})")
