@@ -39,7 +39,7 @@ Fitting is ridge regression (closed form), with three measured choices
   a few thousand rows of the new sensor fit a linear map of the prior model's output,
   ``f' = A f`` (9 numbers), shrunk towards ``A = I``:
   ``min sum |A f_k - f^*_k|^2 / n + lambda_cal |A - I|^2``. Measured against refitting
-  all 174 weights from the prior (ridge towards them), which overfits the narrow range of
+  all 171 weights from the prior (ridge towards them), which overfits the narrow range of
   contacts a short calibration sees (``docs/force/README.md``). ``A`` folds into ``W``, so a
   calibrated model is a model like any other.
 
