@@ -20,13 +20,18 @@ from letgo.force_model import (
     ForceModelError,
     Recording,
     frame_from_symmetry,
-    rotation_aligned_errors,
+    linear_response,
 )
 
 FT = REAL_DATA / "biotac_ft"
 needs_ft = pytest.mark.skipif(
     not (FT / "sensor1.csv").exists(), reason=f"real BioTAC force data not found at {FT}"
 )
+
+
+def _rot(angle_deg: float) -> np.ndarray:
+    a = math.radians(angle_deg)
+    return np.array([[math.cos(a), -math.sin(a), 0], [math.sin(a), math.cos(a), 0], [0, 0, 1]])
 
 
 def _synthetic(angle_deg: float, n: int = 4000, seed: int = 0) -> Recording:
@@ -44,9 +49,7 @@ def _synthetic(angle_deg: float, n: int = 4000, seed: int = 0) -> Recording:
         + f_on_finger[:, 1:2] * 40.0 * p[:, 1] / 5.0
     )
     # Sensor axes: z_S = -z_E, turned about it by angle_deg. f_S is the force on the BioTAC.
-    a = math.radians(angle_deg)
-    rz = np.array([[math.cos(a), -math.sin(a), 0], [math.sin(a), math.cos(a), 0], [0, 0, 1]])
-    s_r_e = rz @ np.diag([1.0, -1.0, -1.0])
+    s_r_e = _rot(angle_deg) @ np.diag([1.0, -1.0, -1.0])
     rest = 2500.0 + rng.normal(0, 300, 19)
     return Recording(
         electrodes_counts=rest - drops + rng.normal(0, 3.0, drops.shape),
@@ -66,9 +69,7 @@ def test_mirror_permutation_is_the_electrode_tables_mirror() -> None:
 def test_the_frame_about_the_normal_is_recovered_from_the_electrode_geometry(angle_deg) -> None:
     rec = _synthetic(angle_deg)
     e_r_s = frame_from_symmetry(rec.drops(), rec.force_N)
-    a = math.radians(angle_deg)
-    rz = np.array([[math.cos(a), -math.sin(a), 0], [math.sin(a), math.cos(a), 0], [0, 0, 1]])
-    truth = (rz @ np.diag([1.0, -1.0, -1.0])).T
+    truth = (_rot(angle_deg) @ np.diag([1.0, -1.0, -1.0])).T
     assert np.degrees(np.arccos(np.clip((np.trace(e_r_s @ truth.T) - 1) / 2, -1, 1))) < 2.0
 
 
@@ -79,11 +80,6 @@ def test_fit_recovers_forces_on_two_sensors_at_their_own_angles() -> None:
     # In E (z_E = -z_S, the axes the geometry gives), with letgo's sign: -(force on finger).
     f_on_finger_E = test.force_N @ (_rot(75.0) @ np.diag([1.0, -1.0, -1.0]))
     assert np.sqrt(np.mean((f_E + f_on_finger_E) ** 2)) < 0.1
-
-
-def _rot(angle_deg: float) -> np.ndarray:
-    a = math.radians(angle_deg)
-    return np.array([[math.cos(a), -math.sin(a), 0], [math.sin(a), math.cos(a), 0], [0, 0, 1]])
 
 
 def test_one_frame_path_equals_the_vectorised_one_and_save_load_round_trips(tmp_path) -> None:
@@ -126,8 +122,7 @@ def test_a_corrupt_model_file_is_refused(tmp_path) -> None:
 
 def _slice(rec: Recording, start: float, stop: float) -> Recording:
     n = len(rec.force_N)
-    s = slice(int(start * n), int(stop * n))
-    return Recording(rec.electrodes_counts[s], rec.force_N[s], rec.rest_counts, rec.name)
+    return rec.rows(int(start * n), int(stop * n))
 
 
 @pytest.fixture(scope="module")
@@ -137,17 +132,12 @@ def sensors() -> dict[int, Recording]:
     return {k: read_recording(FT / f"sensor{k}.csv", FT / f"sensor{k}_rest.csv") for k in (1, 2)}
 
 
-def _score(model: ForceModel, rec: Recording) -> dict[str, float]:
-    pred = model.predict_sensor(rec.electrodes_counts, rec.rest_counts.mean(axis=0))
-    return rotation_aligned_errors(pred, rec.force_N)
-
-
 @needs_ft
 def test_real_sensor_across_time(sensors) -> None:
     """Fit on the first 70 % of sensor 1, score on its last 30 % (measured 0.27 / 0.40 N /
     4.0 deg; the tared linear map of the data README: 0.13 / 0.40 / 4.5)."""
     model = ForceModel.fit([_slice(sensors[1], 0.0, 0.7)])
-    s = _score(model, _slice(sensors[1], 0.7, 1.0))
+    s = model.score(_slice(sensors[1], 0.7, 1.0))
     assert s["normal_rmse_N"] < 0.35
     assert s["shear_rmse_N"] < 0.5
     assert s["direction_median_deg"] < 5.0
@@ -159,15 +149,15 @@ def test_real_sensor_across_sensors_and_calibration(sensors) -> None:
     6.3 deg; tared linear 0.38 / 0.64 / 7.4); 3,000 rows of sensor 1 calibrate it (last 30 %:
     0.36 / 0.41 / 5.3 -> 0.30 / 0.38 / 4.2)."""
     model = ForceModel.fit([sensors[2]])
-    s = _score(model, sensors[1])
+    s = model.score(sensors[1])
     assert s["normal_rmse_N"] < 0.5
     assert s["shear_rmse_N"] < 0.65
     assert s["direction_median_deg"] < 7.0
     test = _slice(sensors[1], 0.7, 1.0)
-    before = _score(model, test)
+    before = model.score(test)
     n = len(sensors[1].force_N)
     calibrated = model.calibrate([_slice(sensors[1], 0.0, 3000 / n)])
-    after = _score(calibrated, test)
+    after = calibrated.score(test)
     assert after["normal_rmse_N"] < before["normal_rmse_N"] - 0.03
     assert after["direction_median_deg"] < before["direction_median_deg"] - 0.5
     assert calibrated.meta["calibrated_on"][0]["rows"] == int(3000 / n * n)
@@ -190,7 +180,7 @@ def test_the_longitudinal_axis_obeys_the_skin_stretch_physics_it_was_not_fitted_
     for s in sensors.values():
         d = s.drops()
         force_on_finger_E = s.force_N @ frame_from_symmetry(d, s.force_N).T
-        g = np.linalg.lstsq(np.c_[force_on_finger_E, np.ones(len(d))], d, rcond=None)[0]
+        g = linear_response(d, force_on_finger_E)
         assert np.corrcoef(g[0], ELECTRODE_POSITIONS_M[:, 0])[0, 1] > 0.6
         assert g[0][6:10].mean() > 50.0  # counts per newton, tip electrodes drop
 

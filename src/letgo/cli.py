@@ -484,7 +484,13 @@ def _cmd_replay(args: argparse.Namespace) -> int:
 
 def _cmd_force(args: argparse.Namespace) -> int:
     """``letgo force fit|predict|report`` (docs/force/README.md)."""
-    from letgo.force_io import ForceFileError, read_electrodes, read_recording, read_rest
+    from letgo.force_io import (
+        ForceFileError,
+        read_electrodes,
+        read_recording,
+        read_rest,
+        write_forces,
+    )
     from letgo.force_model import ForceModel, ForceModelError, tare
 
     try:
@@ -506,8 +512,6 @@ def _cmd_force(args: argparse.Namespace) -> int:
         elif args.action == "predict":
             model = ForceModel.load(args.model)
             rest = tare(read_rest(args.rest))
-            from letgo.force_io import write_forces
-
             write_forces(args.out, model.predict_sensor(read_electrodes(args.data), rest))
             print(f"forces in the force sensor's convention: {args.out}")
         else:

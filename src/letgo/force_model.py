@@ -108,6 +108,15 @@ def kabsch(source: NDArray[np.float64], target: NDArray[np.float64]) -> NDArray[
     return vt.T @ np.diag([1.0, 1.0, sign]) @ u.T
 
 
+def linear_response(
+    drop_counts: NDArray[np.float64], force_N: NDArray[np.float64]
+) -> NDArray[np.float64]:
+    """``(4, 19)``: the least-squares drop of each electrode (counts) per newton along each of
+    ``force_N``'s three axes, then the drop at zero force: ``d = [f, 1] @ G``."""
+    x = np.c_[force_N, np.ones(len(force_N))]
+    return np.linalg.lstsq(x, drop_counts, rcond=None)[0]
+
+
 def frame_from_symmetry(
     drop_counts: NDArray[np.float64], sensor_force_N: NDArray[np.float64]
 ) -> NDArray[np.float64]:
@@ -121,7 +130,7 @@ def frame_from_symmetry(
     # Linear response d = G f_E + c, with f_E in a frame E0 that has z_E = -z_S.
     flip = np.diag([1.0, -1.0, -1.0])  # a rotation: turns z_S into -z_S
     f0 = -(sensor_force_N @ flip.T)
-    g = np.linalg.lstsq(np.c_[f0, np.ones(len(f0))], drop_counts, rcond=None)[0][:3]  # (3, 19)
+    g = linear_response(drop_counts, f0)[:3]  # (3, 19)
     p = MIRROR_PERMUTATION
     best = (math.inf, 0.0)
     for angle in np.radians(np.arange(0.0, 180.0, 0.25)):
@@ -173,6 +182,11 @@ class Recording:
 
     def drops(self) -> NDArray[np.float64]:
         return tare(self.rest_counts) - self.electrodes_counts
+
+    def rows(self, start: int, stop: int) -> Recording:
+        """Rows ``start:stop`` (a time slice), with the same tare."""
+        s = slice(start, stop)
+        return Recording(self.electrodes_counts[s], self.force_N[s], self.rest_counts, self.name)
 
 
 def tare(rest_counts: ArrayLike) -> NDArray[np.float64]:
@@ -227,6 +241,11 @@ class ForceModel:
     ) -> NDArray[np.float64]:
         """``(..., 3)``: the force on the BioTAC in the reference force sensor's axes (N)."""
         return -(self.predict_E(electrodes_counts, rest_counts) @ self.sensor_R_E.T)
+
+    def score(self, recording: Recording) -> dict[str, float]:
+        """:func:`rotation_aligned_errors` of this model's forces on a recording."""
+        pred = self.predict_sensor(recording.electrodes_counts, tare(recording.rest_counts))
+        return rotation_aligned_errors(pred, recording.force_N)
 
     def frame_force_E(
         self, electrodes_counts: NDArray[np.float64], rest_counts: NDArray[np.float64]

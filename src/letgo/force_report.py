@@ -36,13 +36,7 @@ own sensor (data README)."""
 Predictor = Callable[[Recording], NDArray[np.float64]]
 
 
-def _slice(rec: Recording, start: int, stop: int) -> Recording:
-    s = slice(start, stop)
-    return Recording(rec.electrodes_counts[s], rec.force_N[s], rec.rest_counts, rec.name)
-
-
-def _letgo(train: list[Recording]) -> Predictor:
-    model = ForceModel.fit(train)
+def _predictor(model: ForceModel) -> Predictor:
     return lambda r: model.predict_sensor(r.electrodes_counts, tare(r.rest_counts))
 
 
@@ -76,8 +70,7 @@ def _eq5_direction(train: list[Recording]) -> Predictor:
     return predict
 
 
-MODELS: dict[str, Callable[[list[Recording]], Predictor]] = {
-    "letgo": _letgo,
+BASELINES: dict[str, Callable[[list[Recording]], Predictor]] = {
     "tared linear": _tared_least_squares(False),
     "tared quadratic": _tared_least_squares(True),
     "Eq. 5 direction": _eq5_direction,
@@ -88,35 +81,37 @@ def _score(predict: Predictor, test: Recording) -> dict[str, float]:
     return rotation_aligned_errors(predict(test), test.force_N)
 
 
-def measure(sensors: dict[int, Recording]) -> dict[str, Any]:
-    """All of the report's numbers, as a JSON-able dict."""
+def _compared(letgo: ForceModel, train: Recording, test: Recording) -> dict[str, Any]:
+    """letgo's model (fitted on ``train``) and each baseline fitted on ``train``, on ``test``."""
+    return {"letgo": letgo.score(test)} | {
+        m: _score(f([train]), test) for m, f in BASELINES.items()
+    }
+
+
+def measure(sensors: dict[int, Recording], whole: dict[int, ForceModel]) -> dict[str, Any]:
+    """All of the report's numbers, as a JSON-able dict; ``whole``: letgo's model fitted on
+    each whole sensor."""
     out: dict[str, Any] = {"time": {}, "sensor": {}, "calibration": {}}
     for k, rec in sensors.items():
         n = len(rec.force_N)
-        train, test = _slice(rec, 0, int(0.7 * n)), _slice(rec, int(0.7 * n), n)
-        out["time"][f"sensor {k}"] = {m: _score(f([train]), test) for m, f in MODELS.items()}
+        train, test = rec.rows(0, int(0.7 * n)), rec.rows(int(0.7 * n), n)
+        out["time"][f"sensor {k}"] = _compared(ForceModel.fit([train]), train, test)
     for k in sensors:
         for j in sensors:
             if j != k:
-                key = f"fit {k}, test {j}"
-                out["sensor"][key] = {
-                    m: _score(f([sensors[k]]), sensors[j]) for m, f in MODELS.items()
-                }
+                out["sensor"][f"fit {k}, test {j}"] = _compared(whole[k], sensors[k], sensors[j])
     for k in sensors:
         for j in sensors:
             if j == k:
                 continue
             target = sensors[j]
             n = len(target.force_N)
-            test = _slice(target, int(0.7 * n), n)
-            prior = ForceModel.fit([sensors[k]])
-            calibrated = prior.calibrate([_slice(target, 0, CALIBRATION_ROWS)])
-            scratch = ForceModel.fit([_slice(target, 0, CALIBRATION_ROWS)])
+            test = target.rows(int(0.7 * n), n)
+            prior = whole[k]
+            calibrated = prior.calibrate([target.rows(0, CALIBRATION_ROWS)])
+            scratch = ForceModel.fit([target.rows(0, CALIBRATION_ROWS)])
             out["calibration"][f"fit {k}, calibrate on {j}"] = {
-                name: rotation_aligned_errors(
-                    m.predict_sensor(test.electrodes_counts, tare(test.rest_counts)),
-                    test.force_N,
-                )
+                name: m.score(test)
                 for name, m in (
                     ("no calibration", prior),
                     (f"calibrated ({CALIBRATION_ROWS} rows)", calibrated),
@@ -146,7 +141,12 @@ def _table(block: dict[str, dict[str, dict[str, float]]]) -> list[str]:
     return lines
 
 
-def _figure(results: dict[str, Any], sensors: dict[int, Recording], out: Path) -> list[str]:
+def _figure(
+    results: dict[str, Any],
+    sensors: dict[int, Recording],
+    whole: dict[int, ForceModel],
+    out: Path,
+) -> list[str]:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -182,7 +182,7 @@ def _figure(results: dict[str, Any], sensors: dict[int, Recording], out: Path) -
 
     # Cross-sensor prediction against truth over time, fit on 1, test on 2.
     k, j = sorted(sensors)[:2]
-    pred = _letgo([sensors[k]])(sensors[j])
+    pred = _predictor(whole[k])(sensors[j])
     truth = sensors[j].force_N
     from letgo.force_model import kabsch
 
@@ -214,9 +214,10 @@ def main(data_dir: str, out_dir: str) -> int:
     if len(sensors) < 2:
         print(f"error: {data}: need sensor1.csv and sensor2.csv with their _rest.csv files")
         return 2
-    results = measure(sensors)
+    whole = {k: ForceModel.fit([rec]) for k, rec in sensors.items()}  # used three times
+    results = measure(sensors, whole)
     (out / "report.json").write_text(json.dumps(results, indent=1) + "\n")
-    figures = _figure(results, sensors, out)
+    figures = _figure(results, sensors, whole, out)
     lines = [
         "| test | calibration | normal RMSE (N) | shear RMSE (N) | direction median (p90) |",
         "|---|---|---|---|---|",

@@ -46,7 +46,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from letgo.force_io import read_recording
-from letgo.force_model import ForceModel, Recording, rotation_aligned_errors, tare
+from letgo.force_model import ForceModel, Recording, linear_response
 from letgo.sim.biotac_emulator import CORE_RADIUS_M, BiotacEmulator, BiotacEmulatorParams
 
 REAL_TO_REAL = {
@@ -238,13 +238,7 @@ def real_recordings(data_dir: str | Path, step: int = 1) -> list[Recording]:
 
 
 def _scores(model: ForceModel, recordings: Sequence[Recording]) -> dict[str, dict[str, float]]:
-    out = {}
-    for r in recordings:
-        pred = model.predict_sensor(r.electrodes_counts, tare(r.rest_counts))
-        out[r.name] = {
-            k: v for k, v in rotation_aligned_errors(pred, r.force_N).items() if k in SCORES
-        }
-    return out
+    return {r.name: {k: v for k, v in model.score(r).items() if k in SCORES} for r in recordings}
 
 
 def _worst(scores: dict[str, dict[str, float]]) -> dict[str, float]:
@@ -263,9 +257,7 @@ def sensitivity(recording: Recording, E_R_S: NDArray[np.float64]) -> NDArray[np.
     """``(4, 19)``: least-squares drop (counts) per newton of the force the finger exerts
     along ``x_E, y_E, z_E``, then the drop at zero force. ``E_R_S`` turns the recording's
     sensor axes into ``E``."""
-    f_E = -(recording.force_N @ E_R_S.T)
-    x = np.c_[f_E, np.ones(len(f_E))]
-    return np.linalg.lstsq(x, recording.drops(), rcond=None)[0]
+    return linear_response(recording.drops(), -(recording.force_N @ E_R_S.T))
 
 
 def emulator_vs_real(
