@@ -22,6 +22,9 @@ from letgo.force_model import (
     frame_from_symmetry,
     linear_response,
 )
+from letgo.force_model import (
+    SHIPPED_MODEL as SHIPPED,
+)
 
 FT = REAL_DATA / "biotac_ft"
 needs_ft = pytest.mark.skipif(
@@ -293,3 +296,64 @@ def test_the_controller_runs_on_the_shipped_learnt_force() -> None:
         HandoverController(config=missing)
     with pytest.raises(ValueError, match="force_estimator"):
         ControllerConfig(force_estimator="magic")
+
+
+def _in_frame(rec: Recording, angle_deg: float) -> tuple[np.ndarray, np.ndarray]:
+    """The synthetic recording's drops and the force the finger exerts, in E."""
+    s_r_e = _rot(angle_deg) @ np.diag([1.0, -1.0, -1.0])
+    return rec.drops(), -(rec.force_N @ s_r_e)
+
+
+def test_fit_in_frame_recovers_forces_known_in_the_fingertip_frame() -> None:
+    d, f = _in_frame(_synthetic(0.0), 0.0)
+    model = ForceModel.fit_in_frame(d, f, meta={"fitted_on": "synthetic"})
+    test = _synthetic(0.0, n=500, seed=3)
+    dt, ft = _in_frame(test, 0.0)
+    err = features_of(model, dt) - ft
+    assert np.sqrt((err**2).mean()) < 0.15  # N, on a sensor of 3-count noise
+    assert model.meta["rows"] == len(d) and model.meta["fitted_on"] == "synthetic"
+    with pytest.raises(ForceModelError):
+        ForceModel.fit_in_frame(d[:5], f[:5])
+    with pytest.raises(ForceModelError):
+        ForceModel.fit_in_frame(d * np.nan, f)
+
+
+def features_of(model: ForceModel, drops: np.ndarray) -> np.ndarray:
+    return model.predict_E(-drops, np.zeros(19))
+
+
+def test_one_model_per_finger_round_trips_and_runs_in_the_controller(tmp_path) -> None:
+    from conftest import grasp_frames, rest_frames
+    from letgo.controller import ControllerConfig, HandoverController
+    from letgo.force_model import FingertipForceModels, load_force_models
+
+    models = []
+    for k, angle in enumerate((0.0, 10.0, -10.0)):  # three sensors, each its own fit
+        d, f = _in_frame(_synthetic(angle, seed=k), angle)
+        models.append(ForceModel.fit_in_frame(d, f))
+    per = FingertipForceModels(tuple(models))
+    path = tmp_path / "fingers.json"
+    per.save(path)
+    again = load_force_models(path)
+    assert isinstance(again, FingertipForceModels)
+    rec = _synthetic(0.0, n=3, seed=9)
+    rest = np.tile(rec.rest_counts.mean(axis=0), (3, 1))
+    want = np.array([m.frame_force_E(rec.electrodes_counts, rest)[j] for j, m in enumerate(models)])
+    np.testing.assert_allclose(again.frame_force_E(rec.electrodes_counts, rest), want, atol=1e-12)
+    assert isinstance(load_force_models(SHIPPED), ForceModel)  # one model for all fingers
+    data = per.to_json()
+    del data["fingers"]["MF"]
+    path.write_text(json.dumps(data))
+    with pytest.raises(ForceModelError, match="one model for each"):
+        load_force_models(path)
+    with pytest.raises(ForceModelError):
+        FingertipForceModels(tuple(models[:2]))
+    per.save(path)
+    ctl = HandoverController(config=ControllerConfig(force_estimator="learnt",
+                                                     force_model_path=str(path)))  # fmt: skip
+    rng = np.random.default_rng(0)
+    ctl.tare(rest_frames(0.0, 1.0, rng))
+    ctl.calibrate(grasp_frames(1.0, 5.0, rng))
+    for frame in grasp_frames(6.0, 0.3, rng):
+        r = ctl.step(frame)
+        assert r.fault is None and not r.released

@@ -51,7 +51,7 @@ from letgo.features import (
     angle_deviation,
     spherical_angles,
 )
-from letgo.force_model import SHIPPED_MODEL, ForceModel
+from letgo.force_model import SHIPPED_MODEL, load_force_models
 from letgo.frames import FINGERS, N_JOINTS, SensorFrame
 from letgo.kinematics import HandKinematics
 from letgo.kinematics_mj import MujocoHandKinematics
@@ -255,8 +255,9 @@ class ControllerConfig:
             along the weighted electrode normals), or beyond the paper ``"learnt"``: a 3-D
             force with shear, learnt from real BioTACs paired with a force sensor
             (:class:`letgo.force_model.ForceModel`, ``docs/force/README.md``).
-        force_model_path: the ``"learnt"`` model's file; ``None`` is the one letgo ships
-            (fitted on two real BioTACs, :data:`letgo.force_model.SHIPPED_MODEL`).
+        force_model_path: the ``"learnt"`` model's file, one model for all fingers or one per
+            finger (:func:`letgo.force_model.load_force_models`); ``None`` is the one letgo
+            ships (fitted on two real BioTACs, :data:`letgo.force_model.SHIPPED_MODEL`).
     """
 
     window_s: float = DEFAULT_WINDOW_S
@@ -509,7 +510,7 @@ class HandoverController:
     ) -> None:
         self.config = config or ControllerConfig()
         self._force_model = (
-            ForceModel.load(self.config.force_model_path or SHIPPED_MODEL)
+            load_force_models(self.config.force_model_path or SHIPPED_MODEL)
             if self.config.force_estimator == "learnt"
             else None
         )

@@ -60,11 +60,12 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from letgo.frames import N_ELECTRODES
+from letgo.frames import FINGERS, N_ELECTRODES, N_FINGERS
 
 SHIPPED_MODEL = Path(__file__).parent / "data" / "biotac_force_model.json"
 """The model letgo ships: fitted on the two real BioTACs of ``docs/force/README.md``."""
 FORMAT = "letgo.force_model/1"  # weights (57, 3), no intercept
+PER_FINGER_FORMAT = "letgo.fingertip_force_models/1"  # one FORMAT model per finger
 SATURATION_SCALES_COUNTS = (300.0, 1000.0)
 """``s`` of the saturating features (counts below rest)."""
 _COUNTS_PER_UNIT = 1000.0
@@ -94,6 +95,15 @@ def features(drop_counts: ArrayLike) -> NDArray[np.float64]:
     d = np.asarray(drop_counts, dtype=np.float64)
     parts = [d] + [s * np.tanh(d / s) for s in SATURATION_SCALES_COUNTS]
     return np.concatenate(parts, axis=-1) / _COUNTS_PER_UNIT
+
+
+def _frame_features(
+    electrodes_counts: NDArray[np.float64], rest_counts: NDArray[np.float64]
+) -> NDArray[np.float64]:
+    """:func:`features` of one frame's ``(n, 19)`` electrodes, in few numpy calls (the loop)."""
+    d = (rest_counts - electrodes_counts) * (1.0 / _COUNTS_PER_UNIT)
+    s1, s2 = (s / _COUNTS_PER_UNIT for s in SATURATION_SCALES_COUNTS)
+    return np.concatenate((d, s1 * np.tanh(d / s1), s2 * np.tanh(d / s2)), axis=1)
 
 
 def _rz(angle_rad: float) -> NDArray[np.float64]:
@@ -251,10 +261,7 @@ class ForceModel:
         self, electrodes_counts: NDArray[np.float64], rest_counts: NDArray[np.float64]
     ) -> NDArray[np.float64]:
         """:meth:`predict_E` for one frame of ``(n, 19)`` electrodes, in few numpy calls."""
-        d = (rest_counts - electrodes_counts) * (1.0 / _COUNTS_PER_UNIT)
-        s1, s2 = (s / _COUNTS_PER_UNIT for s in SATURATION_SCALES_COUNTS)
-        phi = np.concatenate((d, s1 * np.tanh(d / s1), s2 * np.tanh(d / s2)), axis=1)
-        return phi @ self.weights
+        return _frame_features(electrodes_counts, rest_counts) @ self.weights
 
     # -- fitting ---------------------------------------------------------------------------
     @classmethod
@@ -289,6 +296,31 @@ class ForceModel:
         meta = {"fitted_on": _provenance(recordings, frames), "ridge": ridge, "mirror": mirror}
         # Reference sensor axes: the first recording's (predictions compare with such a sensor).
         return cls(model.weights, sensor_R_E=frames[0].T, meta=meta)
+
+    @classmethod
+    def fit_in_frame(
+        cls,
+        drop_counts: ArrayLike,
+        force_E_N: ArrayLike,
+        *,
+        ridge: float = DEFAULT_RIDGE,
+        mirror: bool = True,
+        meta: dict[str, Any] | None = None,
+    ) -> ForceModel:
+        """Fit on ``(n, 19)`` tared drops paired with the force the fingertip exerts, already
+        in ``E`` (a simulator's contact forces, or a sensor mounted in known axes): the ridge
+        fit of :meth:`fit` without its frame estimation."""
+        d = np.asarray(drop_counts, dtype=np.float64)
+        f = np.asarray(force_E_N, dtype=np.float64)
+        if d.ndim != 2 or d.shape[1] != N_ELECTRODES or f.shape != (len(d), 3) or len(d) < 10:
+            raise ForceModelError("need >= 10 rows of 19 tared drops and 3 forces")
+        if not (np.isfinite(d).all() and np.isfinite(f).all()):
+            raise ForceModelError("non-finite values")
+        if mirror:
+            dm, fm = _mirror(d, f)
+            d, f = np.r_[d, dm], np.r_[f, fm]
+        info = {"rows": len(d) // (2 if mirror else 1), "ridge": ridge, "mirror": mirror}
+        return cls(_ridge(features(d), f, ridge), meta={**info, **(meta or {})})
 
     def calibrate(
         self, recordings: Sequence[Recording], *, ridge: float = DEFAULT_CALIBRATION_RIDGE
@@ -358,6 +390,55 @@ class ForceModel:
         except (OSError, json.JSONDecodeError) as exc:
             raise ForceModelError(f"{path}: cannot read a force model: {exc}") from None
         return cls.from_json(data, str(path))
+
+
+@dataclass(frozen=True)
+class FingertipForceModels:
+    """One :class:`ForceModel` per fingertip sensor, in :data:`letgo.frames.FINGERS` order:
+    a hand each of whose BioTACs was fitted on its own (file format
+    ``letgo.fingertip_force_models/1``). Used by the controller exactly as one model."""
+
+    models: tuple[ForceModel, ...]
+    meta: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if len(self.models) != N_FINGERS:
+            raise ForceModelError(f"need one force model per finger ({N_FINGERS})")
+        object.__setattr__(self, "_weights", np.stack([m.weights for m in self.models]))
+
+    def frame_force_E(
+        self, electrodes_counts: NDArray[np.float64], rest_counts: NDArray[np.float64]
+    ) -> NDArray[np.float64]:
+        """``(3, 3)``: each finger's force in its ``E`` from its own model (N)."""
+        phi = _frame_features(electrodes_counts, rest_counts)
+        return np.einsum("fk,fkj->fj", phi, self._weights)  # type: ignore[attr-defined]
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "format": PER_FINGER_FORMAT,
+            "fingers": {f: m.to_json() for f, m in zip(FINGERS, self.models, strict=True)},
+            "meta": self.meta,
+        }
+
+    def save(self, path: str | Path) -> None:
+        Path(path).write_text(json.dumps(self.to_json(), indent=1) + "\n")
+
+
+def load_force_models(path: str | Path) -> ForceModel | FingertipForceModels:
+    """A force model file: one model for every finger, or one per finger."""
+    try:
+        data = json.loads(Path(path).read_text())
+    except (OSError, json.JSONDecodeError) as exc:
+        raise ForceModelError(f"{path}: cannot read a force model: {exc}") from None
+    if isinstance(data, dict) and data.get("format") == PER_FINGER_FORMAT:
+        fingers = data.get("fingers")
+        if not isinstance(fingers, dict) or set(fingers) != set(FINGERS):
+            raise ForceModelError(f"{path}: needs one model for each of {list(FINGERS)}")
+        return FingertipForceModels(
+            tuple(ForceModel.from_json(fingers[f], f"{path} ({f})") for f in FINGERS),
+            dict(data.get("meta", {})),
+        )
+    return ForceModel.from_json(data, str(path))
 
 
 def _checked_drops(recordings: Sequence[Recording]) -> list[NDArray[np.float64]]:
