@@ -9,6 +9,7 @@ PKG = Path(letgo.__file__).parent
 CORE = {
     "frames", "biotac", "kinematics", "kinematics_mj", "window", "events", "features",
     "classifier", "release", "control", "calibration", "faults", "controller", "force_model",
+    "pull",
 }  # fmt: skip
 ABOVE_CORE = (
     "letgo.sim", "letgo.cli", "letgo.bench", "letgo.plots", "letgo.synthetic", "letgo.evaluation",
