@@ -95,6 +95,14 @@ def _config(args: argparse.Namespace):
         base = ControllerConfig.paper()
     elif getattr(args, "paper_like", False):
         base = ControllerConfig.paper_like()
+    elif getattr(args, "pull", False):
+        from letgo.sim.sensor_fit import SIMULATED_FORCE_MODELS
+
+        base = ControllerConfig(
+            force_estimator="learnt",
+            force_model_path=str(SIMULATED_FORCE_MODELS),
+            feature_set="load",
+        )
     else:
         base = ControllerConfig()
     overrides = {}
@@ -602,6 +610,11 @@ def _add_paper_args(p: argparse.ArgumentParser) -> None:
     group.add_argument(
         "--paper-like", action="store_true",
         help="the paper's pipeline with letgo's classifier details (ControllerConfig.paper_like())",
+    )  # fmt: skip
+    group.add_argument(
+        "--pull", action="store_true",
+        help="the pull pipeline in simulation (issue #14): each simulated BioTAC's own learnt "
+        "3-D force (letgo.sim.sensor_fit) and the load-force features",
     )  # fmt: skip
 
 
