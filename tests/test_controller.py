@@ -309,19 +309,6 @@ def test_huge_joint_values_fault_with_a_clear_message() -> None:
     assert r.fault is not None and "joint" in r.fault.message
 
 
-def test_optional_gates_only_ever_hold_back(model: GaussianDirectionClassifier) -> None:
-    """The two optional gates (off by default) still release a clean back pull and never
-    release anything else on the synthetic stream."""
-    for cfg in ({"release_only_outward": True}, {"count_sustained_pull": True}):
-        rng = np.random.default_rng(31)
-        ctl = calibrated(model, **cfg)
-        results = run(ctl, perturbation(6.0 + DT, "front", rng))
-        assert not any(r.released for r in results), cfg
-        ctl = calibrated(model, **cfg)
-        results = run(ctl, perturbation(6.0 + DT, "back", rng, rise_s=0.6, hold_s=0.6))
-        assert all(r.fault is None for r in results), cfg
-
-
 def test_epoch_timestamps_decide_as_small_ones(model: GaussianDirectionClassifier) -> None:
     """ROS stamps as float seconds since 1970 resolve only ~0.2 us: the windows and the release
     clock must not hinge on that (a 1 ns tolerance let frames jitter in and out of a window)."""

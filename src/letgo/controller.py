@@ -62,7 +62,9 @@ PULL_DIRECTION_KEY = "pull_direction_B"
 """Model metadata: unit vector (base frame) of the load change of training pulls of ``h*``."""
 
 RETURNING = "<returning>"
-"""What the release rule sees on a frame whose force directions move back towards rest."""
+"""What the release rule sees on a frame a gate holds back (a pull too weak or off its
+direction, a lost contact, a fault not yet confirmed): not a direction, so the release clock
+restarts. (The name is that of the gate it first served, kept so recordings still read.)"""
 
 
 def covered_s(timestamps_s: Sequence[float]) -> float:
@@ -135,23 +137,6 @@ class ControllerConfig:
             leave room for real encoders' noise, bias and backlash (hundredths of a radian).
             A joint state more than 50 ms (``max_gap_s``, five frames) from its frame's time is
             stale: at 2 rad/s that is 0.1 rad of configuration the base frame would miss.
-        release_only_outward: beyond the paper, count a frame towards ``t_th`` only while the
-            load force moves away from its resting value,
-            ``(<W^2> - f_L0) . (<W^2> - <W^1>) > 0``. When a receiver stops pushing, the
-            fingertip forces swing back through the opposite direction: the end of a forward
-            push looks like the start of a backward pull, and in simulation it was classified
-            ``back``. A returning frame restarts the release clock.
-        count_sustained_pull: beyond the paper, let the ``t_th`` clock of ``h*`` also run on
-            frames without a load-force change while the load stays where the pull took it:
-            its deviation from rest, in newtons (each finger's estimate scaled by
-            ``Calibration.force_scale``), is at least ``min_sustained_pull_N`` and at least
-            half of its value at the last counted event frame, along the same direction.
-            Algorithm 1 updates only on changes, so a receiver who pulls and then holds
-            steadily would never be handed the object; a load that falls back restarts the
-            clock. Off by default: in simulation the grasp settled after a push with the
-            estimated load 0.8 N away from rest, enough to count as a sustained pull (a false
-            release); estimates of the absolute load are not trustworthy, only its changes.
-        min_sustained_pull_N: see ``count_sustained_pull``.
         release_max_angle_deg: beyond the paper, a frame counts towards ``t_th`` of ``h*``
             only while the load force's change since the episode began (the ``min_pull_N``
             vector) lies within this angle of the direction in which ``h*`` pulls moved it in
@@ -284,10 +269,7 @@ class ControllerConfig:
     joint_jump_allowance_rad: float = 0.05
     max_grasp_deviation_rad: float = 0.5
     max_joint_age_s: float = 0.05
-    release_only_outward: bool = False
-    count_sustained_pull: bool = False
     min_pull_N: float = 0.5
-    min_sustained_pull_N: float = 0.5
     release_max_angle_deg: float | None = 40.0
     release_needs_contact: bool = True
     feature_set: str = "fingers"
@@ -476,10 +458,7 @@ class _Pipeline:
     posterior: NDArray[np.float64] | None = None
     direction: str | None = None
     hold_jacobians: tuple[NDArray[np.float64], ...] = field(default_factory=tuple)
-    rest_load: NDArray[np.float64] = field(default_factory=lambda: np.zeros(3))
-    scaled_load_window: TimeWindow | None = None  # newtons: sum_j s_j f_j
     rest_scaled_load: NDArray[np.float64] = field(default_factory=lambda: np.zeros(3))
-    counted_dev: NDArray[np.float64] | None = None  # load deviation at the last counted event
     load_N: NDArray[np.float64] | None = None  # load force in newtons, this frame
     prev_load_N: NDArray[np.float64] | None = None
     episode_load_N: NDArray[np.float64] | None = None  # load just before the episode began
@@ -737,8 +716,6 @@ class HandoverController:
             ),
             release=release_rule(self.config, None if self.model is None else self.model.classes),
             hold_jacobians=self._hold_jacobians,
-            rest_load=cal.estimated_force_B_N.sum(axis=0),
-            scaled_load_window=TimeWindow(cfg.window_s / 2, (3,)),
             rest_scaled_load=cal.force_scale @ cal.estimated_force_B_N,
             load_feature_window=TimeWindow(cfg.window_s, (3,)),
             inv_rest_length=1.0 / np.linalg.norm(cal.estimated_force_B_N, axis=1, keepdims=True),
@@ -824,7 +801,7 @@ class HandoverController:
         finger_features = cfg.feature_set == "fingers"
         gate = cfg.min_pull_N > 0.0 and cal.scaled_to_newtons
         reflex = cfg.impact_rate_N_per_s is not None and cal.scaled_to_newtons
-        if gate or reflex or cfg.count_sustained_pull or load_features:
+        if gate or reflex or load_features:
             p.load_N = cal.force_scale @ f_B  # load force in newtons (per-finger scaled)
         # The impact reflex's rate: p.last_t is still the previous frame's time here.
         if reflex and p.prev_load_N is not None and p.last_t is not None and t > p.last_t:
@@ -860,9 +837,6 @@ class HandoverController:
 
         event = p.detector.is_event(change)  # line 14
         new_episode, rule_in, rule_event = False, None, False  # what the release rule got
-        if cfg.count_sustained_pull:
-            assert p.scaled_load_window is not None
-            p.scaled_load_window.push(t, p.load_N)
         if event:
             if t - p.last_event_t >= cfg.quiet_reset_s:  # a new episode: uniform priors
                 if p.bayes is not None:
@@ -903,12 +877,6 @@ class HandoverController:
                     return self._hold_result(frame.timestamp_s)
                 p.posterior = posterior
                 p.direction = self.model.classes[post.index(max(post))]  # line 16 (argmax)
-                det = p.detector
-                returning = (
-                    cfg.release_only_outward
-                    and float((det.newer_mean - p.rest_load) @ (det.newer_mean - det.older_mean))
-                    <= 0.0
-                )
                 weak = (
                     (
                         gate
@@ -918,29 +886,11 @@ class HandoverController:
                     or (cfg.release_needs_contact and not touching)
                     or self.validator.suspect  # a fault not confirmed yet (frozen, stale)
                 )
-                rule_in = STRUCK if struck else RETURNING if returning or weak else p.direction
+                rule_in = STRUCK if struck else RETURNING if weak else p.direction
                 rule_event = event
                 p.release.update(  # lines 17-21
                     t, rule_in, event, p.bayes.log_posterior if self._sequential else None
                 )
-                if cfg.count_sustained_pull:
-                    assert p.scaled_load_window is not None
-                    dev_N = p.scaled_load_window.mean() - p.rest_scaled_load
-                    counts = p.release.direction == cfg.release_direction
-                    strong = float(dev_N @ dev_N) >= cfg.min_sustained_pull_N**2
-                    p.counted_dev = dev_N if counts and strong else None
-        elif cfg.count_sustained_pull and p.counted_dev is not None and not p.release.released:
-            assert p.scaled_load_window is not None
-            dev = p.scaled_load_window.mean() - p.rest_scaled_load
-            ref = p.counted_dev
-            sustained = float(dev @ dev) >= cfg.min_sustained_pull_N**2 and (
-                float(dev @ ref) >= 0.5 * float(ref @ ref)
-            )
-            rule_in, rule_event = cfg.release_direction if sustained else RETURNING, True
-            p.release.update(t, rule_in)
-            if not sustained:
-                p.counted_dev = None
-
         if p.release.released:
             efforts = -cfg.release_opening_scale * self.effort_controller.efforts(
                 jacobians, cal.reference_force_B_N, None, joint_feedforward_Nm=cal.hold_residual_Nm
