@@ -23,7 +23,7 @@ from letgo.controller import ControllerConfig
 from letgo.execution import Executor, Progress, map_trials
 from letgo.frames import FINGERS, JOINT_NAMES
 from letgo.sim.handover import run_trial
-from letgo.sim.protocol import GRASP_FORCE_RANGE_N, _perturbation
+from letgo.sim.protocol import GRASP_FORCE_RANGE_N, perturbation
 from letgo.sim.scenario import SHAPES, Trial
 
 KINDS = ("nan", "frozen", "saturated", "dropout", "clock_jump", "joints_stale", "joint_offset")
@@ -78,7 +78,7 @@ def campaign_trials(
                     "object": {"shape": shape, "mass": float(rng.uniform(0.04, 0.1))},
                     "grasp_force": float(rng.uniform(*GRASP_FORCE_RANGE_N)),
                     "sensor_noise": float(rng.uniform(0.5, 2.0)),
-                    "perturbations": [_perturbation(rng, context, PERTURBATION_ONSET_S)],
+                    "perturbations": [perturbation(rng, context, PERTURBATION_ONSET_S)],
                 }
                 trial_seed = int(rng.integers(2**31))
                 clean = Trial.model_validate(trial)

@@ -133,7 +133,15 @@ def _hold(rng: np.random.Generator, onset: float) -> dict[str, Any]:
     }
 
 
-def _perturbation(rng: np.random.Generator, label: str, onset: float) -> dict[str, Any]:
+def perturbation(rng: np.random.Generator, label: str, onset: float) -> dict[str, Any]:
+    """A random perturbation of the protocol's class ``label`` at ``onset`` (s after the end of
+    calibration), as a scenario's ``perturbations`` entry (docs/scenarios.md), its parameters
+    drawn from ``rng`` over the protocol's ranges: a pull for the four pull classes (1-5 N,
+    rise 0.2-0.8 s, up to 20 degrees off axis), a twist (``twist``: 0.01-0.04 N m about a random
+    axis), a bump (``bump``: a 3-10 N, 20 ms impulse in one of six directions), a receiver who
+    pulls back harder until the object comes (:data:`INSIST`), otherwise a joint grasp (a
+    ``hold`` of 0.1-0.5 N with tremor). :func:`protocol_scenario` and the fault campaign
+    (:mod:`letgo.sim.fault_campaign`) draw their receivers' actions with it."""
     if label == INSIST:
         return _insist(rng, onset)
     if label in PULL_CLASSES:
@@ -171,7 +179,7 @@ def protocol_scenario(
                             rng.uniform(GRASP_FORCE_RANGE_N[0], GRASP_FORCE_RANGE_N[1])
                         ),
                         "sensor_noise": float(rng.uniform(0.5, 2.0)),
-                        "perturbations": [_perturbation(rng, label, 0.5)],
+                        "perturbations": [perturbation(rng, label, 0.5)],
                     }
                 )
         for k in range(per_class):  # carried to the person, then a backward pull
@@ -184,8 +192,8 @@ def protocol_scenario(
                            "perturbations": [p]})  # fmt: skip
         if sequences:
             for a, b in itertools.permutations(NON_RELEASE, 2):
-                p1 = _perturbation(rng, a, 0.5)
-                p2 = _perturbation(rng, b, p1["onset"] + p1["duration"] + 0.8)
+                p1 = perturbation(rng, a, 0.5)
+                p2 = perturbation(rng, b, p1["onset"] + p1["duration"] + 0.8)
                 p3 = _pull(rng, "back", p2["onset"] + p2["duration"] + 0.8)
                 p3["magnitude"] = max(p3["magnitude"], 2.0)
                 trials.append(
