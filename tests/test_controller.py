@@ -6,6 +6,7 @@ the defaults (per-finger force features, classification over the episode)."""
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import math
 
 import numpy as np
@@ -16,7 +17,7 @@ from letgo.calibration import CalibrationError
 from letgo.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
 from letgo.controller import ControllerConfig, HandoverController, NotCalibratedError
 from letgo.faults import FaultKind
-from letgo.frames import FrameError, SensorFrame
+from letgo.frames import JOINT_NAMES, FrameError, SensorFrame
 
 DT = 0.01
 perturbation = perturbation_frames
@@ -344,3 +345,109 @@ def test_epoch_timestamps_decide_as_small_ones(model: GaussianDirectionClassifie
     assert [r.direction for r in small] == [r.direction for r in big]
     assert small[-1].released and big[-1].released
     assert big[-1].release_time_s - epoch == pytest.approx(small[-1].release_time_s, abs=1e-5)
+
+
+def with_joint_time(frames: list[SensorFrame]) -> list[SensorFrame]:
+    """The frames with joint states measured with them (as the simulated hand gives them)."""
+    return [dataclasses.replace(f, joint_timestamp_s=f.timestamp_s) for f in frames]
+
+
+def first_release(results) -> int:
+    return next(i for i, r in enumerate(results) if r.released)
+
+
+def test_no_release_on_the_frames_a_joint_stall_begins(model: GaussianDirectionClassifier) -> None:
+    """The fault campaign's case: the joints stop updating on the very frame the release would
+    come. Their state is then 10 and 20 ms old, below every threshold, but it has not advanced:
+    those frames complete no release, the 25 ms hold-off and the 50 ms fault follow, and
+    nothing is released."""
+    frames = with_joint_time(perturbation(6.0 + DT, "back", np.random.default_rng(23)))
+    k = first_release(run(calibrated(model), frames))
+    last = frames[k - 1]
+    stale = frames[:k] + [
+        dataclasses.replace(f, joint_positions_rad=last.joint_positions_rad,
+                            joint_timestamp_s=last.joint_timestamp_s) for f in frames[k:]
+    ]  # fmt: skip
+    ctl = calibrated(model)
+    results = run(ctl, stale)
+    assert not any(r.released for r in results)
+    assert results[k].fault is None and results[k].release_input is None  # waited, no fault
+    first = next(r for r in results if r.fault is not None)
+    assert first.fault.kind is FaultKind.JOINTS_STALE
+
+
+def test_a_joint_stream_beside_the_tactile_one_still_releases(
+    model: GaussianDirectionClassifier,
+) -> None:
+    """As the ROS node pairs them: joint states at the tactile rate, half a period out of
+    phase with 1 ms of jitter, each frame taking the nearest one, so that some frames get the
+    joint state of the frame before. Those wait; the release still comes, a frame or two
+    later at most."""
+    frames = perturbation(6.0 + DT, "back", np.random.default_rng(23), 0.3, 0.6)
+    k = first_release(run(calibrated(model), with_joint_time(frames)))
+    rng = np.random.default_rng(4)
+    t = np.array([f.timestamp_s for f in frames])
+    joint_t = t + 0.5 * DT + rng.normal(0.0, 0.001, len(t))
+    paired = [
+        dataclasses.replace(f, joint_timestamp_s=float(joint_t[np.abs(joint_t - ti).argmin()]))
+        for f, ti in zip(frames, t, strict=True)
+    ]
+    ages = [f.timestamp_s - f.joint_timestamp_s for f in paired]
+    repeats = sum(a.joint_timestamp_s == b.joint_timestamp_s for a, b in itertools.pairwise(paired))
+    assert repeats >= 10 and max(map(abs, ages)) < 0.01
+    results = run(calibrated(model), paired)
+    assert all(r.fault is None for r in results)
+    assert 0 <= first_release(results) - k <= 2
+
+
+def noisy_joints(frames: list[SensorFrame], seed: int) -> list[SensorFrame]:
+    """The frames read through encoders with the simulated hand's white noise (0.1 deg)."""
+    rng = np.random.default_rng(seed)
+    return [
+        dataclasses.replace(f, joint_positions_rad=f.joint_positions_rad
+                            + rng.normal(0.0, math.radians(0.1), 15)) for f in frames
+    ]  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    ("joint", "offset"), [("THJ4", -0.125), ("FFJ3", 0.05), ("MFJ1", -0.08), ("WRJ1", 0.14)]
+)
+@pytest.mark.parametrize("before", [0, 1, 3])
+def test_a_small_joint_offset_mid_pull_faults_and_never_releases(
+    model: GaussianDirectionClassifier, joint: str, offset: float, before: int
+) -> None:
+    """An encoder offset below the jump check's 0.15 rad per frame (the campaign's missed
+    0.05-0.15 rad, one of which was released 40 ms later), beginning ``before`` frames ahead
+    of the clean release: the step check raises it on the next frame, the step's own frame
+    completes no release, and the hand holds."""
+    frames = with_joint_time(noisy_joints(perturbation(6.0 + DT, "back",
+                                                       np.random.default_rng(23)), 8))  # fmt: skip
+    k = first_release(run(calibrated(model), frames))
+    j = JOINT_NAMES.index(joint)
+    onset = k - before
+    bad = frames[:onset]
+    for f in frames[onset:]:
+        q = f.joint_positions_rad.copy()
+        q[j] += offset
+        bad.append(dataclasses.replace(f, joint_positions_rad=q))
+    results = run(calibrated(model), bad)
+    assert not any(r.released for r in results)
+    fault = results[onset + 1].fault
+    assert fault is not None and fault.kind is FaultKind.JOINT_STEP and joint in fault.message
+    assert results[onset].fault is None and results[onset].release_input is None
+
+
+def test_encoder_noise_and_smooth_motion_raise_no_step(model: GaussianDirectionClassifier) -> None:
+    """Clean joints through the simulated encoders' noise, moving as fast as a held finger did
+    in simulated bumps (2 rad/s, up and down), raise no fault, and the back pull releases on
+    the same frame as with exact joints."""
+    frames = with_joint_time(perturbation(6.0 + DT, "back", np.random.default_rng(23)))
+    k = first_release(run(calibrated(model), frames))
+    moving = []
+    for i, f in enumerate(noisy_joints(frames, 9)):
+        q = f.joint_positions_rad.copy()
+        q[[3, 11]] += 0.02 * min(i % 10, 10 - i % 10)  # FFJ3, THJ4: 2 rad/s up and down
+        moving.append(dataclasses.replace(f, joint_positions_rad=q))
+    results = run(calibrated(model), moving)
+    assert all(r.fault is None for r in results)
+    assert first_release(results) == k

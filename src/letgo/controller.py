@@ -135,6 +135,27 @@ class ControllerConfig:
             leave room for real encoders' noise, bias and backlash (hundredths of a radian).
             A joint state more than 50 ms (``max_gap_s``, five frames) from its frame's time is
             stale: at 2 rad/s that is 0.1 rad of configuration the base frame would miss.
+        max_joint_step_rad: while the hand holds, a joint sample that changed by more than
+            this beyond both the change before it and the change after it is an encoder step
+            (``FaultKind.JOINT_STEP``, raised one sample after the step; the step's own frame
+            completes no release, ``FrameValidator.defer_release``). The jump check above lets
+            through anything under 0.15 rad a frame, and in the full fault campaign 47 of 300
+            encoder offsets of 0.05-0.15 rad went undetected, one -0.125 rad THJ4 offset
+            released 40 ms later. A held finger's real motion is spread over several frames, an
+            offset appears in one: on the readings the core got (issue 13's hand errors on:
+            noise 0.1 deg, bias 2 deg, backlash 1 deg), up to release, the step statistic
+            reached 0.016 rad on the fault campaign's 100 fault-free base trials (a 10 N bump
+            on the octagonal prism, THJ2; 26,546 frames) and 0.010 rad on 90 protocol trials
+            (seed 5, 2 per class, approaches and insisting receivers included), while the
+            largest change between frames was 0.035 rad (THJ4, a bump). At 0.03 rad (1.8
+            times the largest clean value) none of these frames faults, and of 3,000 offsets
+            of 0.05-0.15 rad injected into those readings at random held frames and joints
+            none was missed (``tools/joint_fault_margins.py --campaign --offsets 3000``).
+            Checking the distances between the three fingertips instead (the object is rigid)
+            does worse: through encoder noise they change by 0.3 mm a frame (median) and up to
+            1.9 mm in a bump, while a 0.05 rad step changes them by at most 0.7-1.0 mm for
+            a distal joint (J1) and not at all for a wrist joint (a rigid motion of all three
+            tips).
         release_only_outward: beyond the paper, count a frame towards ``t_th`` only while the
             load force moves away from its resting value,
             ``(<W^2> - f_L0) . (<W^2> - <W^1>) > 0``. When a receiver stops pushing, the
@@ -283,6 +304,7 @@ class ControllerConfig:
     joint_jump_allowance_rad: float = 0.05
     max_grasp_deviation_rad: float = 0.5
     max_joint_age_s: float = 0.05
+    max_joint_step_rad: float = 0.03
     release_only_outward: bool = False
     count_sustained_pull: bool = False
     min_pull_N: float = 0.5
@@ -556,7 +578,7 @@ class HandoverController:
         return FrameValidator(
             c.max_gap_s, frozen_after_s, self.kinematics.joint_ranges_rad,
             c.joint_range_margin_rad, c.max_joint_speed_rad_per_s, c.joint_jump_allowance_rad,
-            c.max_grasp_deviation_rad, c.max_joint_age_s,
+            c.max_grasp_deviation_rad, c.max_joint_age_s, c.max_joint_step_rad,
         )  # fmt: skip
 
     # -- rest and calibration ----------------------------------------------------------------
@@ -917,18 +939,30 @@ class HandoverController:
                     or (cfg.release_needs_contact and not touching)
                     or self.validator.suspect  # a fault not confirmed yet (frozen, stale)
                 )
-                rule_in = STRUCK if struck else RETURNING if returning or weak else p.direction
-                rule_event = event
-                p.release.update(  # lines 17-21
-                    t, rule_in, event, p.bayes.log_posterior if self._sequential else None
-                )
+                held_back = struck or returning or weak
+                # A frame whose joint readings cannot be judged yet (a joint state that did not
+                # advance, the start of a step: FrameValidator.defer_release) could complete a
+                # release on joint angles that are already wrong: the rule is not updated, the
+                # release waits for the next frame. (A gate's RETURNING or STRUCK still goes
+                # in: they only restart or lock.)
+                if held_back or not self.validator.defer_release:
+                    rule_in = STRUCK if struck else RETURNING if held_back else p.direction
+                    rule_event = event
+                    p.release.update(  # lines 17-21
+                        t, rule_in, event, p.bayes.log_posterior if self._sequential else None
+                    )
                 if cfg.count_sustained_pull:
                     assert p.scaled_load_window is not None
                     dev_N = p.scaled_load_window.mean() - p.rest_scaled_load
                     counts = p.release.direction == cfg.release_direction
                     strong = float(dev_N @ dev_N) >= cfg.min_sustained_pull_N**2
                     p.counted_dev = dev_N if counts and strong else None
-        elif cfg.count_sustained_pull and p.counted_dev is not None and not p.release.released:
+        elif (
+            cfg.count_sustained_pull
+            and p.counted_dev is not None
+            and not p.release.released
+            and not self.validator.defer_release
+        ):
             assert p.scaled_load_window is not None
             dev = p.scaled_load_window.mean() - p.rest_scaled_load
             ref = p.counted_dev

@@ -39,6 +39,7 @@ class FaultKind(enum.Enum):
     SENSOR_LOST = "sensor stream lost"  # raised by a driver (the ROS node), not by the validator
     JOINT_RANGE = "joint angle out of range"
     JOINT_JUMP = "joint angle jumped"
+    JOINT_STEP = "joint angle stepped"
     GRASP_CHANGED = "grasp configuration far from the calibrated one"
     JOINTS_STALE = "joint state too old"
 
@@ -66,15 +67,19 @@ class FrameValidator:
       moves); any joint further than ``max_grasp_deviation_rad`` from
       :attr:`grasp_joints_rad` (the calibrated grasp, set by the controller; not checked while
       ``grasp=False``, e.g. once released and opening); a joint state whose own time
-      (``SensorFrame.joint_timestamp_s``) is more than ``max_joint_age_s`` from the frame's.
+      (``SensorFrame.joint_timestamp_s``) is more than ``max_joint_age_s`` from the frame's;
+      while the hand holds (``grasp=True``), a step: one joint sample that changed by more
+      than ``max_joint_step_rad`` beyond both the change before it and the change after it
+      (an encoder offset that appears in one sample, judged one sample later; a held
+      finger's real motion is spread over several samples).
 
     Args:
         max_gap_s: largest accepted time between consecutive frames.
         frozen_after_s: how long identical channels are tolerated.
         joint_ranges_rad: ``(15, 2)`` lower and upper limit per joint, or None (no range check).
         joint_range_margin_rad, max_joint_speed_rad_per_s, joint_jump_allowance_rad,
-        max_grasp_deviation_rad, max_joint_age_s: the joint thresholds above (the values and
-            their reasons: :class:`letgo.controller.ControllerConfig`).
+        max_grasp_deviation_rad, max_joint_age_s, max_joint_step_rad: the joint thresholds
+            above (the values and their reasons: :class:`letgo.controller.ControllerConfig`).
     """
 
     def __init__(
@@ -87,6 +92,7 @@ class FrameValidator:
         joint_jump_allowance_rad: float = 0.05,
         max_grasp_deviation_rad: float = 0.5,
         max_joint_age_s: float = 0.05,
+        max_joint_step_rad: float = 0.03,
     ) -> None:
         self.max_gap_s = max_gap_s
         self.frozen_after_s = frozen_after_s
@@ -99,6 +105,7 @@ class FrameValidator:
         self.joint_jump_allowance_rad = joint_jump_allowance_rad
         self.max_grasp_deviation_rad = max_grasp_deviation_rad
         self.max_joint_age_s = max_joint_age_s
+        self.max_joint_step_rad = max_joint_step_rad
         self.grasp_joints_rad = None
         self.reset()
 
@@ -132,6 +139,25 @@ class FrameValidator:
         controller lets no such frame count towards a release, so that nothing releases
         while a fault is still being confirmed."""
         self._joint_suspect = False
+        self.defer_release = False
+        """Whether the last accepted frame's joint readings cannot be judged yet, so that no
+        release may complete on it (the controller does not update its release rule on such a
+        frame; the release waits for the next frame, it is not restarted):
+
+        * its joint state did not advance since the previous frame's
+          (``SensorFrame.joint_timestamp_s`` not later): a joint driver that stalls keeps
+          pairing new tactile frames with the joint state it already gave, whose age stays
+          below every threshold for a frame or two. Not judged when the source gives no joint
+          time (a recording);
+        * while holding, a joint changed by more than ``max_joint_step_rad`` beyond its change
+          into the previous sample: the start of a step, confirmed or not by the next
+          sample."""
+        self._last_joint_t: float | None = None
+        # The step check's joint samples (a frame whose joint state did not advance is none):
+        # the last one, and the changes into it and into the one before.
+        self._sample_q: list[float] | None = None
+        self._step_d: list[float] | None = None
+        self._step_d_before: list[float] | None = None
         # Per finger, as Python floats (three of them: cheaper than numpy at this size): the
         # channel sum of the last frame and the time since which its channels are unchanged.
         self._last_sums = [math.nan] * N_FINGERS
@@ -227,6 +253,11 @@ class FrameValidator:
                     t,
                 )
             self._joint_suspect = age > 0.5 * self.max_joint_age_s
+            last_t = self._last_joint_t
+            advanced = last_t is None or joint_t > last_t
+            self._last_joint_t = joint_t
+        else:
+            advanced = True
         ql = self._q = q.tolist()
         last = self._last_q
         thr = math.inf
@@ -238,6 +269,37 @@ class FrameValidator:
         for x, (lo, hi), x0 in zip(ql, bounds, last, strict=True):
             if not (lo <= x <= hi and -thr <= x - x0 <= thr):
                 return self._classify_joints(t, q, dt, grasp)
+        self.defer_release = not advanced
+        if advanced:
+            return self._step_fault(t, ql, grasp)
+        return None
+
+    def _step_fault(self, t: float, ql: list[float], grasp: bool) -> Fault | None:
+        """The step check (class docstring) on a new joint sample ``ql``."""
+        s0 = self._sample_q
+        self._sample_q = ql
+        if s0 is None:
+            return None
+        d_now = [x - x0 for x, x0 in zip(ql, s0, strict=True)]
+        d, d_before = self._step_d, self._step_d_before
+        self._step_d, self._step_d_before = d_now, d
+        if not grasp or d is None:
+            return None
+        thr = self.max_joint_step_rad
+        for a, b in zip(d_now, d, strict=True):  # the start of a step: judged next sample
+            if abs(a) - abs(b) > thr:
+                self.defer_release = True
+                break
+        if d_before is None:
+            return None
+        for k, (a, b, c) in enumerate(zip(d_before, d, d_now, strict=True)):
+            if abs(b) - max(abs(a), abs(c)) > thr:
+                return Fault(
+                    FaultKind.JOINT_STEP,
+                    f"{JOINT_NAMES[k]} stepped {b:+.3f} rad in one sample (the samples before "
+                    f"and after changed {a:+.3f} and {c:+.3f} rad; max {thr} rad beyond them)",
+                    t,
+                )
         return None
 
     def _classify_joints(
