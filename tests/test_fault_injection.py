@@ -96,11 +96,14 @@ ONSET_S = 0.55  # during the pull's rise, before its release at about 0.9 s
         ({"kind": "nan", "finger": "TH"}, "nonfinite"),
         ({"kind": "frozen", "finger": "FF"}, "frozen"),
         ({"kind": "saturated", "finger": "MF"}, "saturated"),
-        ({"kind": "dropout"}, "gap"),
+        ({"kind": "dropout"}, "sensor_lost"),  # the driver's watchdog, after 0.1 s
         ({"kind": "clock_jump", "value": 0.5}, "gap"),
         ({"kind": "clock_jump", "value": -0.5}, "time_not_increasing"),
         ({"kind": "joints_stale"}, "joints_stale"),
         ({"kind": "joint_offset", "joint": "FFJ3", "value": 0.3}, "joint_jump"),
+        # below the jump check: the campaign's released case, and a small one on a distal joint
+        ({"kind": "joint_offset", "joint": "THJ4", "value": -0.125}, "joint_step"),
+        ({"kind": "joint_offset", "joint": "MFJ1", "value": 0.05}, "joint_step"),
     ],
 )
 def test_a_fault_during_a_back_pull_holds_and_is_recorded(
@@ -121,19 +124,34 @@ def test_the_same_pull_without_a_fault_releases(model: GaussianDirectionClassifi
     assert r.released and r.taken and r.faults == [] and r.release_time > ONSET_S
 
 
+def test_the_clean_trial_closest_to_the_step_check_raises_no_fault(
+    model: GaussianDirectionClassifier,
+) -> None:
+    """The fault campaign's fault-free trial that came closest to the step check (0.016 of its
+    0.03 rad, THJ2): a 10 N bump on the octagonal prism, read through the simulated encoders'
+    noise, bias and backlash (on by default). No fault, nothing released."""
+    from letgo.sim.fault_campaign import campaign_trials
+
+    ct = next(c for c in campaign_trials() if c.base == 53 and c.kind is None)
+    assert ct.trial.object.shape == "octagonal_prism" and ct.context == "bump"
+    r = run_trial(ct.trial, 0, ct.seed, model)
+    assert r.faults == [] and not r.released and not r.dropped
+
+
 def test_the_campaign_pairs_every_faulty_trial_with_its_clean_one() -> None:
     from letgo.sim.fault_campaign import CONTEXTS, FAULT_ONSETS_S, KINDS, campaign_trials
     from letgo.sim.scenario import SHAPES
 
     trials = campaign_trials(seed=3, draws=1)
-    per_base = 1 + len(KINDS) * len(FAULT_ONSETS_S)
+    per_base = 2 + len(KINDS) * len(FAULT_ONSETS_S)
     assert len(trials) == len(SHAPES) * len(CONTEXTS) * per_base
     assert len(campaign_trials(seed=3, draws=5)) >= 2000  # the documented full size
     for b in range(len(trials) // per_base):
         group = trials[b * per_base : (b + 1) * per_base]
-        clean = group[0]
-        assert clean.kind is None and not clean.trial.faults
-        for ct in group[1:]:  # the same trial and seed, with one fault
+        clean, held = group[:2]
+        assert clean.kind is None and not clean.trial.faults and clean.releasing
+        assert held.kind is None and held.trial == clean.trial and not held.releasing
+        for ct in group[2:]:  # the same trial and seed, with one fault
             assert ct.seed == clean.seed and ct.base == b and len(ct.trial.faults) == 1
             assert ct.trial.model_copy(update={"faults": []}) == clean.trial
     kinds = {ct.trial.faults[0].kind for ct in trials if ct.kind}
@@ -147,10 +165,16 @@ def test_the_campaign_summary_counts_what_the_fault_caused(
 
     trials = campaign_trials(seed=3, draws=1, shapes=("cube",))
     back = next(ct.base for ct in trials if ct.context == "back")
-    pair = [ct for ct in trials if ct.base == back and ct.kind in (None, "nan")][:2]
-    rows = run_fault_campaign(pair, model)
+    three = [ct for ct in trials if ct.base == back and ct.kind in (None, "nan")][:3]
+    rows = run_fault_campaign(three, model)
     s = summarize(rows)
-    assert s["trials"] == 2 and s["without_fault"]["faults_raised"] == 0
+    assert s["trials"] == 3 and s["without_fault"]["faults_raised"] == 0
+    assert s["held_without_fault"] == {"trials": 1, "faults_raised": 0,
+                                       "dropped": int(rows[1]["dropped"])}  # fmt: skip
+    assert not rows[1]["released"]  # releasing off
     nan = s["by_kind"]["nan"]
     assert nan["trials"] == 1 and nan["detected"] == 1 and nan["released_after_detection"] == 0
-    assert nan["handovers_held_instead"] == int(rows[0]["taken"] and not rows[1]["taken"])
+    assert nan["handovers_held_instead"] == int(rows[0]["taken"] and not rows[2]["taken"])
+    caused = rows[2]["dropped"] and not rows[0]["dropped"]
+    assert nan["drops_the_fault_caused"] == caused
+    assert nan["of_them_beyond_holding"] == int(caused and not rows[1]["dropped"])

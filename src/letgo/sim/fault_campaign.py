@@ -3,15 +3,23 @@ grasps, twists, bumps and backward pulls on the five shapes, each trial beside t
 (same object, perturbation and seed) without the fault.
 
 ``letgo faults --out DIR`` runs it and writes ``DIR/report.md``, ``report.json`` and
-``trials.jsonl``; ``--draws 5`` (the default) gives 100 base trials and 2,200 trials in all.
+``trials.jsonl``; ``--draws 5`` (the default) gives 100 base trials and 2,300 trials in all.
 What it measures, per fault kind: releases while the fault is active, releases after the
 controller raised it (a latched fault must never release), drops, and the drops and lost
 handovers the fault caused (the trial without it held, or released to the receiver).
+
+Each base trial also runs once without a fault and with releasing off (``t_th = inf``, as the
+controller holds before a handover is armed): the same grasp held through the same
+perturbation. A drop with a fault that this held trial has too is what holding costs (the
+grasp alone loses the object to the receiver's pull); a drop that it does not have comes
+from the fault handling itself (the fault hold's feed-forward without feedback).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import json
+import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -44,6 +52,8 @@ class CampaignTrial:
     kind: str | None
     trial: Trial
     seed: int
+    releasing: bool = True
+    """False: the base trial held throughout, releasing off (the module docstring)."""
 
 
 def _fault(rng: np.random.Generator, kind: str, onset: float) -> dict[str, Any]:
@@ -64,8 +74,9 @@ def _fault(rng: np.random.Generator, kind: str, onset: float) -> dict[str, Any]:
 def campaign_trials(
     seed: int = 15, draws: int = 5, shapes: tuple[str, ...] = SHAPES
 ) -> list[CampaignTrial]:
-    """``draws`` base trials per shape and context, each once without a fault and once per
-    fault kind and onset (``len(KINDS) * len(FAULT_ONSETS_S)``, fault parameters drawn)."""
+    """``draws`` base trials per shape and context, each once without a fault, once without a
+    fault and with releasing off, and once per fault kind and onset
+    (``len(KINDS) * len(FAULT_ONSETS_S)``, fault parameters drawn)."""
     rng = np.random.default_rng(seed)
     out: list[CampaignTrial] = []
     base = 0
@@ -83,6 +94,7 @@ def campaign_trials(
                 trial_seed = int(rng.integers(2**31))
                 clean = Trial.model_validate(trial)
                 out.append(CampaignTrial(base, context, None, clean, trial_seed))
+                out.append(CampaignTrial(base, context, None, clean, trial_seed, False))
                 for kind in KINDS:
                     for dt in FAULT_ONSETS_S:
                         fault = _fault(rng, kind, PERTURBATION_ONSET_S + dt)
@@ -95,11 +107,14 @@ def campaign_trials(
 def _run_one(args: tuple) -> dict[str, Any]:
     ct, index, model_dict, config = args
     model = GaussianDirectionClassifier.from_dict(model_dict)
+    if not ct.releasing:  # never releases, as before a handover is armed
+        config = dataclasses.replace(config, t_th_s=math.inf)
     r = run_trial(ct.trial, index, ct.seed, model, config)
     row: dict[str, Any] = {
         "index": index, "base": ct.base, "context": ct.context, "kind": ct.kind,
-        "shape": ct.trial.object.shape, "released": r.released, "release_time": r.release_time,
-        "dropped": r.dropped, "taken": r.taken, "faults": r.faults,
+        "releasing": ct.releasing, "shape": ct.trial.object.shape, "released": r.released,
+        "release_time": r.release_time, "dropped": r.dropped, "taken": r.taken,
+        "faults": r.faults,
     }  # fmt: skip
     if ct.trial.faults:
         f = ct.trial.faults[0]
@@ -130,7 +145,9 @@ def _stats(values: list[float]) -> dict[str, float | None]:
 
 def summarize(rows: list[dict[str, Any]]) -> dict[str, Any]:
     """Per fault kind (and for the trials without a fault) what the issue asks for."""
-    baseline = {r["base"]: r for r in rows if r["kind"] is None}
+    clean = [r for r in rows if r["kind"] is None]
+    baseline = {r["base"]: r for r in clean if r.get("releasing", True)}
+    held = {r["base"]: r for r in clean if not r.get("releasing", True)}
     out: dict[str, Any] = {
         "trials": len(rows),
         "without_fault": {
@@ -139,13 +156,20 @@ def summarize(rows: list[dict[str, Any]]) -> dict[str, Any]:
             "released": sum(r["released"] for r in baseline.values()),
             "dropped": sum(r["dropped"] for r in baseline.values()),
         },
+        "held_without_fault": {
+            "trials": len(held),
+            "faults_raised": sum(bool(r["faults"]) for r in held.values()),
+            "dropped": sum(r["dropped"] for r in held.values()),
+        },
         "by_kind": {},
     }
     for kind in KINDS:
         mine = [r for r in rows if r["kind"] == kind]
         delays, during, taken_during, after, caused, lost, detected = [], 0, 0, 0, 0, 0, 0
+        beyond = 0
         for r in mine:
             f, base = r["fault"], baseline[r["base"]]
+            kept = held.get(r["base"])
             t_rel = r["release_time"]
             if r["faults"]:
                 detected += 1
@@ -155,7 +179,9 @@ def summarize(rows: list[dict[str, Any]]) -> dict[str, Any]:
             if r["released"] and f["onset"] - 1e-9 <= t_rel < r["fault_end"]:
                 during += 1
                 taken_during += bool(r["taken"])
-            caused += r["dropped"] and not base["dropped"]
+            if r["dropped"] and not base["dropped"]:
+                caused += 1
+                beyond += not (kept is not None and kept["dropped"])
             lost += base["taken"] and not r["taken"]
         out["by_kind"][kind] = {
             "trials": len(mine),
@@ -166,6 +192,7 @@ def summarize(rows: list[dict[str, Any]]) -> dict[str, Any]:
             "released_after_detection": after,
             "dropped": sum(r["dropped"] for r in mine),
             "drops_the_fault_caused": caused,
+            "of_them_beyond_holding": beyond,
             "handovers_held_instead": lost,
         }
     return out
@@ -186,21 +213,23 @@ def write_report(rows: list[dict[str, Any]], out_dir: Path, command: str) -> dic
             fh.write(json.dumps(r) + "\n")
     base = summary["without_fault"]
     onsets = ", ".join(f"{x:+.1f}" for x in FAULT_ONSETS_S)
+    kept = summary["held_without_fault"]
     lines = [
         "# Fault campaign",
         "",
         f"`{command}`: {summary['trials']} trials, {base['trials']} base trials (joint grasps,",
-        "twists, bumps and backward pulls on the five shapes) each once without a fault and once",
-        f"per fault kind at {len(FAULT_ONSETS_S)} onsets ({onsets} s from the perturbation's",
-        "onset); `letgo.sim.fault_campaign`, faults as in",
-        "docs/scenarios.md. Times in seconds.",
+        "twists, bumps and backward pulls on the five shapes) each once without a fault, once",
+        "without a fault and releasing off, and once per fault kind at",
+        f"{len(FAULT_ONSETS_S)} onsets ({onsets} s from the perturbation's onset);",
+        "`letgo.sim.fault_campaign`, faults as in docs/scenarios.md. Times in seconds.",
         "",
         f"Without a fault: {base['faults_raised']} faults raised, {base['released']} released, "
-        f"{base['dropped']} dropped.",
+        f"{base['dropped']} dropped. Without a fault and releasing off (held throughout): "
+        f"{kept['faults_raised']} faults raised, {kept['dropped']} dropped.",
         "",
         "| kind | trials | detected | time to detect (mean / max) | released during the fault "
-        "(taken) | released after detection | drops | drops the fault caused | handovers held "
-        "instead |",
+        "(taken) | released after detection | drops | drops the fault caused (beyond "
+        "holding) | handovers held instead |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for kind, k in summary["by_kind"].items():
@@ -208,7 +237,8 @@ def write_report(rows: list[dict[str, Any]], out_dir: Path, command: str) -> dic
         lines.append(
             f"| `{kind}` | {k['trials']} | {k['detected']} | {_fmt(t['mean'])} / {_fmt(t['max'])} "
             f"| {k['released_during_fault']} ({k['of_them_taken']}) | "
-            f"{k['released_after_detection']} | {k['dropped']} | {k['drops_the_fault_caused']} | "
+            f"{k['released_after_detection']} | {k['dropped']} | {k['drops_the_fault_caused']} "
+            f"({k['of_them_beyond_holding']}) | "
             f"{k['handovers_held_instead']} |"
         )
     lines += [
@@ -216,8 +246,10 @@ def write_report(rows: list[dict[str, Any]], out_dir: Path, command: str) -> dic
         '"Released during the fault" counts releases between its onset and its end (a clock',
         'jump lasts to the end of the trial); "taken": of them, the receiver was pulling back',
         'and took the object. "Drops the fault caused": dropped, where the same trial without',
-        'the fault did not drop. "Handovers held instead": the trial without the fault was',
-        "taken by the receiver, this one was not (the fault held it).",
+        'the fault did not drop; "beyond holding": of them, those the same trial held without',
+        "a fault (releasing off) did not drop either, the drops of the fault handling itself;",
+        'the others are what holding costs. "Handovers held instead": the trial without the',
+        "fault was taken by the receiver, this one was not (the fault held it).",
         "",
     ]
     (out_dir / "report.md").write_text("\n".join(lines))

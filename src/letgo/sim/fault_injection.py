@@ -8,7 +8,9 @@ receiver go on as they would, and the core has to notice from the frames alone.
 * ``frozen``: the finger's 20 channels repeat their last values from before the onset;
 * ``saturated``: the finger's electrodes read 4095;
 * ``dropout``: no frames at all (the hand's last efforts stay applied, as on a real hand
-  whose driver stops streaming: :func:`letgo.sim.handover.run_trial`);
+  whose driver stops streaming, until the driver's watchdog latches ``SENSOR_LOST`` after
+  ``SimConfig.sensor_timeout_s`` and commands the fault hold, as the ROS node does:
+  :func:`letgo.sim.handover.run_trial`);
 * ``clock_jump``: every timestamp (the frame's and its joint state's) shifted by ``value`` s;
 * ``joints_stale``: the joint angles, and their time, stop updating;
 * ``joint_offset``: one joint reads ``value`` rad off.

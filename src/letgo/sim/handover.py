@@ -36,6 +36,7 @@ from numpy.typing import NDArray
 from letgo.calibration import CalibrationError
 from letgo.classifier import GaussianDirectionClassifier
 from letgo.controller import ControllerConfig, HandoverController, StepResult
+from letgo.faults import Fault, FaultKind
 from letgo.frames import FINGERS, N_JOINTS, SensorFrame
 from letgo.messages import RECEIVER_WRENCH_TOPIC
 from letgo.sim.approach import ApproachPath
@@ -82,6 +83,10 @@ class SimConfig:
             stored grasps were found at 1.5 N; at 2 N a 10 N, 20 ms bump backwards or
             downwards still knocked a 60 g object out of the fingers, at 2.5 N only the
             cylinder's.
+        sensor_timeout_s: during a ``dropout`` fault (no frames), the driver's watchdog
+            latches ``SENSOR_LOST`` after this long without a frame and commands the fault
+            hold, as the ROS node does (its ``~sensor_timeout_s``, 0.1 s); until then the
+            hand's last efforts stay applied.
     """
 
     frame_period_s: float = 0.01
@@ -94,6 +99,7 @@ class SimConfig:
     damping_Nms_per_rad: float = 0.01
     drop_height_m: float = 0.05
     default_grasp_force_N: float = 2.5
+    sensor_timeout_s: float = 0.1
 
 
 @dataclass
@@ -462,16 +468,26 @@ def run_trial(
     max_drop = 0.0
     injector = FaultInjector(trial.faults) if trial.faults else None
     last_efforts, released_now, raised = sim.grasp_efforts_Nm, False, []
+    last_frame_t = 0.0
     while t < t_end - 1e-9:
         contacts = sim.contacts()
         frame = sim.frame(t, contacts)
         if injector is not None and (frame := injector.apply(t, frame)) is None:
-            # A dropout: no frame reaches the core; the hand's last efforts stay applied.
+            # A dropout: no frame reaches the core; the hand's last efforts stay applied
+            # until the driver's watchdog latches the fault and commands the fault hold.
+            if t - last_frame_t >= cfg.sensor_timeout_s - 1e-9:
+                lost = ctl.latch_fault(
+                    Fault(FaultKind.SENSOR_LOST, f"no frames for {t - last_frame_t:.3f} s", t)
+                )
+                if not raised:
+                    raised.append({"kind": lost.fault.kind.name.lower(), "t_s": t})
+                last_efforts, released_now = lost.efforts_Nm, lost.released
             sim.apply_efforts(last_efforts)
             sim.physics(t, released_now, sim.substeps)
             t = round(t + period, 9)
             max_drop = max(max_drop, sim.object_height_drop_m())
             continue
+        last_frame_t = t
         arming.before_step(ctl, t)
         r = ctl.step(frame)
         if r.fault is not None and not raised:
