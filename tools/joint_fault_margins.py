@@ -110,7 +110,7 @@ def main() -> None:
     ap.add_argument("--offsets", type=int, default=0, help="offsets to inject offline")
     args = ap.parse_args()
     if args.campaign:
-        base = [ct for ct in campaign_trials() if ct.kind is None]
+        base = [ct for ct in campaign_trials() if ct.kind is None and ct.releasing]
         trials, seeds = [ct.trial for ct in base], [ct.seed for ct in base]
     else:
         sc = protocol_scenario(args.seed, SHAPES, args.per_class, sequences=False)
