@@ -38,7 +38,6 @@ from numpy.typing import NDArray
 from letgo.controller import ControllerConfig, HandoverController
 from letgo.force_model import SHIPPED_MODEL, ForceModel, load_force_models
 from letgo.frames import SensorFrame
-from letgo.kinematics_mj import MujocoHandKinematics
 from letgo.pull import PullEstimator
 from letgo.sim.campaign import trial_seeds
 from letgo.sim.protocol import protocol_scenario
@@ -65,45 +64,39 @@ def trial_pulls(
     ctl = HandoverController(config=ControllerConfig())
     ctl.tare(tt.tare)
     cal = ctl.calibrate(tt.calibration, hold_efforts_Nm=tt.hold_efforts_Nm)
-    kin = MujocoHandKinematics()
-    learnt = ForceModel.load(SHIPPED_MODEL)
-    fitted = None if fitted_path is None else load_force_models(fitted_path)
     rest_el = ctl.sensor_rest.electrodes_counts  # type: ignore[union-attr]
+    models = {"learnt": ForceModel.load(SHIPPED_MODEL)}
+    if fitted_path is not None:
+        models["fitted"] = load_force_models(fitted_path)
 
     def measured(frames: Sequence[SensorFrame]) -> dict[str, NDArray[np.float64]]:
-        R, p, eq5, lrn, fit = [], [], [], [], []
+        """Per frame: the fingertip frames from the measured joints, and each estimator's
+        base-frame forces through them (Eq. 5 scaled to newtons, as the controller loads)."""
+        rows: dict[str, list[NDArray[np.float64]]] = {k: [] for k in ("R", "p", "eq5", *models)}
         for f in frames:
-            k = kin.fingertips(f.joint_positions_rad)
-            _, f_B, _ = ctl._forces(f)
-            R.append(k.base_R_tip), p.append(k.base_p_tip_m)
-            eq5.append(f_B * cal.force_scale[:, None])
-            lrn.append(np.einsum("fij,fj->fi", k.base_R_tip,
-                                 learnt.frame_force_E(f.electrodes_counts, rest_el)))  # fmt: skip
-            if fitted is not None:
-                f_E = fitted.frame_force_E(f.electrodes_counts, rest_el)
-                fit.append(np.einsum("fij,fj->fi", k.base_R_tip, f_E))
-        return {"R": np.array(R), "p": np.array(p), "eq5": np.array(eq5), "learnt": np.array(lrn),
-                "fitted": np.array(fit)}  # fmt: skip
+            f_E, _, _ = ctl._forces(f)
+            k = ctl.kinematics.fingertips(f.joint_positions_rad)
+            rows["R"].append(k.base_R_tip)
+            rows["p"].append(k.base_p_tip_m)
+            rows["eq5"].append(np.matvec(k.base_R_tip, f_E) * cal.force_scale[:, None])
+            for name, m in models.items():
+                f_m = m.frame_force_E(f.electrodes_counts, rest_el)
+                rows[name].append(np.einsum("fij,fj->fi", k.base_R_tip, f_m))
+        return {k: np.array(v) for k, v in rows.items()}
 
     at_rest, live = measured(tt.calibration), measured(tt.handover)
     out: dict[str, Any] = {"shape": trial.object.shape, "label": trial.label,
                            "receiver_B": tt.receiver_B_N}  # fmt: skip
     quiet = slice(0, 10)  # before the first perturbation (onset 0.5 s): nobody pulls yet
-    t_f, t_R, t_p = tt.force_B_N, tt.base_R_tip, tt.base_p_tip_m
-    sets = {
-        "truth": (t_f[quiet].mean(0), t_p[quiet].mean(0), t_f, t_R, t_p, 0.0, 0.0),
-        "eq5": (at_rest["eq5"].mean(0), at_rest["p"].mean(0), live["eq5"], live["R"], live["p"],
-                None, None),
-        "learnt": (at_rest["learnt"].mean(0), at_rest["p"].mean(0), live["learnt"], live["R"],
-                   live["p"], None, None),
-    }  # fmt: skip
-    if fitted is not None:
-        sets["fitted"] = (at_rest["fitted"].mean(0), at_rest["p"].mean(0), live["fitted"],
-                          live["R"], live["p"], None, None)  # fmt: skip
-    for name, (f0, p0, f, R, p, sn, st) in sets.items():
-        kw = {} if sn is None else {"force_sigma_normal_N": sn, "force_sigma_shear_N": st,
-                                    "frame_sigma_rad": 0.0}  # fmt: skip
-        est = PullEstimator(f0, p0, **kw)
+    # The truth's rest is its first handover frames (the simulator's truth is recorded only
+    # then); it has no sensor or frame error.
+    truth = PullEstimator(tt.force_B_N[quiet].mean(0), tt.base_p_tip_m[quiet].mean(0), 0.0,
+                          0.0, 0.0)  # fmt: skip
+    sets = {"truth": (truth, tt.force_B_N, tt.base_R_tip, tt.base_p_tip_m)}
+    for name in ("eq5", *models):
+        est = PullEstimator(at_rest[name].mean(0), at_rest["p"].mean(0))
+        sets[name] = (est, live[name], live["R"], live["p"])
+    for name, (est, f, R, p) in sets.items():
         pulls = [est.estimate(f[i], R[i], p[i]) for i in range(n)]
         out[name] = np.array([e.force_B_N for e in pulls])
         out[name + "_cov"] = np.array([e.force_cov_B_N2 for e in pulls])
