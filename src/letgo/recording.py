@@ -207,6 +207,19 @@ class Recording:
 # --------------------------------------------------------------------------------------------
 
 
+def phases(
+    frames: Iterable[SensorFrame], tare_end_s: float, calibration_start_s: float
+) -> tuple[list[SensorFrame], list[SensorFrame], list[SensorFrame]]:
+    """A trial's frames by phase, from its metadata's ``tare_end_s`` and
+    ``calibration_start_s``: the tare (before ``tare_end_s``), the calibration (from
+    ``calibration_start_s`` to 0) and the handover (from 0 on)."""
+    frames = list(frames)
+    tare = [f for f in frames if f.timestamp_s < tare_end_s]
+    calibration = [f for f in frames if calibration_start_s <= f.timestamp_s < 0.0]
+    handover = [f for f in frames if f.timestamp_s >= 0.0]
+    return tare, calibration, handover
+
+
 def _json_default(value: object) -> object:
     """numpy scalars and arrays as plain JSON values."""
     if isinstance(value, np.generic):

@@ -541,18 +541,18 @@ def _run_core(
     """Tare on the frames before ``tare_end_s``, calibrate on those from
     ``calibration_start_s`` to 0, step on every frame from 0 on."""
     from letgo.controller import ControllerConfig, HandoverController
+    from letgo.recording import phases
 
     config = ControllerConfig()
     if model is not None:  # the feature pipeline the model was trained with
         config = config.for_model(model)
     ctl = HandoverController(model=model, config=config)
-    tare = [f for f in frames if f.timestamp_s < tare_end_s]
-    calib = [f for f in frames if calibration_start_s <= f.timestamp_s < 0.0]
+    tare, calib, handover = phases(frames, tare_end_s, calibration_start_s)
     if not tare or not calib:
         raise ReplayError(f"{path}: no tare or calibration frames (cut too early?)")
     ctl.tare(tare)
     ctl.calibrate(calib, hold_efforts_Nm=hold_efforts_Nm)
-    return [ctl.step(f) for f in frames if f.timestamp_s >= 0.0]
+    return [ctl.step(f) for f in handover]
 
 
 def _write_outputs(steps: Sequence[StepResult], model: Any, out: Path) -> dict[str, Any]:

@@ -305,22 +305,20 @@ def replay_steps(
     """Replay a recording through the core as it ran: tare on its tare frames, calibrate on
     its calibration frames with the recorded hold efforts, then step on every handover frame
     (with ``model``, or none as the training data were collected)."""
-    from letgo.recording import read_recording
+    from letgo.recording import phases, read_recording
 
     rec = read_recording(path)
     meta = rec.metadata
     trial = Trial.model_validate(meta["trial"])
     arming = Arming(trial, controller_config)  # armed when its approach stops, as it ran
     ctl = HandoverController(model=model, config=arming.initial())
-    tare = [f for f in rec.frames if f.timestamp_s < meta["tare_end_s"]]
-    calib = [f for f in rec.frames if meta["calibration_start_s"] <= f.timestamp_s < 0.0]
+    tare, calib, handover = phases(rec.frames, meta["tare_end_s"], meta["calibration_start_s"])
     ctl.tare(tare)
     ctl.calibrate(calib, hold_efforts_Nm=np.asarray(meta["hold_efforts_Nm"]))
     steps = []
-    for f in rec.frames:
-        if f.timestamp_s >= 0.0:
-            arming.before_step(ctl, f.timestamp_s)
-            steps.append(ctl.step(f))
+    for f in handover:
+        arming.before_step(ctl, f.timestamp_s)
+        steps.append(ctl.step(f))
     return trial, steps
 
 

@@ -3,8 +3,6 @@ what the core estimates (the fingertip forces, the pull), never for the core its
 
 from __future__ import annotations
 
-import math
-from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -14,6 +12,7 @@ from numpy.typing import NDArray
 from letgo.classifier import GaussianDirectionClassifier
 from letgo.controller import ControllerConfig
 from letgo.frames import SensorFrame
+from letgo.recording import phases
 from letgo.sim.fingertips import fingertip_kinematics
 from letgo.sim.handover import HandoverSim, TrialResult, run_trial
 from letgo.sim.scenario import Trial
@@ -69,10 +68,6 @@ class TrialTruth:
     receiver_B_N: NDArray[np.float64] = field(default_factory=lambda: np.zeros((0, 3)))
 
 
-def _between(frames: Sequence[SensorFrame], lo: float, hi: float) -> list[SensorFrame]:
-    return [f for f in frames if lo - 1e-9 <= f.timestamp_s < hi - 1e-9]
-
-
 def run_with_truth(
     trial: Trial,
     index: int,
@@ -97,9 +92,10 @@ def run_with_truth(
     if not result.held_at_calibration or not rows:
         return out
     m = rec.meta
-    out.tare = _between(rec.frames, -math.inf, m["tare_end_s"] + 1e-6)
-    out.calibration = _between(rec.frames, m["calibration_start_s"], 0.0)
-    out.handover = rec.frames[-len(rows) :]
+    out.tare, out.calibration, out.handover = phases(
+        rec.frames, m["tare_end_s"], m["calibration_start_s"]
+    )
+    assert len(out.handover) == len(rows)  # one truth row per handover frame
     out.hold_efforts_Nm = np.asarray(m["hold_efforts_Nm"], dtype=np.float64)
     out.force_E_N = np.array([r[0] for r in rows])
     out.base_R_tip = np.array([r[1] for r in rows])
