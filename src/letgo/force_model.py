@@ -365,7 +365,7 @@ class ForceModel:
         }
 
     def save(self, path: str | Path) -> None:
-        Path(path).write_text(json.dumps(self.to_json(), indent=1) + "\n")
+        _write_json(path, self.to_json())
 
     @classmethod
     def from_json(cls, data: Any, source: str = "force model") -> ForceModel:
@@ -385,11 +385,7 @@ class ForceModel:
 
     @classmethod
     def load(cls, path: str | Path) -> ForceModel:
-        try:
-            data = json.loads(Path(path).read_text())
-        except (OSError, json.JSONDecodeError) as exc:
-            raise ForceModelError(f"{path}: cannot read a force model: {exc}") from None
-        return cls.from_json(data, str(path))
+        return cls.from_json(_read_json(path), str(path))
 
 
 @dataclass(frozen=True)
@@ -421,15 +417,12 @@ class FingertipForceModels:
         }
 
     def save(self, path: str | Path) -> None:
-        Path(path).write_text(json.dumps(self.to_json(), indent=1) + "\n")
+        _write_json(path, self.to_json())
 
 
 def load_force_models(path: str | Path) -> ForceModel | FingertipForceModels:
     """A force model file: one model for every finger, or one per finger."""
-    try:
-        data = json.loads(Path(path).read_text())
-    except (OSError, json.JSONDecodeError) as exc:
-        raise ForceModelError(f"{path}: cannot read a force model: {exc}") from None
+    data = _read_json(path)
     if isinstance(data, dict) and data.get("format") == PER_FINGER_FORMAT:
         fingers = data.get("fingers")
         if not isinstance(fingers, dict) or set(fingers) != set(FINGERS):
@@ -439,6 +432,17 @@ def load_force_models(path: str | Path) -> ForceModel | FingertipForceModels:
             dict(data.get("meta", {})),
         )
     return ForceModel.from_json(data, str(path))
+
+
+def _read_json(path: str | Path) -> Any:
+    try:
+        return json.loads(Path(path).read_text())
+    except (OSError, json.JSONDecodeError) as exc:
+        raise ForceModelError(f"{path}: cannot read a force model: {exc}") from None
+
+
+def _write_json(path: str | Path, data: dict[str, Any]) -> None:
+    Path(path).write_text(json.dumps(data, indent=1) + "\n")
 
 
 def _checked_drops(recordings: Sequence[Recording]) -> list[NDArray[np.float64]]:
