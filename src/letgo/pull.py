@@ -79,6 +79,15 @@ class PullEstimate:
         return float(self.force_B_N @ u), float(np.sqrt(max(u @ self.force_cov_B_N2 @ u, 0.0)))
 
 
+def _moment_about_centre(p: NDArray[np.float64], f: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``sum_j (p_j - c) x f_j`` with ``c`` the mean of the ``p_j``."""
+    r = p - p.mean(axis=0)
+    # r x f by components: np.cross costs tens of microseconds on three rows.
+    return np.stack([r[:, 1] * f[:, 2] - r[:, 2] * f[:, 1],
+                     r[:, 2] * f[:, 0] - r[:, 0] * f[:, 2],
+                     r[:, 0] * f[:, 1] - r[:, 1] * f[:, 0]], axis=1).sum(axis=0)  # fmt: skip
+
+
 class PullEstimator:
     """``r`` and ``tau_r`` from the fingertip forces and frames (module docstring).
 
@@ -107,7 +116,7 @@ class PullEstimator:
         if not all(np.isfinite(s) and s >= 0 for s in sig):
             raise ValueError("standard deviations must be finite and non-negative")
         self.rest_load_B_N = f.sum(axis=0)
-        self.rest_moment_B_Nm = np.cross(p - p.mean(axis=0), f).sum(axis=0)
+        self.rest_moment_B_Nm = _moment_about_centre(p, f)
         self._sensor_var = np.array([force_sigma_shear_N**2, force_sigma_shear_N**2,
                                      force_sigma_normal_N**2])  # fmt: skip
         self._frame_var = frame_sigma_rad**2
@@ -126,12 +135,7 @@ class PullEstimator:
         if f.shape != p.shape or R.shape != (*f.shape, 3):
             raise ValueError("forces (n, 3), rotations (n, 3, 3), origins (n, 3) expected")
         force = self.rest_load_B_N - f.sum(axis=0)
-        r = p - p.mean(axis=0)
-        # r x f by components: np.cross costs tens of microseconds on three rows.
-        moment = np.stack([r[:, 1] * f[:, 2] - r[:, 2] * f[:, 1],
-                           r[:, 2] * f[:, 0] - r[:, 0] * f[:, 2],
-                           r[:, 0] * f[:, 1] - r[:, 1] * f[:, 0]], axis=1).sum(axis=0)  # fmt: skip
-        torque = self.rest_moment_B_Nm - moment
+        torque = self.rest_moment_B_Nm - _moment_about_centre(p, f)
         # sum_j R_j diag(var) R_j^T + var_theta (|f_j|^2 I - f_j f_j^T)
         cov = (R * self._sensor_var) @ R.transpose(0, 2, 1)
         cov = cov.sum(axis=0) + self._frame_var * (float((f * f).sum()) * np.eye(3) - f.T @ f)
