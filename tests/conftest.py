@@ -1,9 +1,10 @@
-"""Test helpers: the synthetic stream of :mod:`letgo.synthetic` (known fingertip forces), and
-where the real recordings are (``../shared``, beside the repo; tests skip when it is absent)."""
+"""Test helpers: the synthetic stream of :mod:`letgo.analysis.synthetic` (known fingertip
+forces), and where the real recordings are (``../shared``, beside the repo; tests skip when it
+is absent)."""
 
 from pathlib import Path
 
-from letgo.synthetic import (  # noqa: F401  (re-exported for the tests)
+from letgo.analysis.synthetic import (  # noqa: F401  (re-exported for the tests)
     GRASP_FORCE_E,
     PUSH_E,
     Q_PINCH,
@@ -26,7 +27,7 @@ RESULTS_MODEL = REPO / "docs" / "results" / "model.json"
 def record_pull(path: Path, direction: str, magnitude_N: float, seed: int = 1) -> Path:
     """Simulate one pull on the cube (onset 0.5 s, rise 0.3 s, 1.5 s long; no direction model,
     so nothing is released) and record it as ``letgo collect`` does."""
-    from letgo.recording import RecordingWriter
+    from letgo.io.recording import RecordingWriter
     from letgo.sim.handover import run_trial
     from letgo.sim.scenario import parse_scenario
 

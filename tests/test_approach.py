@@ -33,8 +33,8 @@ def test_the_receiver_waits_for_the_stop() -> None:
 
 
 def test_nothing_releases_before_the_stop_and_the_pull_after_it_is_handed_over() -> None:
-    from letgo.classifier import GaussianDirectionClassifier
-    from letgo.controller import ControllerConfig
+    from letgo.core.classifier import GaussianDirectionClassifier
+    from letgo.core.controller import ControllerConfig
     from letgo.sim.handover import run_trial
 
     pull = {"kind": "pull", "direction": "back", "magnitude": 3.0, "onset": 2.0,

@@ -10,14 +10,14 @@ import numpy as np
 import pytest
 
 from conftest import grasp_frames, perturbation_frames
-from letgo.calibration import Calibration
-from letgo.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
-from letgo.controller import ControllerConfig, HandoverController
-from letgo.evaluation import DecisionSequence, first_consistent, release_time
-from letgo.features import FEATURE_NAMES, FEATURE_SETS, FINGER_FEATURE_NAMES
-from letgo.release import ReleaseRule
+from letgo.analysis.evaluation import DecisionSequence, first_consistent, release_time
+from letgo.analysis.synthetic import train_synthetic_model
+from letgo.core.calibration import Calibration
+from letgo.core.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
+from letgo.core.controller import ControllerConfig, HandoverController
+from letgo.core.features import FEATURE_NAMES, FEATURE_SETS, FINGER_FEATURE_NAMES
+from letgo.core.release import ReleaseRule
 from letgo.sim.training import pull_direction
-from letgo.synthetic import train_synthetic_model
 
 DT = 0.01
 
@@ -298,7 +298,7 @@ def test_an_episode_identified_as_another_pull_never_releases_until_a_new_one() 
 def test_a_shorter_lock_dwell_locks_an_up_pull_held_for_less_than_t_th() -> None:
     """``lock_after_s``: up held 0.19 s, less than t_th, then back: the paper's dwell releases
     (above), a 0.15 s lock dwell holds, in the rule, the sequential rule and offline alike."""
-    from letgo.release import SequentialReleaseRule
+    from letgo.core.release import SequentialReleaseRule
 
     short = [(k * DT, "up") for k in range(20)] + [(0.20 + k * DT, "back") for k in range(40)]
     rule = ReleaseRule("back", 0.25, lock_on=("up",), lock_after_s=0.15)
@@ -328,7 +328,7 @@ def test_a_struck_frame_locks_the_episode_until_a_new_one() -> None:
     longer release, even once the reflex has ended and ``back`` holds for far longer than
     t_th (a bump can leave the object settled at an offset that reads as a pull); a new
     episode can. The same in the rule, the sequential rule and offline."""
-    from letgo.release import STRUCK, SequentialReleaseRule
+    from letgo.core.release import STRUCK, SequentialReleaseRule
 
     stream = (
         [(k * DT, "back") for k in range(5)]
@@ -362,7 +362,7 @@ def test_the_controller_locks_the_release_on_other_pulls_except_its_own(trained)
 
 
 def test_sequential_rule_accumulates_evidence_restarts_and_locks() -> None:
-    from letgo.release import SequentialReleaseRule
+    from letgo.core.release import SequentialReleaseRule
 
     classes = ("back", "up", "joint_grasp")
     strong = [0.0, -10.0, -10.0]  # 10 nats for back per frame: 2 nats per frame with m = 5
@@ -391,7 +391,7 @@ def test_sequential_rule_accumulates_evidence_restarts_and_locks() -> None:
 def test_the_controller_runs_the_sequential_rule_the_evaluation_replays(trained) -> None:
     """With ``release_rule="sequential"`` a back pull releases, others do not, and the offline
     rule over the frames of a never-releasing run releases on the same frame."""
-    from letgo.evaluation import sprt_release
+    from letgo.analysis.evaluation import sprt_release
 
     model, tare, calib = trained
     rng = np.random.default_rng(22)

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from letgo import biotac
-from letgo.biotac import (
+from letgo.core import biotac
+from letgo.core.biotac import (
     ELECTRODE_AREAS_M2,
     ELECTRODE_NORMALS,
     ELECTRODE_POSITIONS_M,

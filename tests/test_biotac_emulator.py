@@ -15,7 +15,7 @@ import pytest
 from numpy.typing import NDArray
 
 from conftest import REAL_DATA
-from letgo.biotac import ELECTRODE_NORMALS, ELECTRODE_POSITIONS_M, estimate_force
+from letgo.core.biotac import ELECTRODE_NORMALS, ELECTRODE_POSITIONS_M, estimate_force
 from letgo.sim.biotac_emulator import (
     CORE_RADIUS_M,
     BiotacEmulator,

@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from letgo.classifier import (
+from letgo.core.classifier import (
     DEFAULT_CLASSES,
     GaussianDirectionClassifier,
     ModelFileError,

@@ -143,7 +143,7 @@ def test_evaluate_on_a_collected_dataset_equals_simulating_it(tmp_path: Path) ->
 
 
 def test_evaluate_paper_runs_the_papers_method_throughout(tmp_path: Path) -> None:
-    from letgo.controller import ControllerConfig
+    from letgo.core.controller import ControllerConfig
     from letgo.sim.campaign import evaluate_scenarios
     from letgo.sim.protocol import protocol_scenario
 
@@ -167,7 +167,7 @@ def test_evaluate_paper_runs_the_papers_method_throughout(tmp_path: Path) -> Non
 def test_a_dataset_is_refused_under_other_effort_settings(tmp_path: Path, capsys) -> None:
     """A dataset collected with the paper's controller (no grip reflex) has other physics than
     letgo's defaults would give: evaluating it with them is refused, with --paper it runs."""
-    from letgo.controller import ControllerConfig
+    from letgo.core.controller import ControllerConfig
 
     model = train_model(training_scenario(seed=2, trials_per_class=2), ControllerConfig.paper())
     model.save(tmp_path / "m.json")

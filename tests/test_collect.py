@@ -7,9 +7,9 @@ from pathlib import Path
 
 import numpy as np
 
-from letgo.classifier import GaussianDirectionClassifier
 from letgo.cli import main
-from letgo.recording import read_recording
+from letgo.core.classifier import GaussianDirectionClassifier
+from letgo.io.recording import read_recording
 from letgo.sim.training import TRAINING_CLASSES, replay_steps
 
 

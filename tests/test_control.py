@@ -2,9 +2,9 @@
 
 import numpy as np
 
-from letgo.control import EffortController, effort_limits_vector
-from letgo.frames import JOINT_NAMES
-from letgo.kinematics import PINCH_POSE_RAD, ShadowHandKinematics, joint_vector
+from letgo.core.control import EffortController, effort_limits_vector
+from letgo.core.frames import JOINT_NAMES
+from letgo.core.kinematics import PINCH_POSE_RAD, ShadowHandKinematics, joint_vector
 
 KIN = ShadowHandKinematics()
 FK = KIN.fingertips(joint_vector(PINCH_POSE_RAD))

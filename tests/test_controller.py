@@ -13,11 +13,11 @@ import numpy as np
 import pytest
 
 from conftest import GRASP_FORCE_E, grasp_frames, make_frame, perturbation_frames, rest_frames
-from letgo.calibration import CalibrationError
-from letgo.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
-from letgo.controller import ControllerConfig, HandoverController, NotCalibratedError
-from letgo.faults import FaultKind
-from letgo.frames import JOINT_NAMES, FrameError, SensorFrame
+from letgo.core.calibration import CalibrationError
+from letgo.core.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
+from letgo.core.controller import ControllerConfig, HandoverController, NotCalibratedError
+from letgo.core.faults import FaultKind
+from letgo.core.frames import JOINT_NAMES, FrameError, SensorFrame
 
 DT = 0.01
 perturbation = perturbation_frames

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from letgo.evaluation import (
+from letgo.analysis.evaluation import (
     UNDECIDED,
     DecisionSequence,
     clopper_pearson_upper,
@@ -105,7 +105,7 @@ def test_sprt_needs_evidence_in_proportion_to_alpha() -> None:
 
 
 def test_the_report_counts_premature_sequence_releases_not_their_rate() -> None:
-    from letgo.report import build_report
+    from letgo.analysis.report import build_report
 
     early = seq("sequence", ["back"] * 40 + [None] * 50 + ["back"] * 40, onset=0.9, must=True)
     clean = [
@@ -130,7 +130,7 @@ def _bump(magnitude_N: float, limit_N: float, dropped: bool, direction: str) -> 
 
 
 def test_the_report_sets_bumps_against_the_grasps_friction_limit(tmp_path) -> None:
-    from letgo.report import build_report, write_report
+    from letgo.analysis.report import build_report, write_report
 
     bumps = [
         _bump(3.0, 6.0, False, "up"),

@@ -3,12 +3,12 @@
 import numpy as np
 import pytest
 
-from letgo.events import (
+from letgo.core.events import (
     LoadForceChangeDetector,
     half_window_differences,
     steady_state_covariance,
 )
-from letgo.window import TimeWindow
+from letgo.core.window import TimeWindow
 
 
 def test_window_is_time_based_and_splits_in_equal_halves() -> None:

@@ -14,8 +14,8 @@ from pathlib import Path
 
 import pytest
 
-from letgo.classifier import GaussianDirectionClassifier
 from letgo.cli import main
+from letgo.core.classifier import GaussianDirectionClassifier
 from letgo.execution import BackendError, ProcessExecutor, RayExecutor, make_executor
 from letgo.sim.campaign import run_scenario
 from letgo.sim.scenario import Scenario, parse_scenario

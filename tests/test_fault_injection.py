@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from conftest import GRASP_FORCE_E, RESULTS_MODEL, make_frame
-from letgo.classifier import GaussianDirectionClassifier
+from letgo.core.classifier import GaussianDirectionClassifier
 from letgo.sim.fault_injection import FaultInjector
 from letgo.sim.handover import run_trial
 from letgo.sim.scenario import Fault, ScenarioError, parse_scenario

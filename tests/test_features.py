@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from letgo.features import (
+from letgo.core.features import (
     FEATURE_NAMES,
     ConstantVelocityKalmanFilter,
     angle_deviation,
@@ -91,7 +91,7 @@ def test_steady_state_shortcut_is_exact() -> None:
 
 
 def test_contact_geometry_augmentation_rotates_and_scales_each_finger() -> None:
-    from letgo.features import FINGER_FEATURE_NAMES, augment_contact_geometry
+    from letgo.core.features import FINGER_FEATURE_NAMES, augment_contact_geometry
 
     rng = np.random.default_rng(0)
     X = rng.normal(size=(50, len(FINGER_FEATURE_NAMES)))
@@ -126,7 +126,7 @@ def test_contact_geometry_augmentation_rotates_and_scales_each_finger() -> None:
 
 
 def test_models_of_the_fingers_set_are_trained_on_augmented_samples() -> None:
-    from letgo.controller import ControllerConfig
+    from letgo.core.controller import ControllerConfig
     from letgo.sim.training import fit_model
 
     rng = np.random.default_rng(1)

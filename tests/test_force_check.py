@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from letgo.force_model import ForceModel, tare
+from letgo.core.force_model import ForceModel, tare
 from letgo.sim.biotac_emulator import BiotacEmulatorParams
 from letgo.sim.force_check import (
     BIOTAC_FT_PARAMS,

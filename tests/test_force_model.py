@@ -1,5 +1,5 @@
-"""The learnt 3-D fingertip force (letgo.force_model, letgo force ...), on synthetic data and on
-the real BioTAC + force-sensor recordings of ../shared (skipped when absent)."""
+"""The learnt 3-D fingertip force (letgo.core.force_model, letgo force ...), on synthetic data and
+on the real BioTAC + force-sensor recordings of ../shared (skipped when absent)."""
 
 from __future__ import annotations
 
@@ -11,10 +11,9 @@ import numpy as np
 import pytest
 
 from conftest import REAL_DATA
-from letgo.biotac import ELECTRODE_POSITIONS_M
 from letgo.cli import main
-from letgo.force_io import read_recording
-from letgo.force_model import (
+from letgo.core.biotac import ELECTRODE_POSITIONS_M
+from letgo.core.force_model import (
     MIRROR_PERMUTATION,
     ForceModel,
     ForceModelError,
@@ -22,9 +21,10 @@ from letgo.force_model import (
     frame_from_symmetry,
     linear_response,
 )
-from letgo.force_model import (
+from letgo.core.force_model import (
     SHIPPED_MODEL as SHIPPED,
 )
+from letgo.io.force_io import read_recording
 
 FT = REAL_DATA / "biotac_ft"
 needs_ft = pytest.mark.skipif(
@@ -276,8 +276,8 @@ def test_force_report_runs_on_two_sensors(tmp_path) -> None:
 
 def test_the_controller_runs_on_the_shipped_learnt_force() -> None:
     from conftest import grasp_frames, rest_frames
-    from letgo.controller import ControllerConfig, HandoverController
-    from letgo.force_model import SHIPPED_MODEL
+    from letgo.core.controller import ControllerConfig, HandoverController
+    from letgo.core.force_model import SHIPPED_MODEL
 
     model = ForceModel.load(SHIPPED_MODEL)
     assert len(model.meta["fitted_on"]) == 2
@@ -324,8 +324,8 @@ def features_of(model: ForceModel, drops: np.ndarray) -> np.ndarray:
 
 def test_one_model_per_finger_round_trips_and_runs_in_the_controller(tmp_path) -> None:
     from conftest import grasp_frames, rest_frames
-    from letgo.controller import ControllerConfig, HandoverController
-    from letgo.force_model import FingertipForceModels, load_force_models
+    from letgo.core.controller import ControllerConfig, HandoverController
+    from letgo.core.force_model import FingertipForceModels, load_force_models
 
     models = []
     for k, angle in enumerate((0.0, 10.0, -10.0)):  # three sensors, each its own fit

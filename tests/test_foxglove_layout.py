@@ -11,9 +11,9 @@ from typing import Any
 
 import numpy as np
 
-from letgo import messages as msgs
-from letgo.controller import StepResult
-from letgo.frames import SensorFrame
+from letgo.core.controller import StepResult
+from letgo.core.frames import SensorFrame
+from letgo.io import messages as msgs
 from letgo.sim.training import TRAINING_CLASSES
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from letgo.controller import ControllerConfig
+from letgo.core.controller import ControllerConfig
 from letgo.sim.handover import run_trial
 from letgo.sim.scenario import parse_scenario
 

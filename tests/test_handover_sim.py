@@ -11,8 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from letgo.classifier import GaussianDirectionClassifier
-from letgo.controller import ControllerConfig
+from letgo.core.classifier import GaussianDirectionClassifier
+from letgo.core.controller import ControllerConfig
 from letgo.execution import ProcessExecutor
 from letgo.sim.campaign import run_scenario, write_results
 from letgo.sim.demo import run_demo

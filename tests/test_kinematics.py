@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from letgo.frames import JOINT_NAMES
-from letgo.kinematics import (
+from letgo.core.frames import JOINT_NAMES
+from letgo.core.kinematics import (
     PINCH_POSE_RAD,
     HandKinematics,
     ShadowHandKinematics,
@@ -84,7 +84,7 @@ def test_rejects_wrong_shape() -> None:
 
 @pytest.mark.parametrize("seed", range(5))
 def test_mujoco_compiled_kinematics_equals_numpy_reference(seed: int) -> None:
-    from letgo.kinematics_mj import MujocoHandKinematics
+    from letgo.core.kinematics_mj import MujocoHandKinematics
 
     mj = MujocoHandKinematics()
     assert mj.finger_joints == KIN.finger_joints
@@ -103,8 +103,8 @@ def test_mujoco_compiled_kinematics_equals_numpy_reference(seed: int) -> None:
 def test_both_kinematics_give_the_tables_joint_ranges() -> None:
     """The core's joint-range fault reads them: MuJoCo's own ``jnt_range`` would hold the
     table's radians read as degrees."""
-    from letgo.kinematics import SHADOW_LINKS, ShadowHandKinematics
-    from letgo.kinematics_mj import MujocoHandKinematics
+    from letgo.core.kinematics import SHADOW_LINKS, ShadowHandKinematics
+    from letgo.core.kinematics_mj import MujocoHandKinematics
 
     table = np.array([link.range_rad for link in SHADOW_LINKS])
     np.testing.assert_array_equal(MujocoHandKinematics().joint_ranges_rad, table)

@@ -1,4 +1,6 @@
-"""One-way imports: the core never imports the tools, the simulator or the command line."""
+"""One-way imports between the layers the folders show: ``letgo.core`` imports only the core;
+``letgo.io`` the core and IO; ``letgo.analysis`` those and ``letgo.ros1.bridge`` (message
+conversion, no middleware); nothing of them imports the simulator or the command line."""
 
 import ast
 from pathlib import Path
@@ -6,17 +8,13 @@ from pathlib import Path
 import letgo
 
 PKG = Path(letgo.__file__).parent
-CORE = {
-    "frames", "biotac", "kinematics", "kinematics_mj", "window", "events", "features",
-    "classifier", "release", "control", "calibration", "faults", "controller", "force_model",
-    "pull",
-}  # fmt: skip
-ABOVE_CORE = (
-    "letgo.sim", "letgo.cli", "letgo.bench", "letgo.plots", "letgo.synthetic", "letgo.evaluation",
-    "letgo.report", "letgo.recording", "letgo.replay", "letgo.messages", "letgo.sinks",
-    "letgo.live", "letgo.ros1", "letgo.execution", "letgo.force_io", "letgo.force_report",
-)  # fmt: skip
 MIDDLEWARE = ("rospy", "genpy", "actionlib", "std_msgs", "sensor_msgs", "std_srvs")
+ALLOWED = {
+    "core": ("letgo.core",),
+    "io": ("letgo.core", "letgo.io"),
+    "analysis": ("letgo.core", "letgo.io", "letgo.analysis", "letgo.ros1.bridge"),
+}
+TOP_LEVEL = {"__init__", "__main__", "cli", "execution"}
 
 
 def imports_of(path: Path) -> set[str]:
@@ -29,13 +27,17 @@ def imports_of(path: Path) -> set[str]:
     return names
 
 
-def test_core_modules_import_only_the_core() -> None:
-    for name in sorted(CORE):
-        bad = {m for m in imports_of(PKG / f"{name}.py") if m.startswith(ABOVE_CORE + MIDDLEWARE)}
-        assert not bad, f"letgo.{name} imports {bad}"
+def test_each_layer_imports_only_the_layers_below() -> None:
+    for layer, allowed in ALLOWED.items():
+        files = sorted((PKG / layer).glob("*.py"))
+        assert len(files) > 2, f"letgo.{layer} is missing"
+        for path in files:
+            names = imports_of(path)
+            bad = {m for m in names if m.startswith("letgo.") and not m.startswith(allowed)}
+            bad |= {m for m in names if m.startswith(MIDDLEWARE)}
+            assert not bad, f"letgo.{layer}.{path.stem} imports {bad}"
 
 
 def test_every_module_is_placed_in_a_layer() -> None:
-    modules = {p.stem for p in PKG.glob("*.py")} - {"__init__", "__main__"}
-    known = CORE | {m.split(".")[1] for m in ABOVE_CORE}
-    assert modules <= known, f"unplaced modules: {modules - known}"
+    loose = {p.stem for p in PKG.glob("*.py")} - TOP_LEVEL
+    assert not loose, f"modules outside a layer: {loose}"

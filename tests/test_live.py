@@ -18,10 +18,10 @@ import numpy as np
 import pytest
 from mcap.records import Schema
 
-from letgo import messages as msgs
-from letgo.frames import SensorFrame
-from letgo.live import LiveView
-from letgo.sinks import Tee
+from letgo.core.frames import SensorFrame
+from letgo.io import messages as msgs
+from letgo.io.live import LiveView
+from letgo.io.sinks import Tee
 
 websockets = pytest.importorskip("websockets")
 decoder = pytest.importorskip("mcap_ros2.decoder")
@@ -158,7 +158,7 @@ def test_the_live_view_sends_the_recordings_bytes(view: LiveView, tmp_path: Any)
     """A tee feeds a recording and the live view: the same messages, byte for byte."""
     from mcap.reader import make_reader
 
-    from letgo.recording import RecordingWriter
+    from letgo.io.recording import RecordingWriter
 
     path = tmp_path / "tee.mcap"
     topics = ["/rh/tactile", "/joint_states", "/receiver/wrench"]

@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 from letgo.cli import main
-from letgo.recording import read_recording
+from letgo.io.recording import read_recording
 from test_live import connect_when_up
 
 websockets = pytest.importorskip("websockets")

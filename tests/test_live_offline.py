@@ -7,10 +7,10 @@ from __future__ import annotations
 import pytest
 
 from conftest import RESULTS_MODEL
-from letgo.classifier import GaussianDirectionClassifier
-from letgo.controller import RETURNING, ControllerConfig
-from letgo.evaluation import release_time
-from letgo.release import STRUCK
+from letgo.analysis.evaluation import release_time
+from letgo.core.classifier import GaussianDirectionClassifier
+from letgo.core.controller import RETURNING, ControllerConfig
+from letgo.core.release import STRUCK
 from letgo.sim.campaign import evaluate_scenarios
 from letgo.sim.outcomes import live_report
 from letgo.sim.protocol import protocol_scenario

@@ -82,8 +82,8 @@ def test_simulate_writes_every_trial_then_fails_on_errors(tmp_path: Path, capsys
 
 
 def test_a_receiver_who_insists_is_handed_the_object_and_the_force_is_recorded() -> None:
-    from letgo.classifier import GaussianDirectionClassifier
-    from letgo.controller import ControllerConfig
+    from letgo.core.classifier import GaussianDirectionClassifier
+    from letgo.core.controller import ControllerConfig
     from letgo.sim.handover import run_trial
     from letgo.sim.outcomes import insist_measures
 

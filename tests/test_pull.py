@@ -1,4 +1,4 @@
-"""The receiver's pull from the fingertip forces (letgo.pull): the balance of forces on the
+"""The receiver's pull from the fingertip forces (letgo.core.pull): the balance of forces on the
 object, its uncertainty, and the physics in the simulator."""
 
 from __future__ import annotations
@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from letgo.pull import PullEstimator
+from letgo.core.pull import PullEstimator
 
 
 def _random_rotations(rng: np.random.Generator, n: int) -> np.ndarray:

@@ -5,9 +5,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from letgo.classifier import GaussianDirectionClassifier
 from letgo.cli import _config, build_parser, main
-from letgo.force_model import FingertipForceModels, load_force_models
+from letgo.core.classifier import GaussianDirectionClassifier
+from letgo.core.force_model import FingertipForceModels, load_force_models
 from letgo.sim.handover import run_trial
 from letgo.sim.scenario import parse_scenario
 from letgo.sim.sensor_fit import SIMULATED_FORCE_MODELS

@@ -23,7 +23,7 @@ from numpy.typing import NDArray
 from scipy.spatial.transform import Rotation
 
 from conftest import REAL_DATA
-from letgo.biotac import estimate_force
+from letgo.core.biotac import estimate_force
 from real_data import FingerLog, load_log, parse_text
 
 DATA_DIR = REAL_DATA / "robotic_finger"

@@ -21,11 +21,11 @@ from mcap.reader import make_reader
 from mcap.writer import Writer
 
 from conftest import REAL_DATA, grasp_frames, perturbation_frames, rest_frames
-from letgo import messages as msgs
-from letgo import recording as rec
-from letgo.frames import SensorFrame
-from letgo.messages import MessageError
-from letgo.recording import (
+from letgo.core.frames import SensorFrame
+from letgo.io import messages as msgs
+from letgo.io import recording as rec
+from letgo.io.messages import MessageError
+from letgo.io.recording import (
     RecordingError,
     RecordingWriter,
     TruncatedRecordingWarning,
@@ -198,8 +198,8 @@ def test_decisions_and_wrenches_round_trip(full_recording: Path, frames: list) -
 
 
 def test_write_step_records_the_core_output(tmp_path: Path) -> None:
-    from letgo.controller import HandoverController
-    from letgo.synthetic import train_synthetic_model
+    from letgo.analysis.synthetic import train_synthetic_model
+    from letgo.core.controller import HandoverController
 
     model, tare, calib = train_synthetic_model(seed=0, trials_per_class=2)
     ctl = HandoverController(model=model)
@@ -483,8 +483,8 @@ _CHILD = textwrap.dedent(
     """
     import sys, time
     import numpy as np
-    from letgo.frames import SensorFrame
-    from letgo.recording import RecordingWriter
+    from letgo.core.frames import SensorFrame
+    from letgo.io.recording import RecordingWriter
 
     def frame(k):
         pdc = 1000.0 + np.array([k % 97, k % 89, k % 83])
@@ -715,7 +715,7 @@ def test_reads_format_version_1(tmp_path: Path, frames: list[SensorFrame]) -> No
     encoder = msgs.MessageEncoder()
     path = tmp_path / "v1.mcap"
     with path.open("wb") as f:
-        w = start_mcap(f, "letgo 0.1.0 (letgo.recording)", "1")
+        w = start_mcap(f, "letgo 0.1.0 (letgo.io.recording)", "1")
         ids = {}
         for topic, msgtype, text in (
             ("/rh/tactile", msgs.BIOTAC_ALL, msgs.schema_text(msgs.BIOTAC_ALL)),

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from letgo.release import ReleaseRule
+from letgo.core.release import ReleaseRule
 
 
 def test_fires_at_t_star_plus_t_th_and_not_one_frame_before() -> None:

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from conftest import REAL_DATA, RESULTS_MODEL, record_pull
-from letgo.replay import ReplayError, read_tactile_bag, replay_bag, replay_recording
+from letgo.analysis.replay import ReplayError, read_tactile_bag, replay_bag, replay_recording
 
 SHADOW_BAGS = REAL_DATA / "shadow_biotac_bags"
 
@@ -101,7 +101,7 @@ def test_truncated_bag_reads_partially(tmp_path: Path) -> None:
 
 def test_replay_of_a_letgo_recording(tmp_path: Path) -> None:
     path = record_pull(tmp_path / "trial.mcap", "front", 2.0)
-    from letgo.recording import read_recording
+    from letgo.io.recording import read_recording
 
     n_handover = sum(f.timestamp_s >= 0.0 for f in read_recording(path).frames)
     out = tmp_path / "out"
@@ -129,8 +129,8 @@ def _bag_from_recording(mcap: Path, bag: Path) -> None:
     from rosbags.rosbag1 import Writer
     from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
-    from letgo.frames import JOINT_NAMES
-    from letgo.recording import read_recording
+    from letgo.core.frames import JOINT_NAMES
+    from letgo.io.recording import read_recording
 
     rec = read_recording(mcap)
     store = get_typestore(Stores.ROS1_NOETIC)
@@ -169,8 +169,8 @@ def _bag_from_recording(mcap: Path, bag: Path) -> None:
 
 
 def test_a_stream_bag_runs_the_whole_core_as_its_mcap_does(tmp_path: Path) -> None:
-    from letgo.classifier import GaussianDirectionClassifier
-    from letgo.replay import replay_bag_stream
+    from letgo.analysis.replay import replay_bag_stream
+    from letgo.core.classifier import GaussianDirectionClassifier
 
     mcap = record_pull(tmp_path / "trial.mcap", "back", 4.0)
     bag = tmp_path / "trial.bag"

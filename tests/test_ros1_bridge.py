@@ -5,7 +5,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from letgo.frames import JOINT_NAMES
+from letgo.core.frames import JOINT_NAMES
 from letgo.ros1.bridge import (
     EFFORT_CONTROLLERS,
     BridgeError,

@@ -25,9 +25,9 @@ import numpy as np
 import pytest
 
 from conftest import REPO, RESULTS_MODEL, record_pull
-from letgo.classifier import GaussianDirectionClassifier
-from letgo.recording import read_recording
-from letgo.replay import replay_recording
+from letgo.analysis.replay import replay_recording
+from letgo.core.classifier import GaussianDirectionClassifier
+from letgo.io.recording import read_recording
 
 MODEL = RESULTS_MODEL
 PULL_ONSET_S = 0.5

@@ -9,8 +9,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from letgo.frames import FINGERS, JOINT_NAMES
-from letgo.kinematics import (
+from letgo.core.frames import FINGERS, JOINT_NAMES
+from letgo.core.kinematics import (
     DISTAL_P_TIP_M,
     FINGER_DISTAL_BODY,
     SHADOW_LINKS,
@@ -118,7 +118,7 @@ def test_model_chain_matches_the_shadow_hand_document() -> None:
         np.testing.assert_allclose(j.range, [float(x) for x in rng.split("..")], atol=1e-12)
 
 
-# (b) MuJoCo kinematics = letgo.kinematics -----------------------------------------------------
+# (b) MuJoCo kinematics = letgo.core.kinematics ------------------------------------------------
 
 
 @pytest.mark.parametrize("seed", range(6))

@@ -12,9 +12,9 @@ import numpy as np
 import pytest
 from mcap.reader import make_reader
 
-from letgo import messages as msgs
 from letgo.cli import main
-from letgo.recording import read_recording
+from letgo.io import messages as msgs
+from letgo.io.recording import read_recording
 
 MODEL = Path(__file__).resolve().parents[1] / "docs" / "results" / "model.json"
 """The campaign's model (docs/results): trained on simulated cube trials."""

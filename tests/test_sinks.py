@@ -6,8 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from letgo.frames import SensorFrame
-from letgo.sinks import Paced, Tee
+from letgo.core.frames import SensorFrame
+from letgo.io.sinks import Paced, Tee
 
 
 class Calls:

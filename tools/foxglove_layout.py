@@ -19,9 +19,9 @@ import json
 from pathlib import Path
 from typing import Any
 
-from letgo.controller import ControllerConfig
-from letgo.frames import FINGERS
-from letgo.messages import DECISION_TOPIC, POSTERIOR_TOPIC, contact_force_topic
+from letgo.core.controller import ControllerConfig
+from letgo.core.frames import FINGERS
+from letgo.io.messages import DECISION_TOPIC, POSTERIOR_TOPIC, contact_force_topic
 from letgo.sim.training import TRAINING_CLASSES
 
 OUT = Path(__file__).resolve().parents[1] / "docs" / "foxglove" / "letgo-layout.json"

@@ -29,10 +29,10 @@ from pathlib import Path
 
 import numpy as np
 
-from letgo.classifier import GaussianDirectionClassifier
-from letgo.controller import ControllerConfig, HandoverController
-from letgo.frames import JOINT_NAMES
-from letgo.kinematics import ShadowHandKinematics
+from letgo.core.classifier import GaussianDirectionClassifier
+from letgo.core.controller import ControllerConfig, HandoverController
+from letgo.core.frames import JOINT_NAMES
+from letgo.core.kinematics import ShadowHandKinematics
 from letgo.sim import handover
 from letgo.sim.campaign import trial_seeds
 from letgo.sim.fault_campaign import campaign_trials

@@ -24,7 +24,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import least_squares
 
-from letgo.kinematics import PINCH_POSE_RAD, ShadowHandKinematics, joint_vector
+from letgo.core.kinematics import PINCH_POSE_RAD, ShadowHandKinematics, joint_vector
 from letgo.sim.fingertips import HandIndex, fingertip_kinematics
 from letgo.sim.hand_model import FOREARM_POS_M, TIP_GEOM, TIP_RADIUS_M, WORLD_R_BASE
 from letgo.sim.objects import OBJECT_GEOM, OBJECT_JOINT, ObjectSpec

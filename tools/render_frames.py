@@ -28,7 +28,7 @@ import numpy as np
 from matplotlib.axes import Axes
 from numpy.typing import NDArray
 
-from letgo.frames import FINGERS
+from letgo.core.frames import FINGERS
 from letgo.sim.hand_model import BASE_BODY, TIP_SITE, add_camera
 from letgo.sim.objects import OBJECT_BODY
 from letgo.sim.scene import build_scene_spec, reset_to_grasp

@@ -4,7 +4,7 @@ The core runs Algorithm 1 of Gómez Eguíluz et al., "Reliable robotic handovers
 sensing", one sensor frame at a time: BioTAC forces (Eq. 3-5), load-force change events
 (Eq. 6), Kalman-filtered force-direction features, a recursive Bayes classifier (Eq. 7-8), the
 ``t_th`` release rule and the effort law (Eq. 2). Start with
-:class:`letgo.controller.HandoverController`.
+:class:`letgo.core.controller.HandoverController`.
 """
 
 __version__ = "0.1.0"

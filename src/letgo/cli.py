@@ -22,7 +22,7 @@ def _cmd_bench(args: argparse.Namespace) -> int:
             for k, v in result.items():
                 print(f"{k}: {v}")
         return 0
-    from letgo.bench import bench_core
+    from letgo.analysis.bench import bench_core
 
     result = bench_core(args.frames, args.seed, config=_config(args))
     if args.json:
@@ -62,7 +62,7 @@ def _progress(description: str):
 def _start_live_view(args: argparse.Namespace):
     """The live view of ``--foxglove``, once a viewer subscribes (or ``--foxglove-wait`` has
     passed); None if the port cannot be had."""
-    from letgo.live import LiveView
+    from letgo.io.live import LiveView
 
     try:
         view = LiveView(args.foxglove_port)
@@ -89,7 +89,7 @@ def _config(args: argparse.Namespace):
     ``[up, down]``, ``sequential``)."""
     import yaml
 
-    from letgo.controller import ControllerConfig
+    from letgo.core.controller import ControllerConfig
 
     if getattr(args, "paper", False):
         base = ControllerConfig.paper()
@@ -126,7 +126,7 @@ def _executor(args: argparse.Namespace) -> Executor:
 
 
 def _load_model(path: str | None, config, executor: Executor):
-    from letgo.classifier import GaussianDirectionClassifier
+    from letgo.core.classifier import GaussianDirectionClassifier
     from letgo.sim.demo import default_model
 
     if path is not None:
@@ -297,8 +297,8 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
 
     from rich.console import Console
 
-    from letgo.classifier import GaussianDirectionClassifier
-    from letgo.report import build_report, write_report
+    from letgo.analysis.report import build_report, write_report
+    from letgo.core.classifier import GaussianDirectionClassifier
     from letgo.sim.campaign import evaluate_dataset, evaluate_scenarios
     from letgo.sim.outcomes import LIVE_HEADLINE, live_report, trial_rows
     from letgo.sim.scenario import load_scenario
@@ -444,7 +444,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
 def _cmd_replay(args: argparse.Namespace) -> int:
     from pathlib import Path
 
-    from letgo.replay import ReplayError, replay_bag, replay_bag_stream, replay_recording
+    from letgo.analysis.replay import ReplayError, replay_bag, replay_bag_stream, replay_recording
 
     path = Path(args.recording)
     try:
@@ -456,7 +456,7 @@ def _cmd_replay(args: argparse.Namespace) -> int:
                     print("without --calibrate a bag gets the estimator only", file=sys.stderr)
                 summary = replay_bag(path, Path(args.out), args.tactile_topic)
             else:
-                from letgo.classifier import GaussianDirectionClassifier
+                from letgo.core.classifier import GaussianDirectionClassifier
 
                 model = GaussianDirectionClassifier.load(args.model) if args.model else None
                 summary = replay_bag_stream(
@@ -466,13 +466,13 @@ def _cmd_replay(args: argparse.Namespace) -> int:
         elif path.suffix == ".mcap":
             model = None
             if args.model:
-                from letgo.classifier import GaussianDirectionClassifier
+                from letgo.core.classifier import GaussianDirectionClassifier
 
                 model = GaussianDirectionClassifier.load(args.model)
             if not args.foxglove:
                 summary = replay_recording(path, model, Path(args.out))
             else:
-                from letgo.sinks import Paced
+                from letgo.io.sinks import Paced
 
                 live = _start_live_view(args)
                 if live is None:
@@ -492,14 +492,14 @@ def _cmd_replay(args: argparse.Namespace) -> int:
 
 def _cmd_force(args: argparse.Namespace) -> int:
     """``letgo force fit|predict|report`` (docs/force/README.md)."""
-    from letgo.force_io import (
+    from letgo.core.force_model import ForceModel, ForceModelError, tare
+    from letgo.io.force_io import (
         ForceFileError,
         read_electrodes,
         read_recording,
         read_rest,
         write_forces,
     )
-    from letgo.force_model import ForceModel, ForceModelError, tare
 
     try:
         if args.action == "fit":
@@ -523,7 +523,7 @@ def _cmd_force(args: argparse.Namespace) -> int:
             write_forces(args.out, model.predict_sensor(read_electrodes(args.data), rest))
             print(f"forces in the force sensor's convention: {args.out}")
         else:
-            from letgo.force_report import main as report_main
+            from letgo.analysis.force_report import main as report_main
 
             return report_main(args.data_dir, args.out)
     except (ForceFileError, ForceModelError) as exc:

@@ -3,7 +3,7 @@
 * ``sr_robot_msgs/BiotacAll`` -> PDC ``(3,)`` and electrodes ``(3, 19)`` of the paper's fingers
   TH, FF, MF (slots 4, 0, 1 of FF, MF, RF, LF, TH).
 * ``sensor_msgs/JointState`` (names ``rh_FFJ1`` ...) -> joint angles in the order of
-  :data:`letgo.frames.JOINT_NAMES`.
+  :data:`letgo.core.frames.JOINT_NAMES`.
 * The core's 15 joint efforts -> one command per Shadow effort controller
   (``/sh_rh_<joint>_effort_controller/command``). The hand drives FFJ1 and FFJ2 (MFJ1, MFJ2) by
   one tendon, the controller ``ffj0`` (``mfj0``): an ideal coupled tendon puts the same torque
@@ -20,8 +20,8 @@ from typing import Any, Final
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.frames import JOINT_NAMES, N_ELECTRODES, N_JOINTS
-from letgo.messages import BIOTAC_ALL_SLOTS, SLOT_OF_FINGER
+from letgo.core.frames import JOINT_NAMES, N_ELECTRODES, N_JOINTS
+from letgo.io.messages import BIOTAC_ALL_SLOTS, SLOT_OF_FINGER
 
 EFFORT_CONTROLLERS: Final[dict[str, tuple[str, ...]]] = {
     "ffj0": ("FFJ1", "FFJ2"),
@@ -90,7 +90,7 @@ class JointStateMap:
         return self._index
 
     def positions_rad(self, names: Sequence[str], position: Sequence[float]) -> NDArray[np.float64]:
-        """Joint angles ``(15,)`` in :data:`letgo.frames.JOINT_NAMES` order."""
+        """Joint angles ``(15,)`` in :data:`letgo.core.frames.JOINT_NAMES` order."""
         idx = self._lookup(names)
         if len(position) != len(names):
             raise BridgeError(f"JointState has {len(names)} names but {len(position)} positions")

@@ -49,12 +49,12 @@ from typing import Any
 
 import numpy as np
 
-from letgo.calibration import CalibrationError
-from letgo.classifier import GaussianDirectionClassifier
-from letgo.controller import ControllerConfig, HandoverController, StepResult, covered_s
-from letgo.faults import Fault, FaultKind
-from letgo.frames import FINGERS, JOINT_NAMES, FrameError, SensorFrame
-from letgo.messages import (
+from letgo.core.calibration import CalibrationError
+from letgo.core.classifier import GaussianDirectionClassifier
+from letgo.core.controller import ControllerConfig, HandoverController, StepResult, covered_s
+from letgo.core.faults import Fault, FaultKind
+from letgo.core.frames import FINGERS, JOINT_NAMES, FrameError, SensorFrame
+from letgo.io.messages import (
     CONTACT_FORCE_TOPIC_PREFIX,
     DECISION_TOPIC,
     FINGERTIP_FRAME_IDS,
@@ -62,7 +62,7 @@ from letgo.messages import (
     POSTERIOR_TOPIC,
     TACTILE_TOPIC,
 )
-from letgo.recording import RecordingWriter
+from letgo.io.recording import RecordingWriter
 from letgo.ros1.bridge import (
     DEFAULT_EFFORT_TOPIC,
     EFFORT_CONTROLLERS,
@@ -178,7 +178,7 @@ class HandoverNode:
             goal).
         record_dir: if given, one MCAP recording per calibrated grasp is written there, in the
             format of ``letgo collect`` (``letgo replay`` replays it).
-        foxglove_port: if given, a Foxglove live view (:class:`letgo.live.LiveView`, on
+        foxglove_port: if given, a Foxglove live view (:class:`letgo.io.live.LiveView`, on
             127.0.0.1, 0 for a free port) streams every frame and step with the recordings'
             channels; it starts with the first tactile message (its time base).
     """
@@ -434,7 +434,7 @@ class HandoverNode:
         if self._origin is None:
             self._origin = stamp
             if self._foxglove_port is not None:
-                from letgo.live import LiveView
+                from letgo.io.live import LiveView
 
                 self.live = LiveView(self._foxglove_port, time_base_ns=stamp.to_nsec())
                 self._rospy.loginfo(f"letgo: Foxglove live view on {self.live.url}")

@@ -26,8 +26,8 @@ from typing import Any
 
 import numpy as np
 
-from letgo.frames import JOINT_NAMES, SensorFrame
-from letgo.messages import (
+from letgo.core.frames import JOINT_NAMES, SensorFrame
+from letgo.io.messages import (
     BIOTAC_ALL_SLOTS,
     CONTACT_FORCE_TOPIC_PREFIX,
     DECISION_TOPIC,
@@ -36,7 +36,7 @@ from letgo.messages import (
     SLOT_OF_FINGER,
     TACTILE_TOPIC,
 )
-from letgo.recording import read_recording
+from letgo.io.recording import read_recording
 from letgo.ros1.bridge import DEFAULT_EFFORT_TOPIC, EFFORT_CONTROLLERS
 
 

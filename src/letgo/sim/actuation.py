@@ -58,7 +58,7 @@ ACTUATION: Final[MappingProxyType[str, JointActuation]] = MappingProxyType(
         "THJ1": _FINGER,
     }
 )
-"""Per joint (names of :data:`letgo.frames.JOINT_NAMES`): torque limit and servo gains."""
+"""Per joint (names of :data:`letgo.core.frames.JOINT_NAMES`): torque limit and servo gains."""
 
 WRIST_JOINTS: Final[tuple[str, ...]] = ("WRJ2", "WRJ1")
 """Joints always held by position servos."""

@@ -5,7 +5,7 @@ from __future__ import annotations
 import time
 from typing import Any
 
-from letgo.controller import ControllerConfig
+from letgo.core.controller import ControllerConfig
 from letgo.sim.handover import run_trial
 from letgo.sim.scenario import parse_scenario
 

@@ -5,14 +5,14 @@ the simulator's forward sensor model: from the contact state of one fingertip (p
 normal and tangential force, optionally per-electrode penetration depths from MuJoCo's
 ``tactile`` sensor) it produces what a BioTAC would report. It never encodes the answer: the
 force can only be recovered from the counts by the same estimator as on real data
-(:func:`letgo.biotac.estimate_force`), with rest levels measured from no-contact frames.
+(:func:`letgo.core.biotac.estimate_force`), with rest levels measured from no-contact frames.
 
 Every number of the model is a field of :class:`BiotacEmulatorParams` (units in the names);
 ``docs/biotac-emulator.md`` derives the defaults from ``docs/biotac.md`` and real recordings.
 
 Frames and sign conventions
 ---------------------------
-Everything is in the fingertip frame ``E`` of :mod:`letgo.kinematics` (the electrode-table
+Everything is in the fingertip frame ``E`` of :mod:`letgo.core.kinematics` (the electrode-table
 frame of ``docs/biotac.md``): ``x`` along the finger to the tip, ``y`` lateral, ``z`` normal to
 the pad, the pad facing ``-z``; origin at the centre of the core's hemispherical end.
 
@@ -84,8 +84,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from letgo.biotac import ELECTRODE_NORMALS, ELECTRODE_POSITIONS_M
-from letgo.frames import ADC_MAX_COUNTS, N_ELECTRODES
+from letgo.core.biotac import ELECTRODE_NORMALS, ELECTRODE_POSITIONS_M
+from letgo.core.frames import ADC_MAX_COUNTS, N_ELECTRODES
 
 __all__ = [
     "CORE_RADIUS_M",

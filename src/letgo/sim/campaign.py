@@ -13,17 +13,17 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from letgo.classifier import GaussianDirectionClassifier
-from letgo.controller import ControllerConfig
-from letgo.evaluation import DecisionSequence
+from letgo.analysis.evaluation import DecisionSequence
+from letgo.core.classifier import GaussianDirectionClassifier
+from letgo.core.controller import ControllerConfig
 from letgo.execution import Executor, ProcessExecutor, Progress, map_trials
+from letgo.io.sinks import Sink, Tee
 from letgo.sim.handover import SimConfig, TrialResult, decision_fields, run_trial
 from letgo.sim.scenario import Scenario, Trial
 from letgo.sim.training import recording_name
-from letgo.sinks import Sink, Tee
 
 if TYPE_CHECKING:
-    from letgo.live import LiveView
+    from letgo.io.live import LiveView
 
 
 def trial_seeds(scenario: Scenario) -> list[int]:
@@ -58,7 +58,7 @@ def _run_trial(args: tuple, live: LiveView | None) -> TrialResult:
     with ExitStack() as stack:
         sinks: list[Sink] = []
         if record_dir is not None:
-            from letgo.recording import RecordingWriter
+            from letgo.io.recording import RecordingWriter
 
             path = Path(record_dir) / recording_name(index)
             sinks.append(stack.enter_context(RecordingWriter(path, {"run": "letgo simulate"})))
@@ -358,6 +358,6 @@ def evaluate_dataset(
 
 def _recorded_trial(path: Path) -> Trial:
     """The trial a recording was made of (its metadata)."""
-    from letgo.recording import read_recording
+    from letgo.io.recording import read_recording
 
     return Trial.model_validate(read_recording(path).metadata["trial"])

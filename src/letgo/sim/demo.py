@@ -14,10 +14,10 @@ from pathlib import Path
 
 import numpy as np
 
-from letgo.classifier import GaussianDirectionClassifier, ModelFileError
-from letgo.controller import ControllerConfig
+from letgo.analysis.plots import plot_forces, plot_posteriors
+from letgo.core.classifier import GaussianDirectionClassifier, ModelFileError
+from letgo.core.controller import ControllerConfig
 from letgo.execution import Executor, Progress
-from letgo.plots import plot_forces, plot_posteriors
 from letgo.sim.handover import HandoverSim, TrialResult, run_trial
 from letgo.sim.scenario import Trial, parse_scenario
 from letgo.sim.training import default_model_path, train_model, training_scenario

@@ -26,10 +26,10 @@ from typing import Any
 
 import numpy as np
 
-from letgo.classifier import GaussianDirectionClassifier
-from letgo.controller import ControllerConfig
+from letgo.core.classifier import GaussianDirectionClassifier
+from letgo.core.controller import ControllerConfig
+from letgo.core.frames import FINGERS, JOINT_NAMES
 from letgo.execution import Executor, Progress, map_trials
-from letgo.frames import FINGERS, JOINT_NAMES
 from letgo.sim.handover import run_trial
 from letgo.sim.protocol import GRASP_FORCE_RANGE_N, perturbation
 from letgo.sim.scenario import SHAPES, Trial

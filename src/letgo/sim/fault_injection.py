@@ -24,7 +24,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from letgo.frames import ADC_MAX_COUNTS, FINGERS, JOINT_NAMES, SensorFrame
+from letgo.core.frames import ADC_MAX_COUNTS, FINGERS, JOINT_NAMES, SensorFrame
 from letgo.sim.scenario import Fault
 
 

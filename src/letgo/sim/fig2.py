@@ -19,7 +19,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from letgo.controller import ControllerConfig, HandoverController
+from letgo.core.controller import ControllerConfig, HandoverController
 from letgo.sim.handover import HandoverSim
 from letgo.sim.scenario import parse_scenario
 

@@ -7,7 +7,7 @@ pose ``(o_B, R_B)``, fixed in the world, the same quantities in B are
     ``B_p = R_B^T (p_s - o_B)``,  ``B_R = R_B^T R_s``,  ``B_J = R_B^T J_w``,
 
 keeping the columns of the finger's own joints in the order of
-``letgo.kinematics.ShadowHandKinematics().finger_joints``.
+``letgo.core.kinematics.ShadowHandKinematics().finger_joints``.
 """
 
 from __future__ import annotations
@@ -16,12 +16,12 @@ import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.frames import FINGERS, JOINT_NAMES, N_JOINTS
-from letgo.kinematics import FingertipKinematics, ShadowHandKinematics
+from letgo.core.frames import FINGERS, JOINT_NAMES, N_JOINTS
+from letgo.core.kinematics import FingertipKinematics, ShadowHandKinematics
 from letgo.sim.hand_model import BASE_BODY, TIP_SITE
 
 FINGER_JOINTS: tuple[tuple[int, ...], ...] = ShadowHandKinematics().finger_joints
-"""Per finger (TH, FF, MF), indices into :data:`letgo.frames.JOINT_NAMES`."""
+"""Per finger (TH, FF, MF), indices into :data:`letgo.core.frames.JOINT_NAMES`."""
 
 
 class HandIndex:
@@ -68,7 +68,7 @@ def fingertip_kinematics(
 
 
 class SimHandKinematics:
-    """:class:`letgo.kinematics.HandKinematics` computed by MuJoCo on a private ``MjData``."""
+    """:class:`letgo.core.kinematics.HandKinematics` computed by MuJoCo on a private ``MjData``."""
 
     finger_joints: tuple[tuple[int, ...], ...] = FINGER_JOINTS
 

@@ -3,14 +3,14 @@ r"""The BioTAC emulator against real force-sensor recordings, both ways (issue 1
 Emulated presses and rubs are sampled like the real recordings of ``biotac_ft`` (a hand-held
 BioTAC pressed pad down on a round probe on a force sensor, ``docs/force/emulator.md``), turned
 into raw electrodes by :class:`~letgo.sim.biotac_emulator.BiotacEmulator` from the contact
-physics alone, and packed as :class:`~letgo.force_model.Recording` s in the real data's
+physics alone, and packed as :class:`~letgo.core.force_model.Recording` s in the real data's
 convention (the force on the BioTAC, in a force sensor's axes). Then:
 
-* **emulated -> real**: a :class:`~letgo.force_model.ForceModel` fitted only on emulated
+* **emulated -> real**: a :class:`~letgo.core.force_model.ForceModel` fitted only on emulated
   sensors, scored on each real sensor;
 * **real -> emulated**: the model fitted on the real sensors, scored on each emulated sensor;
 
-both with :func:`~letgo.force_model.rotation_aligned_errors` (one rotation per recording), and
+both with :func:`~letgo.core.force_model.rotation_aligned_errors` (one rotation per recording), and
 compared with the real-to-real cross-sensor error of the same fit.
 
 Sampling (all in the fingertip frame ``E``; :func:`sample_contacts`):
@@ -45,8 +45,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.force_io import read_recording
-from letgo.force_model import ForceModel, Recording, linear_response
+from letgo.core.force_model import ForceModel, Recording, linear_response
+from letgo.io.force_io import read_recording
 from letgo.sim.biotac_emulator import CORE_RADIUS_M, BiotacEmulator, BiotacEmulatorParams
 
 REAL_TO_REAL = {

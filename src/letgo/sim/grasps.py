@@ -19,7 +19,7 @@ from typing import Any, Final
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.frames import JOINT_NAMES
+from letgo.core.frames import JOINT_NAMES
 from letgo.sim.hold import HoldParams
 
 GRASPS_PATH: Final = Path(__file__).parent / "data" / "grasps.json"
@@ -32,7 +32,7 @@ class Grasp:
 
     Attributes:
         object_name: key of :data:`letgo.sim.objects.OBJECTS`.
-        joint_positions_rad: ``(15,)`` hand joints, :data:`letgo.frames.JOINT_NAMES` order.
+        joint_positions_rad: ``(15,)`` hand joints, :data:`letgo.core.frames.JOINT_NAMES` order.
         joint_torques_Nm: ``(15,)`` hold-controller torques at rest (wrist entries 0).
         wrist_setpoint_rad: ``(2,)`` WRJ2, WRJ1 servo set-points.
         object_pos_m: ``(3,)`` object origin in the world.

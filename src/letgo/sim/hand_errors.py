@@ -20,7 +20,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.frames import ADC_MAX_COUNTS, N_JOINTS
+from letgo.core.frames import ADC_MAX_COUNTS, N_JOINTS
 from letgo.sim.scenario import HandErrors
 
 _MAX_DELAY_S = 0.004  # under half a 10 ms period: stamps stay in order

@@ -1,6 +1,6 @@
 """MuJoCo model of the Shadow hand (forearm, wrist, palm, TH, FF, MF) with BioTAC fingertips.
 
-Built in code with :class:`mujoco.MjSpec` from the chain :data:`letgo.kinematics.SHADOW_LINKS`,
+Built in code with :class:`mujoco.MjSpec` from the chain :data:`letgo.core.kinematics.SHADOW_LINKS`,
 so the simulated kinematics is the numpy one by construction. Shapes are primitives (capsules,
 boxes): nothing is read from disk or downloaded.
 
@@ -32,8 +32,8 @@ import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.frames import FINGERS, JOINT_NAMES
-from letgo.kinematics import DISTAL_P_TIP_M, DISTAL_R_TIP, FINGER_DISTAL_BODY, SHADOW_LINKS
+from letgo.core.frames import FINGERS, JOINT_NAMES
+from letgo.core.kinematics import DISTAL_P_TIP_M, DISTAL_R_TIP, FINGER_DISTAL_BODY, SHADOW_LINKS
 from letgo.sim.actuation import ACTUATION, WRIST_JOINTS
 
 Actuation = Literal["effort", "position"]
@@ -285,7 +285,7 @@ def add_camera(
 
 
 def _add_actuators(spec: mujoco.MjSpec, actuation: Actuation) -> None:
-    """One actuator per joint, in the order of :data:`letgo.frames.JOINT_NAMES` (so
+    """One actuator per joint, in the order of :data:`letgo.core.frames.JOINT_NAMES` (so
     ``data.ctrl[i]`` drives ``JOINT_NAMES[i]``)."""
     ranges = {link.joint: link.range_rad for link in SHADOW_LINKS}
     for name in JOINT_NAMES:

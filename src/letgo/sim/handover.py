@@ -33,12 +33,13 @@ import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.calibration import CalibrationError
-from letgo.classifier import GaussianDirectionClassifier
-from letgo.controller import ControllerConfig, HandoverController, StepResult
-from letgo.faults import Fault, FaultKind
-from letgo.frames import FINGERS, N_JOINTS, SensorFrame
-from letgo.messages import RECEIVER_WRENCH_TOPIC
+from letgo.core.calibration import CalibrationError
+from letgo.core.classifier import GaussianDirectionClassifier
+from letgo.core.controller import ControllerConfig, HandoverController, StepResult
+from letgo.core.faults import Fault, FaultKind
+from letgo.core.frames import FINGERS, N_JOINTS, SensorFrame
+from letgo.io.messages import RECEIVER_WRENCH_TOPIC
+from letgo.io.sinks import Sink
 from letgo.sim.approach import ApproachPath
 from letgo.sim.biotac_emulator import (
     BiotacEmulator,
@@ -56,7 +57,6 @@ from letgo.sim.objects import OBJECT_BODY, OBJECT_GEOM, get_object
 from letgo.sim.receiver import Receiver
 from letgo.sim.scenario import Trial
 from letgo.sim.scene import build_scene, reset_to_grasp
-from letgo.sinks import Sink
 
 SHAPE_TO_OBJECT = {
     "cube": "cube",
@@ -391,8 +391,8 @@ def run_trial(
     With ``recorder`` every raw frame (tare, calibration, handover), the receiver's
     ground-truth wrench and every core decision are recorded, with the trial, its seed, the
     phase times and the grasp's hold efforts as metadata, so the recording can be replayed
-    through the core exactly as it ran. ``recorder`` is any :class:`letgo.sinks.Sink`: a
-    :class:`~letgo.recording.RecordingWriter`, a live view, or a :class:`~letgo.sinks.Tee` of
+    through the core exactly as it ran. ``recorder`` is any :class:`letgo.io.sinks.Sink`: a
+    :class:`~letgo.io.recording.RecordingWriter`, a live view, or a :class:`~letgo.io.sinks.Tee` of
     both."""
     sim = HandoverSim(trial, seed, sim_config)
     cfg = sim.config

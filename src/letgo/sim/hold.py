@@ -34,7 +34,7 @@ import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.frames import FINGERS
+from letgo.core.frames import FINGERS
 from letgo.sim.fingertips import HandIndex
 from letgo.sim.objects import contact_sensor_name
 
@@ -127,7 +127,8 @@ class HoldController:
         self.last_counts = np.zeros(3, dtype=np.int64)
 
     def torques(self, model: mujoco.MjModel, data: mujoco.MjData) -> NDArray[np.float64]:
-        """Joint torques ``(15,)`` in :data:`letgo.frames.JOINT_NAMES` order (wrist entries 0)."""
+        """Joint torques ``(15,)`` in :data:`letgo.core.frames.JOINT_NAMES` order (wrist entries
+        0)."""
         p = self.params
         jac = self._jac
         for f, site in enumerate(self._sites):

@@ -30,7 +30,7 @@ import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.frames import FINGERS
+from letgo.core.frames import FINGERS
 from letgo.sim.hand_model import TIP_FRICTION, TIP_GEOM, TIP_SOLIMP, TIP_SOLREF
 
 Shape = Literal["box", "cylinder", "prism", "sphere"]

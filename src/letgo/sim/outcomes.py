@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from letgo.evaluation import DecisionSequence, clopper_pearson_upper, release_time
+from letgo.analysis.evaluation import DecisionSequence, clopper_pearson_upper, release_time
 from letgo.sim.handover import SimConfig, TrialResult
 from letgo.sim.protocol import (
     BEFORE_THE_PULL,
@@ -114,7 +114,7 @@ def live_report(
     """report.json's live measures at the configuration's own rule: the receiver's measures
     (:func:`_measures`), overall and ``by_shape``, and ``live_offline_agreement``: the share
     of live trials whose release decision and time (within one frame) the offline replay of
-    their recording (:func:`letgo.evaluation.release_time`) reproduces."""
+    their recording (:func:`letgo.analysis.evaluation.release_time`) reproduces."""
     held = [(t, r) for _, t, r in live if r.error is None and r.held_at_calibration]
     out = _measures(held)
     out["by_shape"] = {

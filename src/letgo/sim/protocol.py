@@ -17,8 +17,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.controller import ControllerConfig
-from letgo.evaluation import DecisionSequence
+from letgo.analysis.evaluation import DecisionSequence
+from letgo.core.controller import ControllerConfig
 from letgo.sim.approach import PEAK_ACCELERATION_FACTOR
 from letgo.sim.handover import TrialResult, armed_from_s, grasp_friction_limit_N
 from letgo.sim.scenario import Perturbation, Scenario, Trial, parse_scenario

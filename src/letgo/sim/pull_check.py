@@ -1,4 +1,4 @@
-r"""How well the core's pull estimate (:mod:`letgo.pull`) measures the receiver's force, per
+r"""How well the core's pull estimate (:mod:`letgo.core.pull`) measures the receiver's force, per
 shape and per fingertip-force estimator, against the simulator's truth (issue #14, item 1).
 
     python -m letgo.sim.pull_check --seed S --per-class K --out DIR [--workers N]
@@ -7,7 +7,7 @@ For every pull trial of a protocol draw (backward, forward, up, down pulls and i
 receivers on the five shapes, the hand's default sensor errors on), the trial runs with the
 core in the loop as ``letgo simulate`` runs it, with its raw frames recorded; the simulator's
 truth is recorded beside them (never given to the core). Each frame's pull is then estimated
-by :class:`letgo.pull.PullEstimator` from four sets of fingertip forces:
+by :class:`letgo.core.pull.PullEstimator` from four sets of fingertip forces:
 
 * ``truth``: the simulator's contact forces, through the true fingertip frames (the physics
   check: the quasi-static balance should hold);
@@ -35,10 +35,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.controller import ControllerConfig, HandoverController
-from letgo.force_model import SHIPPED_MODEL, ForceModel, load_force_models
-from letgo.frames import SensorFrame
-from letgo.pull import PullEstimator
+from letgo.core.controller import ControllerConfig, HandoverController
+from letgo.core.force_model import SHIPPED_MODEL, ForceModel, load_force_models
+from letgo.core.frames import SensorFrame
+from letgo.core.pull import PullEstimator
 from letgo.sim.campaign import trial_seeds
 from letgo.sim.protocol import protocol_scenario
 from letgo.sim.scenario import Trial

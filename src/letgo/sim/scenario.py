@@ -23,7 +23,7 @@ import yaml
 from numpy.typing import NDArray
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
-from letgo.frames import FINGERS, JOINT_NAMES
+from letgo.core.frames import FINGERS, JOINT_NAMES
 
 DIRECTIONS: dict[str, tuple[float, float, float]] = {
     "back": (1.0, 0.0, 0.0),

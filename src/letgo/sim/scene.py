@@ -15,8 +15,8 @@ from typing import Final
 import mujoco
 import numpy as np
 
-from letgo.frames import JOINT_NAMES
-from letgo.kinematics import SHADOW_LINKS
+from letgo.core.frames import JOINT_NAMES
+from letgo.core.kinematics import SHADOW_LINKS
 from letgo.sim.actuation import ACTUATION, WRIST_JOINTS
 from letgo.sim.grasps import Grasp, get_grasp
 from letgo.sim.hand_model import Actuation, build_hand_spec

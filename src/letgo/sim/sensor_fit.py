@@ -8,8 +8,8 @@ force needs models of the simulated sensors, as a real hand needs its own sensor
 This fits them as a force sensor would, on the training trials of the cube (the object the
 direction models are trained on, :func:`letgo.sim.training.training_scenario`), with each
 handover frame's raw electrodes beside the simulator's true contact force, per finger
-(:meth:`letgo.force_model.ForceModel.fit_in_frame`). The result is a
-:class:`letgo.force_model.FingertipForceModels` file for ``ControllerConfig.force_model_path``
+(:meth:`letgo.core.force_model.ForceModel.fit_in_frame`). The result is a
+:class:`letgo.core.force_model.FingertipForceModels` file for ``ControllerConfig.force_model_path``
 with ``force_estimator="learnt"``. Only the fit reads the simulator's truth, never the core.
 """
 
@@ -23,8 +23,8 @@ from pathlib import Path
 
 import numpy as np
 
-from letgo.force_model import FingertipForceModels, ForceModel
-from letgo.frames import FINGERS
+from letgo.core.force_model import FingertipForceModels, ForceModel
+from letgo.core.frames import FINGERS
 from letgo.sim.campaign import trial_seeds
 from letgo.sim.scenario import Trial
 from letgo.sim.training import training_scenario

@@ -22,10 +22,15 @@ import numpy as np
 from numpy.typing import NDArray
 
 import letgo
-from letgo.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
-from letgo.controller import PULL_DIRECTION_KEY, ControllerConfig, HandoverController, StepResult
+from letgo.core.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
+from letgo.core.controller import (
+    PULL_DIRECTION_KEY,
+    ControllerConfig,
+    HandoverController,
+    StepResult,
+)
+from letgo.core.features import FEATURE_SETS, augment_contact_geometry
 from letgo.execution import Executor, Progress, map_trials
-from letgo.features import FEATURE_SETS, augment_contact_geometry
 from letgo.sim.handover import Arming, SimConfig, TrialResult, run_trial
 from letgo.sim.scenario import Scenario, Trial, parse_scenario
 
@@ -250,7 +255,7 @@ def recording_name(index: int) -> str:
 
 
 def _collect_one(args: tuple[Trial, int, int, str, ControllerConfig, SimConfig]) -> dict[str, Any]:
-    from letgo.recording import RecordingWriter
+    from letgo.io.recording import RecordingWriter
 
     trial, index, seed, path, ccfg, scfg = args
     row = {"file": Path(path).name, "trial": index, "name": trial.name, "label": trial.label,
@@ -305,7 +310,7 @@ def replay_steps(
     """Replay a recording through the core as it ran: tare on its tare frames, calibrate on
     its calibration frames with the recorded hold efforts, then step on every handover frame
     (with ``model``, or none as the training data were collected)."""
-    from letgo.recording import phases, read_recording
+    from letgo.io.recording import phases, read_recording
 
     rec = read_recording(path)
     meta = rec.metadata

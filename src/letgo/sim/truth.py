@@ -9,17 +9,17 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.classifier import GaussianDirectionClassifier
-from letgo.controller import ControllerConfig
-from letgo.frames import SensorFrame
-from letgo.recording import phases
+from letgo.core.classifier import GaussianDirectionClassifier
+from letgo.core.controller import ControllerConfig
+from letgo.core.frames import SensorFrame
+from letgo.io.recording import phases
 from letgo.sim.fingertips import fingertip_kinematics
 from letgo.sim.handover import HandoverSim, TrialResult, run_trial
 from letgo.sim.scenario import Trial
 
 
 class _Frames:
-    """A :class:`letgo.sinks.Sink` that keeps the raw frames and the metadata."""
+    """A :class:`letgo.io.sinks.Sink` that keeps the raw frames and the metadata."""
 
     def __init__(self) -> None:
         self.frames: list[SensorFrame] = []

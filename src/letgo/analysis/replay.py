@@ -1,8 +1,8 @@
 """Offline replay: letgo's own MCAP recordings through the core, real Shadow hand bags through
 the force estimator.
 
-* :func:`replay_recording` replays a letgo recording (``letgo.recording``) through
-  :class:`~letgo.controller.HandoverController` exactly as it ran (tare, calibration with the
+* :func:`replay_recording` replays a letgo recording (``letgo.io.recording``) through
+  :class:`~letgo.core.controller.HandoverController` exactly as it ran (tare, calibration with the
   recorded hold efforts, one step per handover frame), optionally with a direction model, and
   writes the decisions (``decisions.jsonl``) and the Fig. 10/11-like plots; optionally it
   streams the replay to a live view (:func:`stream_replay`, ``letgo replay --foxglove``).
@@ -33,13 +33,13 @@ from typing import TYPE_CHECKING, Any, Final
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.frames import FINGERS, JOINT_NAMES, N_ELECTRODES, SensorFrame
-from letgo.messages import BIOTAC_ALL_SLOTS, SLOT_OF_FINGER, contact_force_topic
+from letgo.core.frames import FINGERS, JOINT_NAMES, N_ELECTRODES, SensorFrame
+from letgo.io.messages import BIOTAC_ALL_SLOTS, SLOT_OF_FINGER, contact_force_topic
 
 if TYPE_CHECKING:
-    from letgo.controller import StepResult
-    from letgo.recording import Recording
-    from letgo.sinks import Sink
+    from letgo.core.controller import StepResult
+    from letgo.io.recording import Recording
+    from letgo.io.sinks import Sink
 
 BIOTAC_ALL_TYPE: Final = "sr_robot_msgs/msg/BiotacAll"
 CONTACT_PDC_RISE_COUNTS: Final = 30.0
@@ -290,7 +290,7 @@ JOINT_STATE_TYPE: Final = "sensor_msgs/msg/JointState"
 class JointLog:
     """The ``sensor_msgs/JointState`` messages of one bag: times (s), the core's 15 joint
     angles (rad) and, if the messages carry them, efforts (N m), in
-    :data:`letgo.frames.JOINT_NAMES` order."""
+    :data:`letgo.core.frames.JOINT_NAMES` order."""
 
     topic: str
     timestamp_s: NDArray[np.float64]
@@ -415,7 +415,7 @@ def replay_bag(path: str | Path, out_dir: str | Path, topic: str | None = None) 
     messages, contact messages (some sensor's PDC more than
     :data:`CONTACT_PDC_RISE_COUNTS` over rest), contact messages per slot, truncated.
     """
-    from letgo.biotac import estimate_force
+    from letgo.core.biotac import estimate_force
 
     log = read_tactile_bag(path, topic)
     out = Path(out_dir)
@@ -464,7 +464,7 @@ def stream_replay(
     step of each handover frame (``steps``, one per frame from ``t = 0``; they replace the
     recorded decisions and contact forces), and the recorded wrenches of other topics (e.g.
     the receiver's), each after the frame it came with. Wrap ``sink`` in
-    :class:`letgo.sinks.Paced` to stream at the recorded timing."""
+    :class:`letgo.io.sinks.Paced` to stream at the recorded timing."""
     replayed = {contact_force_topic(f) for f in FINGERS}
     rows = sorted(
         (float(w.t_s[k]), topic, k)
@@ -500,7 +500,7 @@ def replay_recording(
     """Replay a letgo MCAP recording through the core as it ran: tare on its tare frames,
     calibrate on its calibration frames with the recorded hold efforts, step on every
     handover frame (``timestamp_s >= 0``), with ``model`` (a direction model) if given.
-    With ``live`` (e.g. a paced :class:`letgo.live.LiveView`), the replay is also written to
+    With ``live`` (e.g. a paced :class:`letgo.io.live.LiveView`), the replay is also written to
     it (:func:`stream_replay`) once the outputs are written.
 
     Writes ``out_dir/decisions.jsonl`` (per handover frame: ``t``, ``forces_E_N`` per finger,
@@ -511,7 +511,7 @@ def replay_recording(
     Raises:
         ReplayError: the recording lacks the metadata needed to tare and calibrate.
     """
-    from letgo.recording import read_recording
+    from letgo.io.recording import read_recording
 
     rec = read_recording(path)
     meta = rec.metadata
@@ -540,8 +540,8 @@ def _run_core(
 ) -> list[StepResult]:
     """Tare on the frames before ``tare_end_s``, calibrate on those from
     ``calibration_start_s`` to 0, step on every frame from 0 on."""
-    from letgo.controller import ControllerConfig, HandoverController
-    from letgo.recording import phases
+    from letgo.core.controller import ControllerConfig, HandoverController
+    from letgo.io.recording import phases
 
     config = ControllerConfig()
     if model is not None:  # the feature pipeline the model was trained with
@@ -557,7 +557,7 @@ def _run_core(
 
 def _write_outputs(steps: Sequence[StepResult], model: Any, out: Path) -> dict[str, Any]:
     """``decisions.jsonl`` and the Fig. 10/11 plots; the summary of the steps."""
-    from letgo.plots import plot_forces, plot_posteriors
+    from letgo.analysis.plots import plot_forces, plot_posteriors
 
     out.mkdir(parents=True, exist_ok=True)
     with (out / "decisions.jsonl").open("w") as fh:

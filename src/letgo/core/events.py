@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.window import TimeWindow
+from letgo.core.window import TimeWindow
 
 DEFAULT_WINDOW_S = 0.05
 """``Delta t`` of the paper."""

@@ -3,8 +3,8 @@ r"""The receiver's pull on the object, from the fingertip forces (beyond the pap
 The paper classifies the directions of each finger's force separately (Sect. 2.4), so what a
 pull looks like depends on where the fingers touch the object, that is on its shape. The
 object itself balances the forces on it. Quasi-statically, with ``f_j`` the force fingertip
-``j`` exerts on the object (letgo's sign, :func:`letgo.biotac.estimate_force`,
-:class:`letgo.force_model.ForceModel`), ``m g`` its weight and ``r`` the receiver's force,
+``j`` exerts on the object (letgo's sign, :func:`letgo.core.biotac.estimate_force`,
+:class:`letgo.core.force_model.ForceModel`), ``m g`` its weight and ``r`` the receiver's force,
 
 .. math::
     \sum_j {}^B f_j + m\,{}^B g + {}^B r = 0 .

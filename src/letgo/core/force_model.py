@@ -14,7 +14,7 @@ Model (all units explicit; ``d`` is the tared *drop*, as in Eq. 4):
   whose skin already touches the core drops less per newton;
 * ``{}^E f = W^T phi(d)``: the force the fingertip **exerts on the object**, in the
   fingertip frame ``E`` of ``docs/biotac.md`` (letgo's sign, as
-  :func:`letgo.biotac.estimate_force`). No intercept: at the tare (``d = 0``) the force is
+  :func:`letgo.core.biotac.estimate_force`). No intercept: at the tare (``d = 0``) the force is
   exactly zero, as with Eq. 5 (with an intercept the fit, all of whose rows are in contact,
   read 2.2 N at rest, and it carried worse to the other sensor).
 
@@ -60,9 +60,9 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from letgo.frames import FINGERS, N_ELECTRODES, N_FINGERS
+from letgo.core.frames import FINGERS, N_ELECTRODES, N_FINGERS
 
-SHIPPED_MODEL = Path(__file__).parent / "data" / "biotac_force_model.json"
+SHIPPED_MODEL = Path(__file__).parent.parent / "data" / "biotac_force_model.json"
 """The model letgo ships: fitted on the two real BioTACs of ``docs/force/README.md``."""
 FORMAT = "letgo.force_model/1"  # weights (57, 3), no intercept
 PER_FINGER_FORMAT = "letgo.fingertip_force_models/1"  # one FORMAT model per finger
@@ -390,7 +390,7 @@ class ForceModel:
 
 @dataclass(frozen=True)
 class FingertipForceModels:
-    """One :class:`ForceModel` per fingertip sensor, in :data:`letgo.frames.FINGERS` order:
+    """One :class:`ForceModel` per fingertip sensor, in :data:`letgo.core.frames.FINGERS` order:
     a hand each of whose BioTACs was fitted on its own (file format
     ``letgo.fingertip_force_models/1``). Used by the controller exactly as one model."""
 

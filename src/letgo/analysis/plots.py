@@ -1,5 +1,5 @@
 """Plots like the paper's Fig. 10 (forces per finger with event lines) and Fig. 11
-(posteriors with the release moment), from a run's :class:`letgo.controller.StepResult` s."""
+(posteriors with the release moment), from a run's :class:`letgo.core.controller.StepResult` s."""
 
 from __future__ import annotations
 
@@ -13,8 +13,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.controller import StepResult
-from letgo.frames import FINGERS
+from letgo.core.controller import StepResult
+from letgo.core.frames import FINGERS
 
 _FINGER_NAMES = {"TH": "thumb", "FF": "first finger", "MF": "middle finger"}
 

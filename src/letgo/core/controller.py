@@ -15,7 +15,7 @@ Usage::
     for frame in stream:
         result = ctl.step(frame)      # efforts to send, released or not, fault or not
 
-Safety: every frame goes through :class:`letgo.faults.FrameValidator` first. A fault latches:
+Safety: every frame goes through :class:`letgo.core.faults.FrameValidator` first. A fault latches:
 from then on the controller holds (feed-forward efforts from the last trusted joint
 configuration, no feedback from sensors it cannot trust) and never releases, until
 :meth:`HandoverController.clear_fault`. Once released it stays released until
@@ -33,30 +33,30 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo import biotac
-from letgo.calibration import Calibration, CalibrationError, SensorRest
-from letgo.classifier import GaussianDirectionClassifier, RecursiveBayes
-from letgo.control import EffortController, effort_limits_vector
-from letgo.events import (
+from letgo.core import biotac
+from letgo.core.calibration import Calibration, CalibrationError, SensorRest
+from letgo.core.classifier import GaussianDirectionClassifier, RecursiveBayes
+from letgo.core.control import EffortController, effort_limits_vector
+from letgo.core.events import (
     DEFAULT_WINDOW_S,
     LoadForceChangeDetector,
     half_window_differences,
     steady_state_covariance,
 )
-from letgo.faults import Fault, FaultKind, FrameValidator
-from letgo.features import (
+from letgo.core.faults import Fault, FaultKind, FrameValidator
+from letgo.core.features import (
     FEATURE_SETS,
     ConstantVelocityKalmanFilter,
     _angle_deviation,
     angle_deviation,
     spherical_angles,
 )
-from letgo.force_model import SHIPPED_MODEL, load_force_models
-from letgo.frames import FINGERS, N_JOINTS, SensorFrame
-from letgo.kinematics import HandKinematics
-from letgo.kinematics_mj import MujocoHandKinematics
-from letgo.release import STRUCK, ReleaseRule, SequentialReleaseRule
-from letgo.window import TimeWindow
+from letgo.core.force_model import SHIPPED_MODEL, load_force_models
+from letgo.core.frames import FINGERS, N_JOINTS, SensorFrame
+from letgo.core.kinematics import HandKinematics
+from letgo.core.kinematics_mj import MujocoHandKinematics
+from letgo.core.release import STRUCK, ReleaseRule, SequentialReleaseRule
+from letgo.core.window import TimeWindow
 
 PULL_DIRECTION_KEY = "pull_direction_B"
 """Model metadata: unit vector (base frame) of the load change of training pulls of ``h*``."""
@@ -104,7 +104,7 @@ class ControllerConfig:
     Attributes:
         window_s: ``Delta t`` of the event and feature windows (paper: 0.05 s).
         load_change_threshold: ``f_th`` on Eq. 6 (dimensionless; chi-square(3) scale, see
-            :mod:`letgo.events`).
+            :mod:`letgo.core.events`).
         quiet_reset_s: a load-force change after this long without one starts a new episode:
             uniform priors (Sect. 2.5) and a fresh release clock.
         release_direction: ``h*``.
@@ -113,21 +113,21 @@ class ControllerConfig:
         kalman_process_psd: ``q`` of the constant-velocity model (rad^2/s^3).
         feature_noise_floor_rad: floor on the standard deviation of ``R``.
         load_change_min_std_N: floor on the standard deviation of the Eq. 6 covariance.
-        posterior_forgetting: ``alpha`` of :class:`letgo.classifier.RecursiveBayes`.
-        posterior_floor: ``p_min`` of :class:`letgo.classifier.RecursiveBayes`.
+        posterior_forgetting: ``alpha`` of :class:`letgo.core.classifier.RecursiveBayes`.
+        posterior_floor: ``p_min`` of :class:`letgo.core.classifier.RecursiveBayes`.
         force_gain: ``K`` of Eq. 2 (scalar on the force error, in newtons). 0.1: with 0.5 the
             fingers gave way so readily that 10 N, 20 ms bumps knocked objects out; the
             feed-forward holds the grasp, the feedback only restores it slowly.
-        effort_limits_Nm: per-joint limits (names of ``letgo.frames.JOINT_NAMES``), or None for
-            :data:`letgo.control.SHADOW_EFFORT_LIMITS_NM`.
+        effort_limits_Nm: per-joint limits (names of ``letgo.core.frames.JOINT_NAMES``), or None for
+            :data:`letgo.core.control.SHADOW_EFFORT_LIMITS_NM`.
         release_opening_scale: on release, efforts ``-s J^T f_ref`` pull the tips off the object.
         min_tare_s, min_calibration_s: shortest accepted rest data (paper: 5 s of grasp).
         min_contact_force_N: a finger whose window-mean force is weaker has no usable direction;
             its angles are not measured (the filter only predicts).
-        max_gap_s, frozen_after_s: see :class:`letgo.faults.FrameValidator`.
+        max_gap_s, frozen_after_s: see :class:`letgo.core.faults.FrameValidator`.
         joint_range_margin_rad, max_joint_speed_rad_per_s, joint_jump_allowance_rad,
             max_grasp_deviation_rad, max_joint_age_s: the joint-angle faults
-            (:class:`letgo.faults.FrameValidator`). Measured on 70 clean simulated trials (the
+            (:class:`letgo.core.faults.FrameValidator`). Measured on 70 clean simulated trials (the
             protocol's pulls, twists, bumps and holds on the five shapes, seed 5) until release:
             joints at most 0.015 rad beyond their published ranges (the pinch pose has FFJ1 at
             -0.001), at most 2.3 rad/s (a 10 N bump on the octagonal prism; 0.023 rad between
@@ -174,7 +174,7 @@ class ControllerConfig:
             In simulation, strong down pulls tore the cylinder out of the thumb's contact and
             the two remaining fingers' forces were then taken for ``back``; a hand that has
             lost a contact is no longer holding the object the way the model knows.
-        feature_set: which features the classifier sees (:data:`letgo.features.FEATURE_SETS`):
+        feature_set: which features the classifier sees (:data:`letgo.core.features.FEATURE_SETS`):
             ``"angles"`` is the paper's (per-finger force-direction deviations, Sect. 2.4);
             ``"load"``, beyond the paper, the base-frame load force in newtons relative to rest
             and its rate, which does not depend on the object's shape; ``"fingers"``, beyond
@@ -196,12 +196,12 @@ class ControllerConfig:
             a load-force change, so a resting or steadily held object is never classified.
         release_min_event_frames: beyond the paper, a release needs at least this many frames
             with a load-force change among those on which ``h*`` has held for ``t_th``
-            (:class:`letgo.release.ReleaseRule`). With ``classify_on="events"`` every counted
+            (:class:`letgo.core.release.ReleaseRule`). With ``classify_on="events"`` every counted
             frame is one, so 1 is the paper's rule. In episode mode a 10 N bump's two event
             frames were followed by a settled load offset that the (load-feature) classifier
             took for ``back`` for the rest of the episode.
         covariance_pooling, covariance_regularization: how a model is fitted for this
-            configuration (:class:`letgo.classifier.GaussianDirectionClassifier`
+            configuration (:class:`letgo.core.classifier.GaussianDirectionClassifier`
             ``pooling`` and ``regularization``; used by :func:`letgo.sim.training.train_model`).
             The paper fits one Gaussian per class (pooling 0).
         min_pull_N: beyond the paper, a frame counts towards ``t_th`` of ``h*`` only once the
@@ -214,8 +214,8 @@ class ControllerConfig:
             calibration with hold efforts (estimates in newtons); without them it is off.
         release_lock_directions: beyond the paper, once one of these directions has been the
             MAP class for ``t_th``, the episode is no handover and cannot release until a new
-            episode begins (:class:`letgo.release.ReleaseRule` ``lock_on``): the pulls that must
-            not release. ``release_direction`` itself is never locked; with another
+            episode begins (:class:`letgo.core.release.ReleaseRule` ``lock_on``): the pulls that
+            must not release. ``release_direction`` itself is never locked; with another
             ``release_direction``, list the other pulls. Empty disables.
         release_lock_after_s: how long one of ``release_lock_directions`` must have been the
             MAP class to lock the episode (s); None: ``t_th_s``. 0.15 s: in the held-out
@@ -226,7 +226,7 @@ class ControllerConfig:
             Sect. 3.3 sequences no longer released on the tuning protocol (docs/design.md).
         training_augment_copies, training_rotation_deg, training_scale_sigma: beyond the
             paper, how a model of the ``fingers`` set is trained
-            (:func:`letgo.features.augment_contact_geometry`): each training sample gets this
+            (:func:`letgo.core.features.augment_contact_geometry`): each training sample gets this
             many replicas with every finger's force change rotated by about
             ``training_rotation_deg`` and scaled by a log-normal factor of ``sigma``, so that a
             model trained on the cube carries to other contact geometries. 0 copies disables.
@@ -241,7 +241,7 @@ class ControllerConfig:
             an episode, into which a later pull fell), and the episode is locked against a
             release until a new one begins (the changing squeeze moves the forces like a
             pull, and a bump can leave the object settled at an offset that reads as one; a
-            struck object is no handover; ``letgo.release.STRUCK``). A person squeezes
+            struck object is no handover; ``letgo.core.release.STRUCK``). A person squeezes
             harder when a held object is knocked (grip-load coupling); the paper's
             controller only restores the resting forces. In
             simulation the protocol's pulls changed the load by at most about 150 N/s between
@@ -251,19 +251,19 @@ class ControllerConfig:
             short (2.5 times the squeeze, back to it within 0.15 s): the protocol's drops are
             down bumps beyond the grasp's friction, lost within 20 ms, and a longer fade kept
             the episode of a bump open into the pull after it (docs/design.md, fourth round).
-        release_rule: ``"t_th"``, the paper's dwell-time rule (:class:`letgo.release.
+        release_rule: ``"t_th"``, the paper's dwell-time rule (:class:`letgo.core.release.
             ReleaseRule`), or beyond the paper ``"sequential"``: release on the accumulated
-            posterior evidence for ``h*`` (:class:`letgo.release.SequentialReleaseRule`,
+            posterior evidence for ``h*`` (:class:`letgo.core.release.SequentialReleaseRule`,
             ``sequential_alpha``, ``sequential_dependence_frames``), with the same gates and
             lock; ``t_th_s`` is then the identification time of the locking directions.
         sequential_alpha, sequential_dependence_frames: see ``release_rule``.
         force_estimator: ``"eq5"``, the paper's contact force (Eq. 3-5: a magnitude from PDC
             along the weighted electrode normals), or beyond the paper ``"learnt"``: a 3-D
             force with shear, learnt from real BioTACs paired with a force sensor
-            (:class:`letgo.force_model.ForceModel`, ``docs/force/README.md``).
+            (:class:`letgo.core.force_model.ForceModel`, ``docs/force/README.md``).
         force_model_path: the ``"learnt"`` model's file, one model for all fingers or one per
-            finger (:func:`letgo.force_model.load_force_models`); ``None`` is the one letgo
-            ships (fitted on two real BioTACs, :data:`letgo.force_model.SHIPPED_MODEL`).
+            finger (:func:`letgo.core.force_model.load_force_models`); ``None`` is the one letgo
+            ships (fitted on two real BioTACs, :data:`letgo.core.force_model.SHIPPED_MODEL`).
     """
 
     window_s: float = DEFAULT_WINDOW_S
@@ -415,7 +415,7 @@ class StepResult:
         load_change: ``Delta f_L`` of Eq. 6 (NaN while the window fills).
         event: ``load_change > f_th`` (line 14).
         features: the Kalman state ``X``: ``(12,)`` for the ``angles`` feature set (layout
-            :data:`letgo.features.FEATURE_NAMES`), ``(18,)`` for ``fingers``, ``(6,)`` for
+            :data:`letgo.core.features.FEATURE_NAMES`), ``(18,)`` for ``fingers``, ``(6,)`` for
             ``load``.
         posterior: ``(n_classes,)`` ``p(h | X)``, or None without a model.
         direction: the MAP class of the current episode, or None.
@@ -429,12 +429,12 @@ class StepResult:
             ``min_contact_force_N`` on this frame.
         struck: whether the grip reflex is active (an impact less than ``impact_hold_s``
             ago, ``ControllerConfig.impact_rate_N_per_s``); it locks the episode against a
-            release (``letgo.release.STRUCK``).
+            release (``letgo.core.release.STRUCK``).
         release_input, release_event, new_episode: what this frame did to the release rule:
             whether it started a new episode (``new_episode()``), and the direction and event
             flag ``update()`` was called with (None: not called). The offline evaluation feeds
-            exactly these to a rule from :func:`release_rule` (``letgo.evaluation``), so live
-            and offline share every gate, lock and rule.
+            exactly these to a rule from :func:`release_rule` (``letgo.analysis.evaluation``), so
+            live and offline share every gate, lock and rule.
         release_time_s: timestamp of the release, or None.
         fault: the latched fault, or None.
         classified: whether this frame updated the posterior and the release rule (an event

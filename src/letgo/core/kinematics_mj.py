@@ -1,7 +1,7 @@
-"""The same fingertip kinematics as :mod:`letgo.kinematics`, compiled by MuJoCo.
+"""The same fingertip kinematics as :mod:`letgo.core.kinematics`, compiled by MuJoCo.
 
 MuJoCo is used here only as a kinematics library (like Pinocchio or KDL would be): a model
-of bodies and hinges built from :data:`letgo.kinematics.SHADOW_LINKS`, with no geometry,
+of bodies and hinges built from :data:`letgo.core.kinematics.SHADOW_LINKS`, with no geometry,
 dynamics or simulation state. Its compiled ``mj_kinematics`` / ``mj_jacSite`` do in a few
 microseconds what the numpy reference does in about a hundred, which is what a 1 kHz loop
 needs. ``tests/test_kinematics.py`` checks that both agree to numerical precision.
@@ -13,8 +13,8 @@ import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.frames import FINGERS, JOINT_NAMES, N_JOINTS
-from letgo.kinematics import (
+from letgo.core.frames import FINGERS, JOINT_NAMES, N_JOINTS
+from letgo.core.kinematics import (
     DISTAL_P_TIP_M,
     DISTAL_R_TIP,
     FINGER_DISTAL_BODY,
@@ -31,7 +31,7 @@ def _matrix_to_quat(R: NDArray[np.float64]) -> NDArray[np.float64]:
 
 
 class MujocoHandKinematics:
-    """:class:`letgo.kinematics.HandKinematics` evaluated by MuJoCo's compiled kinematics.
+    """:class:`letgo.core.kinematics.HandKinematics` evaluated by MuJoCo's compiled kinematics.
 
     The base frame is MuJoCo's world frame here: the forearm is the world body.
     """

@@ -33,7 +33,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from letgo.features import FEATURE_NAMES, FEATURE_SETS
+from letgo.core.features import FEATURE_NAMES, FEATURE_SETS
 
 DEFAULT_CLASSES: tuple[str, ...] = ("back", "front", "up", "down", "joint_grasp")
 """The paper's five events (Sect. 2.5), named from the receiver's viewpoint."""
@@ -194,7 +194,7 @@ class GaussianDirectionClassifier:
         cls, data: Mapping[str, Any], expect_feature_names: Sequence[str] | None = None
     ) -> GaussianDirectionClassifier:
         """A model from :meth:`to_dict`'s content. ``expect_feature_names``: the layout it
-        must have; default any of :data:`letgo.features.FEATURE_SETS`."""
+        must have; default any of :data:`letgo.core.features.FEATURE_SETS`."""
 
         def need(key: str, kind: type | tuple[type, ...]) -> Any:
             if key not in data:

@@ -1,6 +1,6 @@
 """letgo's recording format: one MCAP file per trial, ROS 2 messages in CDR.
 
-A recording holds what the core saw (the raw :class:`~letgo.frames.SensorFrame` stream, as the
+A recording holds what the core saw (the raw :class:`~letgo.core.frames.SensorFrame` stream, as the
 Shadow hand's driver publishes it), what it decided, and the trial's labels, in a form that
 Foxglove, ``ros2 bag``, rosbags and mcap-ros2-support open as they are, and that
 :func:`read_recording` turns back into the exact frames for replay through the core.
@@ -24,12 +24,12 @@ metadata); the essentials:
   the operating system, so a writer killed mid-trial loses at most that much.
 
 The container is written and parsed with the ``mcap`` package. The messages are encoded by
-:mod:`letgo.messages` (the one encoding path, shared with the live view) and decoded here by
+:mod:`letgo.io.messages` (the one encoding path, shared with the live view) and decoded here by
 small readers that are general in string and sequence lengths, so that messages from other
 writers (a ROS 2 node with PAC samples, another ``frame_id``, another joint order) read too.
 
-Layer: above the core. Imports :mod:`letgo.frames`, :mod:`letgo.messages` and
-:mod:`letgo.sinks`, never the simulator.
+Layer: above the core. Imports :mod:`letgo.core.frames`, :mod:`letgo.io.messages` and
+:mod:`letgo.io.sinks`, never the simulator.
 """
 
 from __future__ import annotations
@@ -58,8 +58,8 @@ from mcap.writer import CompressionType, Writer
 from numpy.typing import NDArray
 
 from letgo import __version__
-from letgo.frames import N_ELECTRODES, N_FINGERS, SensorFrame
-from letgo.messages import (
+from letgo.core.frames import N_ELECTRODES, N_FINGERS, SensorFrame
+from letgo.io.messages import (
     BIOTAC_ALL,
     BIOTAC_ALL_SLOTS,
     DECISION,
@@ -78,7 +78,7 @@ from letgo.messages import (
     dependencies,
     schema_text,
 )
-from letgo.sinks import EncodingSink
+from letgo.io.sinks import EncodingSink
 
 # --------------------------------------------------------------------------------------------
 # Format constants
@@ -257,7 +257,7 @@ _COMPRESSIONS: Final = {
 class RecordingWriter(EncodingSink):
     """Writes one trial to one MCAP file (a context manager; :meth:`close` finishes it).
 
-    A :class:`letgo.sinks.Sink`: ``write_frame``, ``write_step``, ``write_wrench``,
+    A :class:`letgo.io.sinks.Sink`: ``write_frame``, ``write_step``, ``write_wrench``,
     ``write_decision`` and ``update_metadata``, shared with the live view.
 
     Args:
@@ -271,7 +271,7 @@ class RecordingWriter(EncodingSink):
 
     BioTAC counts are stored as ``int16`` as on the real hand: a frame whose counts are not
     integers in ``-32768 .. 32767`` (NaN included) is refused with
-    :class:`~letgo.messages.MessageError` rather than rounded. Timestamps are kept to the
+    :class:`~letgo.io.messages.MessageError` rather than rounded. Timestamps are kept to the
     nanosecond. Leaving the ``with`` block by an exception still finishes the file, and
     records the exception (``Recording.aborted``).
     """
@@ -307,7 +307,7 @@ class RecordingWriter(EncodingSink):
         self._mcap = Writer(
             self._file, chunk_size=_CHUNK_SIZE_LIMIT_BYTES, compression=_COMPRESSIONS[compression]
         )
-        self._mcap.start(profile="ros2", library=f"letgo {__version__} (letgo.recording)")
+        self._mcap.start(profile="ros2", library=f"letgo {__version__} (letgo.io.recording)")
         # Identity and labels first, outside any chunk: a file cut short still carries them.
         self._mcap.add_metadata(
             METADATA_FORMAT_RECORD,
@@ -385,7 +385,7 @@ class RecordingWriter(EncodingSink):
         try:
             self._mcap.flush()
             final = dict(self._final)
-            final["letgo.frames"] = str(self._frames)
+            final["letgo.core.frames"] = str(self._frames)
             if self._aborted is not None:
                 final["letgo.aborted"] = self._aborted
             self._mcap.add_metadata(METADATA_FINAL_RECORD, final)

@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.frames import N_ELECTRODES, N_FINGERS
+from letgo.core.frames import N_ELECTRODES, N_FINGERS
 
 
 class CalibrationError(ValueError):

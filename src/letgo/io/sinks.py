@@ -2,12 +2,12 @@
 
 :class:`Sink` is the interface a loop feeds (the simulator, a replay, a ROS node): raw frames,
 core steps, wrenches, decisions, metadata. :class:`EncodingSink` implements it once over
-:class:`letgo.messages.MessageEncoder`, so that the recording writer
-(:class:`letgo.recording.RecordingWriter`) and the live view (:class:`letgo.live.LiveView`)
+:class:`letgo.io.messages.MessageEncoder`, so that the recording writer
+(:class:`letgo.io.recording.RecordingWriter`) and the live view (:class:`letgo.io.live.LiveView`)
 publish byte-identical messages and differ only in where the bytes go. :class:`Tee` feeds
 several sinks from one loop; :class:`Paced` holds a sink's frames back to their timestamps.
 
-Layer: above the core. Imports :mod:`letgo.messages` and :mod:`letgo.frames`.
+Layer: above the core. Imports :mod:`letgo.io.messages` and :mod:`letgo.core.frames`.
 """
 
 from __future__ import annotations
@@ -20,11 +20,11 @@ from typing import TYPE_CHECKING, Any, Protocol, Self
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.messages import DEFAULT_TIME_BASE_NS, Encoded, MessageEncoder
+from letgo.io.messages import DEFAULT_TIME_BASE_NS, Encoded, MessageEncoder
 
 if TYPE_CHECKING:
-    from letgo.controller import StepResult
-    from letgo.frames import SensorFrame
+    from letgo.core.controller import StepResult
+    from letgo.core.frames import SensorFrame
 
 Vector = Sequence[float] | NDArray[np.float64]
 
@@ -66,7 +66,7 @@ class Sink(Protocol):
 
 
 class EncodingSink:
-    """:class:`Sink` over one :class:`~letgo.messages.MessageEncoder`; a subclass delivers the
+    """:class:`Sink` over one :class:`~letgo.io.messages.MessageEncoder`; a subclass delivers the
     encoded messages (:meth:`_emit`), keeps the metadata and closes (a context manager).
 
     Args:
@@ -102,7 +102,7 @@ class EncodingSink:
         self, topic: str, t_s: float, force_N: Vector, torque_Nm: Vector, frame_id: str
     ) -> None:
         """A ``geometry_msgs/msg/WrenchStamped`` on ``topic`` (e.g.
-        :data:`~letgo.messages.RECEIVER_WRENCH_TOPIC`); ``force_N`` and ``torque_Nm`` have 3
+        :data:`~letgo.io.messages.RECEIVER_WRENCH_TOPIC`); ``force_N`` and ``torque_Nm`` have 3
         components."""
         self._check_open()
         self._emit((self._encoder.wrench(topic, t_s, force_N, torque_Nm, frame_id),))

@@ -1,7 +1,7 @@
 """letgo's ROS 2 messages: topics, definitions and their CDR encoding.
 
 One encoding path for everything that publishes what letgo saw and decided: the recording
-writer (:mod:`letgo.recording`, MCAP files) and the live view (:mod:`letgo.live`, a Foxglove
+writer (:mod:`letgo.io.recording`, MCAP files) and the live view (:mod:`letgo.io.live`, a Foxglove
 websocket server) both turn frames and core steps into the same messages here, through
 :class:`MessageEncoder`. ``docs/recordings.md`` documents the topics and definitions.
 
@@ -11,7 +11,7 @@ general serialiser (rosbags, mcap-ros2-support) costs 3 to 10 times more per mes
 matters at seven or more messages per 10 ms frame. The tests check every type against
 rosbags' serialiser and mcap-ros2-support's decoder.
 
-Layer: above the core. Imports :mod:`letgo.frames` (and :mod:`letgo.controller`'s
+Layer: above the core. Imports :mod:`letgo.core.frames` (and :mod:`letgo.core.controller`'s
 ``StepResult`` for type checking), never the simulator.
 """
 
@@ -26,7 +26,7 @@ from typing import TYPE_CHECKING, Final
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.frames import (
+from letgo.core.frames import (
     FINGERS,
     JOINT_NAMES,
     N_ELECTRODES,
@@ -36,7 +36,7 @@ from letgo.frames import (
 )
 
 if TYPE_CHECKING:
-    from letgo.controller import StepResult
+    from letgo.core.controller import StepResult
 
 # --------------------------------------------------------------------------------------------
 # Topics and frames
@@ -56,7 +56,8 @@ BIOTAC_ALL_SLOTS: Final[tuple[str, ...]] = ("FF", "MF", "RF", "LF", "TH")
 SLOT_OF_FINGER: Final[tuple[int, ...]] = tuple(BIOTAC_ALL_SLOTS.index(f) for f in FINGERS)
 """``BiotacAll`` slot of each letgo finger (TH, FF, MF): 4, 0, 1."""
 JOINT_STATE_NAMES: Final[tuple[str, ...]] = tuple(f"rh_{j}" for j in JOINT_NAMES)
-"""``JointState.name`` as the Shadow driver spells it, in :data:`letgo.frames.JOINT_NAMES` order."""
+"""``JointState.name`` as the Shadow driver spells it, in
+:data:`letgo.core.frames.JOINT_NAMES` order."""
 
 TACTILE_FRAME_ID: Final = "rh_distal"
 """``header.frame_id`` of ``/rh/tactile`` (as in the public Shadow hand recordings)."""

@@ -15,7 +15,7 @@ feed-forward ``J^T \bar f`` is that squeeze (a static finger exerts ``f`` on the
 joints apply ``J^T f``); the feedback then restores the reference forces after a perturbation
 as in the paper. Feedback gains above about 1 were found to eject objects in simulation, and
 with 0.5 the fingers yielded so readily that bumps knocked objects out: the controller's
-default is 0.1 (``letgo.controller.ControllerConfig.force_gain``). ``K_j`` here is a scalar
+default is 0.1 (``letgo.core.controller.ControllerConfig.force_gain``). ``K_j`` here is a scalar
 gain on the force error; a matrix acting in joint space as in Eq. 2 can be given instead
 (``joint_gain``).
 
@@ -34,7 +34,7 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.frames import JOINT_NAMES, N_JOINTS
+from letgo.core.frames import JOINT_NAMES, N_JOINTS
 
 SHADOW_EFFORT_LIMITS_NM: dict[str, float] = {
     **{j: 1.0 for j in ("FFJ4", "FFJ3", "FFJ2", "FFJ1", "MFJ4", "MFJ3", "MFJ2", "MFJ1")},

@@ -2,7 +2,7 @@
 
 A bad frame puts the controller in a fault state, in which it holds the object (feed-forward
 efforts from the last trusted configuration) and never releases. Shapes are checked first and
-raise (:class:`letgo.frames.FrameError`): a wrongly shaped frame is a programming error, not a
+raise (:class:`letgo.core.frames.FrameError`): a wrongly shaped frame is a programming error, not a
 sensor condition.
 """
 
@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.frames import (
+from letgo.core.frames import (
     ADC_MAX_COUNTS,
     FINGERS,
     JOINT_NAMES,
@@ -79,7 +79,7 @@ class FrameValidator:
         joint_ranges_rad: ``(15, 2)`` lower and upper limit per joint, or None (no range check).
         joint_range_margin_rad, max_joint_speed_rad_per_s, joint_jump_allowance_rad,
         max_grasp_deviation_rad, max_joint_age_s, max_joint_step_rad: the joint thresholds
-            above (the values and their reasons: :class:`letgo.controller.ControllerConfig`).
+            above (the values and their reasons: :class:`letgo.core.controller.ControllerConfig`).
     """
 
     def __init__(

@@ -6,7 +6,7 @@ time, event flag, MAP direction, posterior — is swept under every rule afterwa
 what makes a ``t_th`` sweep over a thousand trials cheap.
 
 A release is never rebuilt here: :func:`release_time` builds the controller's own rule
-(:func:`letgo.controller.release_rule`) and feeds it what the controller recorded it gave its
+(:func:`letgo.core.controller.release_rule`) and feeds it what the controller recorded it gave its
 rule on each frame (``StepResult.release_input``, ``release_event``, ``new_episode``): the
 gates, the lock and the rule are the live controller's code, and only ``t_th`` (or the rule)
 changes between sweeps. The gated inputs do not depend on ``t_th``.
@@ -30,8 +30,8 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy import stats
 
-from letgo.controller import ControllerConfig, release_rule
-from letgo.release import SequentialReleaseRule
+from letgo.core.controller import ControllerConfig, release_rule
+from letgo.core.release import SequentialReleaseRule
 
 UNDECIDED = "undecided"
 
@@ -65,7 +65,7 @@ class DecisionSequence:
     ``event``. Episodes still begin at events."""
     config: ControllerConfig = field(default_factory=ControllerConfig.paper)
     """The controller settings the trial ran with: its release rule is built from them
-    (:func:`letgo.controller.release_rule`, with the swept ``t_th``)."""
+    (:func:`letgo.core.controller.release_rule`, with the swept ``t_th``)."""
     release_input: list[str | None] | None = None
     """Per frame, what the controller passed to its release rule (``StepResult.
     release_input``: the gated direction, or None where the rule was not updated)."""
@@ -135,7 +135,7 @@ def first_consistent(
 
 
 def release_time(seq: DecisionSequence, **changes: Any) -> float | None:
-    """When the controller's own release rule (:func:`letgo.controller.release_rule`, from
+    """When the controller's own release rule (:func:`letgo.core.controller.release_rule`, from
     ``seq.config`` with ``changes``, e.g. ``t_th_s``) releases on the frames the controller
     recorded: at each frame a new episode where it began one, and the update it made, with
     the direction it passed (every gate already applied live), or None. The sequential rule
@@ -161,7 +161,7 @@ def release_time(seq: DecisionSequence, **changes: Any) -> float | None:
 
 
 def sprt_release(seq: DecisionSequence, alpha: float, dependence_frames: float) -> float | None:
-    """Beyond the paper: the sequential rule (:class:`letgo.release.SequentialReleaseRule`,
+    """Beyond the paper: the sequential rule (:class:`letgo.core.release.SequentialReleaseRule`,
     ``release_rule="sequential"``) over the recorded frames, the release time or None."""
     return release_time(
         seq, release_rule="sequential", sequential_alpha=alpha,

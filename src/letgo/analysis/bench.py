@@ -14,9 +14,9 @@ from typing import Any
 
 import numpy as np
 
-from letgo.classifier import DEFAULT_CLASSES
-from letgo.controller import ControllerConfig, HandoverController
-from letgo.synthetic import DT_S, grasp_frames, perturbation_frames, train_synthetic_model
+from letgo.analysis.synthetic import DT_S, grasp_frames, perturbation_frames, train_synthetic_model
+from letgo.core.classifier import DEFAULT_CLASSES
+from letgo.core.controller import ControllerConfig, HandoverController
 
 
 def bench_core(

@@ -27,7 +27,7 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.frames import FINGERS, JOINT_NAMES, N_JOINTS
+from letgo.core.frames import FINGERS, JOINT_NAMES, N_JOINTS
 
 DISTAL_P_TIP_M = np.array([0.0, 0.0, 0.020])
 """Origin of the BioTAC frame in the distal phalanx body frame (m)."""
@@ -61,11 +61,12 @@ class HandKinematics(Protocol):
     """Per finger (TH, FF, MF), the indices into the joint vector of its controlled joints."""
 
     joint_ranges_rad: NDArray[np.float64]
-    """``(15, 2)`` each joint's lower and upper limit (order of ``letgo.frames.JOINT_NAMES``)."""
+    """``(15, 2)`` each joint's lower and upper limit (``letgo.core.frames.JOINT_NAMES``
+    order)."""
 
     def fingertips(self, joint_positions_rad: NDArray[np.float64]) -> FingertipKinematics:
         """Fingertip poses and Jacobians for a ``(15,)`` joint vector (order of
-        :data:`letgo.frames.JOINT_NAMES`)."""
+        :data:`letgo.core.frames.JOINT_NAMES`)."""
         ...
 
 

@@ -1,12 +1,12 @@
 """``letgo force report DATA_DIR --out DIR``: the measurements of ``docs/force/README.md``.
 
-Every figure is rotation-aligned (:func:`letgo.force_model.rotation_aligned_errors`): the
+Every figure is rotation-aligned (:func:`letgo.core.force_model.rotation_aligned_errors`): the
 BioTACs were hand-held, so each test recording sits at its own fixed angle to the force
 sensor, and one rotation per test recording is fitted before scoring.
 
 Models compared, each fitted the same way on the same rows:
 
-* ``letgo``: :class:`letgo.force_model.ForceModel` (linear and saturating features, mirror
+* ``letgo``: :class:`letgo.core.force_model.ForceModel` (linear and saturating features, mirror
   augmentation, per-recording frames);
 * ``tared linear`` and ``tared quadratic``: least squares on ``e - \\bar e`` (and its
   products), the data README's reference;
@@ -24,9 +24,9 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo import biotac
-from letgo.force_io import read_recording
-from letgo.force_model import ForceModel, Recording, rotation_aligned_errors, tare
+from letgo.core import biotac
+from letgo.core.force_model import ForceModel, Recording, rotation_aligned_errors, tare
+from letgo.io.force_io import read_recording
 
 CALIBRATION_ROWS = 3000
 AUTHORS_CLAIM = {"normal_rmse_N": 0.1, "shear_rmse_N": 0.3}
@@ -184,7 +184,7 @@ def _figure(
     k, j = sorted(sensors)[:2]
     pred = _predictor(whole[k])(sensors[j])
     truth = sensors[j].force_N
-    from letgo.force_model import kabsch
+    from letgo.core.force_model import kabsch
 
     pred = pred @ kabsch(pred, truth).T
     fig, axes = plt.subplots(3, 1, figsize=(12, 6), sharex=True)

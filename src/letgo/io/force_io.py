@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.force_model import Recording
+from letgo.core.force_model import Recording
 
 ELECTRODE_COLUMNS = tuple(f"e{i}" for i in range(1, 20))
 FORCE_COLUMNS = ("fx_N", "fy_N", "fz_N")

@@ -16,7 +16,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from letgo.evaluation import (
+from letgo.analysis.evaluation import (
     HOLDING_STATES,
     UNDECIDED,
     DecisionSequence,

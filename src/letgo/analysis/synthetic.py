@@ -2,7 +2,7 @@
 
 :func:`counts_for_force` inverts the estimator's geometry roughly (electrodes whose normals
 face the force drop, PDC carries the magnitude), so that a chosen fingertip force comes out of
-:func:`letgo.biotac.estimate_force` with the right magnitude and about the right direction.
+:func:`letgo.core.biotac.estimate_force` with the right magnitude and about the right direction.
 It is **not a sensor model** — the simulator's BioTAC emulator (``letgo.sim``) is — and it
 never feeds an evaluation: it exists so that the core can be driven and timed without a
 simulator.
@@ -15,13 +15,13 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo import biotac
-from letgo.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
-from letgo.frames import SensorFrame
-from letgo.kinematics import PINCH_POSE_RAD, joint_vector
+from letgo.core import biotac
+from letgo.core.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
+from letgo.core.frames import SensorFrame
+from letgo.core.kinematics import PINCH_POSE_RAD, joint_vector
 
 if TYPE_CHECKING:
-    from letgo.controller import ControllerConfig
+    from letgo.core.controller import ControllerConfig
 
 REST_E = np.tile(np.linspace(2600.0, 3300.0, 19), (3, 1))
 """No-contact electrode levels of the synthetic sensors (counts)."""
@@ -103,8 +103,8 @@ def train_synthetic_model(
     classified frames of each push, joint grasp at a fixed rate), for the feature set and
     fitting choices of ``config`` (default: ``ControllerConfig()``). Returns the model and
     the tare and calibration frames used."""
-    from letgo.controller import ControllerConfig, HandoverController  # above the core
-    from letgo.features import FEATURE_SETS
+    from letgo.core.controller import ControllerConfig, HandoverController  # above the core
+    from letgo.core.features import FEATURE_SETS
 
     cfg = config or ControllerConfig()
     rng = np.random.default_rng(seed)

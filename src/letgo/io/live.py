@@ -2,16 +2,16 @@
 
 :class:`LiveView` starts a Foxglove websocket server (``foxglove-sdk``; clients speak the
 ``foxglove.sdk.v1`` subprotocol) on 127.0.0.1 and streams the channels of a recording, with the
-same ROS 2 schemas (``ros2msg``) and CDR bytes (``cdr``): it is a :class:`letgo.sinks.Sink`
-over the same :class:`letgo.messages.MessageEncoder` as :class:`letgo.recording.RecordingWriter`,
-so a loop that records can stream too (:class:`letgo.sinks.Tee`). Each message's log time is its
-ROS stamp. It knows nothing of the simulator: ``letgo simulate``, ``letgo replay`` and a ROS node
-feed it alike.
+same ROS 2 schemas (``ros2msg``) and CDR bytes (``cdr``): it is a
+:class:`letgo.io.sinks.Sink` over the same :class:`letgo.io.messages.MessageEncoder` as
+:class:`letgo.io.recording.RecordingWriter`, so a loop that records can stream too
+(:class:`letgo.io.sinks.Tee`). Each message's log time is its ROS stamp. It knows nothing of
+the simulator: ``letgo simulate``, ``letgo replay`` and a ROS node feed it alike.
 
 The server listens on the loopback interface only; view it from another machine through an SSH
 tunnel (``ssh -L 8765:127.0.0.1:8765 host``) rather than by opening the port.
 
-Layer: above the core. Imports :mod:`letgo.messages` and :mod:`letgo.sinks`.
+Layer: above the core. Imports :mod:`letgo.io.messages` and :mod:`letgo.io.sinks`.
 """
 
 from __future__ import annotations
@@ -22,8 +22,8 @@ from typing import Any, Final
 
 import foxglove
 
-from letgo.messages import DEFAULT_TIME_BASE_NS, TOPICS, Encoded, schema_text
-from letgo.sinks import EncodingSink
+from letgo.io.messages import DEFAULT_TIME_BASE_NS, TOPICS, Encoded, schema_text
+from letgo.io.sinks import EncodingSink
 
 HOST: Final = "127.0.0.1"
 """The only interface the server listens on."""
@@ -41,7 +41,7 @@ class LiveView(EncodingSink):
             and stamps with the ROS clock).
         name: the server's name, shown by Foxglove.
 
-    Every topic of :data:`letgo.messages.TOPICS` is advertised from the start, so a viewer
+    Every topic of :data:`letgo.io.messages.TOPICS` is advertised from the start, so a viewer
     sees them all before the first message; ``write_wrench`` on another topic advertises it
     on first use. Metadata (:meth:`update_metadata`) is kept in :attr:`metadata`, not streamed:
     the live protocol has no place for it.

@@ -1,7 +1,7 @@
 r"""Contact force of a BioTAC fingertip from its raw channels (paper Sect. 2.2, Eq. 3-5).
 
 All functions are vectorised over leading axes and take **raw counts** and the sensor's
-**no-contact resting levels** (see :class:`letgo.calibration.SensorRest`): resting offsets
+**no-contact resting levels** (see :class:`letgo.core.calibration.SensorRest`): resting offsets
 differ per sensor and drift, so they are always measured, never assumed.
 
 Model:

@@ -29,7 +29,7 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.frames import FINGERS
+from letgo.core.frames import FINGERS
 
 TIP_R_FEATURE = np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])
 """Rotation tip<-feature frame: columns are ``x_S = -z_E``, ``y_S = y_E``, ``z_S = x_E``."""
