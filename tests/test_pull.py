@@ -88,6 +88,25 @@ def test_frame_errors_add_uncertainty_across_the_force() -> None:
     assert np.trace(with_frames.force_cov_B_N2) > 0.0
 
 
+def test_the_change_term_grows_with_each_fingers_force_change() -> None:
+    rng = np.random.default_rng(7)
+    rest, tips = _grasp(rng)
+    R = np.tile(np.eye(3), (3, 1, 1))
+    est = PullEstimator(rest, tips, 0.0, 0.0, 0.0, change_sigma_fraction=0.2)
+    np.testing.assert_allclose(est.estimate(rest, R, tips).force_cov_B_N2, 0.0)
+    moved = rest.copy()
+    moved[0] += [0.0, 0.0, 2.0]  # the thumb's force changes by 2 N
+    cov = est.estimate(moved, R, tips).force_cov_B_N2
+    np.testing.assert_allclose(cov, (0.2 * 2.0) ** 2 * np.eye(3), atol=1e-12)
+    # an internal squeeze (equal and opposite changes) cancels in r, not in its uncertainty
+    squeeze = rest.copy()
+    squeeze[0] += [0.0, 0.0, 1.0]
+    squeeze[1] -= [0.0, 0.0, 1.0]
+    e = est.estimate(squeeze, R, tips)
+    np.testing.assert_allclose(e.force_B_N, 0.0, atol=1e-12)
+    assert np.trace(e.force_cov_B_N2) == pytest.approx(3 * 2 * 0.2**2)
+
+
 def test_bad_shapes_and_values_are_refused() -> None:
     rest, tips = _grasp(np.random.default_rng(6))
     with pytest.raises(ValueError):
@@ -97,13 +116,17 @@ def test_bad_shapes_and_values_are_refused() -> None:
     with pytest.raises(ValueError):
         PullEstimator(rest, tips, force_sigma_normal_N=-1.0)
     with pytest.raises(ValueError):
+        PullEstimator(rest, tips, change_sigma_fraction=np.nan)
+    with pytest.raises(ValueError):
         PullEstimator(rest, tips).estimate(rest, np.eye(3), tips)
+    with pytest.raises(ValueError):  # a frame with other fingers than the rest
+        PullEstimator(rest, tips).estimate(rest[:2], np.tile(np.eye(3), (2, 1, 1)), tips[:2])
 
 
 def test_in_the_simulator_the_true_forces_balance_the_receivers_pull() -> None:
     """The physics the estimate rests on: with the simulator's true contact forces, the
     change of their sum is the receiver's force (a strong backward pull on the cylinder)."""
-    from letgo.sim.pull_check import score, trial_pulls
+    from letgo.sim.pull_check import CHI2_3_95, fit_sigmas, fitted_pulls, score, trial_pulls
     from letgo.sim.scenario import parse_scenario
 
     trial = parse_scenario({"seed": 0, "trials": [{
@@ -123,3 +146,11 @@ def test_in_the_simulator_the_true_forces_balance_the_receivers_pull() -> None:
     # simulated sensors' own force models read the pull far better than Eq. 5 does.
     assert s["eq5"]["all"]["frames"] == s["fitted"]["all"]["frames"] == s["truth"]["all"]["frames"]
     assert s["fitted"]["all"]["median_angle_deg"] < 0.5 * s["eq5"]["all"]["median_angle_deg"]
+    # Their uncertainty, fitted by maximum likelihood, covers the truth as a 95 % ellipsoid
+    # should, where the real-data defaults claim too little.
+    sig = fit_sigmas([got])
+    assert all(np.isfinite(v) and v > 0 for v in sig)
+    est, cov = fitted_pulls(got, sig)
+    err = est - got["receiver_B"][np.linalg.norm(got["receiver_B"], axis=1) >= 1.0]
+    inside = np.mean(np.einsum("ti,tij,tj->t", err, np.linalg.inv(cov), err) <= CHI2_3_95)
+    assert 0.85 <= inside <= 1.0

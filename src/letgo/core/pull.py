@@ -32,8 +32,11 @@ deviations ``sigma_n`` along the pad normal (``z`` of the fingertip frame ``E``)
 ``R_j \operatorname{diag}(\sigma_t^2, \sigma_t^2, \sigma_n^2) R_j^T``; and the fingertip
 frame's orientation error from the joint angles, a small rotation ``\delta\theta`` (standard
 deviation ``sigma_theta`` per axis) that turns ``f_j`` by ``\delta\theta \times f_j``:
-``\sigma_\theta^2 (|f_j|^2 I - f_j f_j^T)``. Fingers are independent; the resting terms are
-means over the calibration and their error is left out.
+``\sigma_\theta^2 (|f_j|^2 I - f_j f_j^T)``; and an error in proportion to each finger's
+force change, ``\kappa^2 |f_j - \bar f_j|^2 I`` (a learnt force is right at the contacts it
+was fitted on and drifts off its slope elsewhere: ``docs/results/pull/``, where ``kappa`` and
+the sigmas of the simulated sensors' models are fitted by maximum likelihood). Fingers are
+independent; the resting terms are means over the calibration and their error is left out.
 """
 
 from __future__ import annotations
@@ -52,6 +55,8 @@ DEFAULT_FRAME_SIGMA_RAD = 0.035
 """``sigma_theta``: a fingertip frame's orientation error per axis (2 degrees): encoder
 backlash of 1 degree and noise of 0.1 degree over a chain of four joints (the simulated
 hand's errors, ``docs/scenarios.md``); a constant bias is calibrated away with the rest."""
+DEFAULT_CHANGE_SIGMA_FRACTION = 0.0
+"""``kappa``: not measured for the real-data model on a hand, so none by default."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -96,6 +101,7 @@ class PullEstimator:
         rest_tip_position_B_m: ``(n, 3)`` the fingertip frames' origins at rest (m).
         force_sigma_normal_N, force_sigma_shear_N: ``sigma_n``, ``sigma_t``.
         frame_sigma_rad: ``sigma_theta``.
+        change_sigma_fraction: ``kappa``.
     """
 
     def __init__(
@@ -105,6 +111,7 @@ class PullEstimator:
         force_sigma_normal_N: float = DEFAULT_FORCE_SIGMA_NORMAL_N,
         force_sigma_shear_N: float = DEFAULT_FORCE_SIGMA_SHEAR_N,
         frame_sigma_rad: float = DEFAULT_FRAME_SIGMA_RAD,
+        change_sigma_fraction: float = DEFAULT_CHANGE_SIGMA_FRACTION,
     ) -> None:
         f = np.asarray(rest_force_B_N, dtype=np.float64)
         p = np.asarray(rest_tip_position_B_m, dtype=np.float64)
@@ -112,14 +119,16 @@ class PullEstimator:
             raise ValueError("rest forces and tip positions must both have shape (n, 3)")
         if not (np.isfinite(f).all() and np.isfinite(p).all()):
             raise ValueError("rest forces and tip positions must be finite")
-        sig = (force_sigma_normal_N, force_sigma_shear_N, frame_sigma_rad)
+        sig = (force_sigma_normal_N, force_sigma_shear_N, frame_sigma_rad, change_sigma_fraction)
         if not all(np.isfinite(s) and s >= 0 for s in sig):
             raise ValueError("standard deviations must be finite and non-negative")
+        self.rest_force_B_N = f.copy()
         self.rest_load_B_N = f.sum(axis=0)
         self.rest_moment_B_Nm = _moment_about_centre(p, f)
         self._sensor_var = np.array([force_sigma_shear_N**2, force_sigma_shear_N**2,
                                      force_sigma_normal_N**2])  # fmt: skip
         self._frame_var = frame_sigma_rad**2
+        self._change_var = change_sigma_fraction**2
 
     def estimate(
         self,
@@ -132,11 +141,15 @@ class PullEstimator:
         f = np.asarray(tip_force_B_N, dtype=np.float64)
         R = np.asarray(base_R_tip, dtype=np.float64)
         p = np.asarray(base_p_tip_m, dtype=np.float64)
-        if f.shape != p.shape or R.shape != (*f.shape, 3):
+        if f.shape != p.shape or R.shape != (*f.shape, 3) or f.shape != self.rest_force_B_N.shape:
             raise ValueError("forces (n, 3), rotations (n, 3, 3), origins (n, 3) expected")
         force = self.rest_load_B_N - f.sum(axis=0)
         torque = self.rest_moment_B_Nm - _moment_about_centre(p, f)
-        # sum_j R_j diag(var) R_j^T + var_theta (|f_j|^2 I - f_j f_j^T)
+        # sum_j R_j diag(var) R_j^T + var_theta (|f_j|^2 I - f_j f_j^T) + kappa^2 |df_j|^2 I
         cov = (R * self._sensor_var) @ R.transpose(0, 2, 1)
-        cov = cov.sum(axis=0) + self._frame_var * (float((f * f).sum()) * np.eye(3) - f.T @ f)
+        change = f - self.rest_force_B_N
+        isotropic = self._frame_var * float((f * f).sum()) + self._change_var * float(
+            (change * change).sum()
+        )
+        cov = cov.sum(axis=0) + isotropic * np.eye(3) - self._frame_var * (f.T @ f)
         return PullEstimate(force, torque, cov)

@@ -34,11 +34,17 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
+from scipy.optimize import minimize
 
 from letgo.core.controller import ControllerConfig, HandoverController
 from letgo.core.force_model import SHIPPED_MODEL, ForceModel, load_force_models
 from letgo.core.frames import SensorFrame
-from letgo.core.pull import PullEstimator
+from letgo.core.pull import (
+    DEFAULT_FORCE_SIGMA_NORMAL_N,
+    DEFAULT_FORCE_SIGMA_SHEAR_N,
+    DEFAULT_FRAME_SIGMA_RAD,
+    PullEstimator,
+)
 from letgo.sim.campaign import trial_seeds
 from letgo.sim.protocol import protocol_scenario
 from letgo.sim.scenario import Trial
@@ -50,13 +56,21 @@ MIN_PULL_N = 1.0
 CHI2_3_95 = 7.815
 """The 95 % quantile of chi-square with 3 degrees of freedom."""
 PULL_LABELS = ("back", "front", "up", "down")
+Sigmas = tuple[float, float, float, float]
+"""``PullEstimator``'s ``(sigma_n, sigma_t, sigma_theta, kappa)``."""
 
 
 def trial_pulls(
-    trial: Trial, index: int, seed: int, fitted_path: str | None = None
+    trial: Trial,
+    index: int,
+    seed: int,
+    fitted_path: str | None = None,
+    sigmas: Sigmas | None = None,
 ) -> dict[str, Any] | None:
     """One trial's per-frame pull estimates and truth (None if not held at calibration);
-    with ``fitted_path`` also from those force models (``fitted``)."""
+    with ``fitted_path`` also from those force models (``fitted``), their uncertainty from
+    ``sigmas`` (the estimator's defaults if None). ``fitted_inputs`` keeps what the fitted
+    estimate was made from, for :func:`fit_sigmas`."""
     tt = run_with_truth(trial, index, seed)
     if not tt.handover:
         return None
@@ -94,8 +108,11 @@ def trial_pulls(
                           0.0, 0.0)  # fmt: skip
     sets = {"truth": (truth, tt.force_B_N, tt.base_R_tip, tt.base_p_tip_m)}
     for name in ("eq5", *models):
-        est = PullEstimator(at_rest[name].mean(0), at_rest["p"].mean(0))
+        rest = (at_rest[name].mean(0), at_rest["p"].mean(0))
+        est = PullEstimator(*rest, *(sigmas or ())) if name == "fitted" else PullEstimator(*rest)
         sets[name] = (est, live[name], live["R"], live["p"])
+        if name == "fitted":
+            out["fitted_inputs"] = (*rest, live[name], live["R"], live["p"])
     for name, (est, f, R, p) in sets.items():
         pulls = [est.estimate(f[i], R[i], p[i]) for i in range(n)]
         out[name] = np.array([e.force_B_N for e in pulls])
@@ -103,8 +120,47 @@ def trial_pulls(
     return out
 
 
-def _run(args: tuple[Trial, int, int, str | None]) -> dict[str, Any] | None:
+def _run(args: tuple[Trial, int, int, str | None, Sigmas | None]) -> dict[str, Any] | None:
     return trial_pulls(*args)
+
+
+def _strong(trial: dict[str, Any]) -> NDArray[np.bool_]:
+    return np.linalg.norm(trial["receiver_B"], axis=1) >= MIN_PULL_N
+
+
+def fitted_pulls(
+    trial: dict[str, Any], sigmas: Sigmas, strong_only: bool = True
+) -> tuple[NDArray, NDArray]:
+    """The fitted set's pulls and covariances on the trial's strong-pull frames (or all), with
+    ``sigmas`` (through :class:`letgo.core.pull.PullEstimator` itself)."""
+    rest_f, rest_p, f, R, p = trial["fitted_inputs"]
+    est = PullEstimator(rest_f, rest_p, *sigmas)
+    frames = np.flatnonzero(_strong(trial)) if strong_only else range(len(f))
+    got = [est.estimate(f[i], R[i], p[i]) for i in frames]
+    return np.array([e.force_B_N for e in got]), np.array([e.force_cov_B_N2 for e in got])
+
+
+def fit_sigmas(trials: Sequence[dict[str, Any]]) -> Sigmas:
+    """``(sigma_n, sigma_t, frame_sigma_rad, kappa)`` of the fitted models by maximum
+    likelihood of their pull errors on strong-pull frames (Gaussian, the frame error kept at
+    its default): ``min mean(e^T C^-1 e + ln det C)`` over the three force terms."""
+    rows = [t for t in trials if _strong(t).any()]
+
+    def nll(log_s: NDArray[np.float64]) -> float:
+        sn, st, kappa = np.exp(log_s)
+        total, n = 0.0, 0
+        for t in rows:
+            est, cov = fitted_pulls(t, (sn, st, DEFAULT_FRAME_SIGMA_RAD, kappa))
+            e = est - t["receiver_B"][_strong(t)]
+            total += float((np.einsum("ti,tij,tj->t", e, np.linalg.inv(cov), e)
+                            + np.linalg.slogdet(cov)[1]).sum())  # fmt: skip
+            n += len(e)
+        return total / n
+
+    x0 = np.log([DEFAULT_FORCE_SIGMA_NORMAL_N, DEFAULT_FORCE_SIGMA_SHEAR_N, 0.1])
+    res = minimize(nll, x0, method="Nelder-Mead", options={"xatol": 0.01, "fatol": 1e-4})
+    sn, st, kappa = (float(v) for v in np.exp(res.x))
+    return sn, st, DEFAULT_FRAME_SIGMA_RAD, kappa
 
 
 def _angle_deg(a: NDArray[np.float64], b: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -145,20 +201,22 @@ def score(trials: Sequence[dict[str, Any]]) -> dict[str, Any]:
 
 def format_table(report: dict[str, Any]) -> str:
     lines = [
-        "| estimator | shape | frames | median angle (deg) | median magnitude ratio | RMSE (N) |",
-        "|---|---|---|---|---|---|",
+        "| estimator | shape | frames | median angle (deg) | median magnitude ratio | RMSE (N) "
+        "| truth inside the 95 % ellipsoid |",
+        "|---|---|---|---|---|---|---|",
     ]
     for name, scores in report["scores"].items():
         for shape, s in scores.items():
+            inside = s["inside_95_ellipsoid"]
             lines.append(
                 f"| {name} | {shape} | {s['frames']} | {s['median_angle_deg']:.1f} | "
-                f"{s['median_magnitude_ratio']:.2f} | {s['rmse_N']:.2f} |"
+                f"{s['median_magnitude_ratio']:.2f} | {s['rmse_N']:.2f} | "
+                f"{'' if inside is None else f'{100 * inside:.0f} %'} |"
             )
-    for name in ("learnt", "fitted"):
-        inside = report["scores"].get(name, {}).get("all", {}).get("inside_95_ellipsoid")
-        if inside is not None:
-            lines.append(f"\nTruth inside the {name} estimate's 95 % ellipsoid: "
-                         f"{100 * inside:.0f} %.")  # fmt: skip
+    sig = report.get("fitted_sigmas")
+    if sig:
+        lines.append("\nThe fitted estimate's uncertainty: " + ", ".join(
+            f"{k} {v:.3g}" for k, v in sig.items()) + ".")  # fmt: skip
     return "\n".join(lines) + "\n"
 
 
@@ -169,22 +227,37 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--masses", type=float, nargs=2, default=(0.05, 0.2), metavar=("LO", "HI"))
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--force-models", help="also score these force models (`fitted`)")
+    ap.add_argument("--sigmas", type=float, nargs=4, metavar=("SN", "ST", "THETA", "KAPPA"),
+                    help="the fitted estimate's uncertainty (PullEstimator's sigma_n N, "
+                         "sigma_t N, sigma_theta rad, kappa)")  # fmt: skip
+    ap.add_argument("--fit-sigmas", action="store_true",
+                    help="fit them instead, by maximum likelihood on this draw")  # fmt: skip
     ap.add_argument("--out", required=True)
     a = ap.parse_args(argv)
+    if (a.sigmas or a.fit_sigmas) and not a.force_models:
+        ap.error("--sigmas and --fit-sigmas need --force-models")
     sc = protocol_scenario(a.seed, ("cube", "cylinder", "octagonal_prism", "triangular_prism",
                                     "sphere"), a.per_class, False, tuple(a.masses))  # fmt: skip
+    sigmas = tuple(a.sigmas) if a.sigmas else None
     jobs = [
-        (t, i, s, a.force_models)
+        (t, i, s, a.force_models, sigmas)
         for i, (t, s) in enumerate(zip(sc.trials, trial_seeds(sc), strict=True))
         if t.label in PULL_LABELS
     ]
     with ProcessPoolExecutor(a.workers) as pool:
         got = [g for g in pool.map(_run, jobs) if g is not None]
+    if a.fit_sigmas:
+        sigmas = fit_sigmas(got)
+        for t in got:
+            t["fitted"], t["fitted_cov"] = fitted_pulls(t, sigmas, strong_only=False)
     report = {
         "command": " ".join(["python -m letgo.sim.pull_check", *(argv or sys.argv[1:])]),
         "n_trials": len(jobs),
         "n_held": len(got),
         "min_pull_N": MIN_PULL_N,
+        "fitted_sigmas": None
+        if sigmas is None
+        else dict(zip(("sigma_n_N", "sigma_t_N", "sigma_theta_rad", "kappa"), sigmas, strict=True)),
         "scores": score(got),
     }
     out = Path(a.out)

@@ -33,6 +33,12 @@ from letgo.sim.truth import run_with_truth
 SIMULATED_FORCE_MODELS = Path(__file__).parent / "data" / "simulated_biotac_force_models.json"
 """The simulated BioTACs' force models letgo ships: ``python -m letgo.sim.sensor_fit --seed 0
 --per-class 8`` (``letgo ... --pull`` runs on them)."""
+SIMULATED_PULL_SIGMAS = (0.0, 0.37, 0.035, 0.59)
+""":class:`letgo.core.pull.PullEstimator`'s ``(sigma_n N, sigma_t N, sigma_theta rad, kappa)``
+for forces from :data:`SIMULATED_FORCE_MODELS`: fitted by maximum likelihood on their pull
+errors (``python -m letgo.sim.pull_check --seed 61 --per-class 2 --fit-sigmas``, rounded;
+``docs/results/pull/``). The errors grow with each finger's force change (``kappa``) far more
+than they stand still (``sigma_n`` fitted to 0)."""
 MIN_FORCE_N = 0.05
 """Frames in which a fingertip's true force is weaker carry no contact to fit on."""
 
