@@ -105,3 +105,30 @@ def test_a_receiver_who_insists_is_handed_the_object_and_the_force_is_recorded()
     with pytest.raises(ValueError, match="rate"):
         parse_scenario({"seed": 0, "trials": [{"object": {"shape": "cube", "mass": 0.05},
                         "perturbations": [{**insist, "rate": None}]}]})  # fmt: skip
+
+
+def test_drops_are_split_by_what_the_hand_could_hold_at_its_effort_limits() -> None:
+    from letgo.sim.handover import SimConfig, grasp_friction_limit_N, run_trial
+
+    down = {"kind": "pull", "direction": "down", "magnitude": 4.0, "onset": 0.5,
+            "duration": 1.5, "rise": 0.3}  # fmt: skip
+    sc = parse_scenario({"seed": 3, "trials": [
+        {"label": "down", "object": {"shape": "cube", "mass": 0.1, "friction": 0.5},
+         "grasp_force": 1.7, "perturbations": [down]},
+    ]})  # fmt: skip
+    trial = sc.trials[0]
+    r = run_trial(trial, 0, 3, None, None, SimConfig(tail_s=0.3))
+    # the load it carried: more than the weight (1 N), at most the 4 N pull and the weight
+    # (the receiver's arm is a spring: the pull eases as the object gives way)
+    assert 0.1 * 9.81 < r.peak_load_N < 5.1
+    # at the effort limits a pinch holds far more than its squeeze does (3 mu s = 2.6 N)
+    assert r.hold_limit_N > 5 * grasp_friction_limit_N(trial)
+    lost = _result("down", False, False, None, dropped=True)
+    lost.peak_load_N, lost.hold_limit_N = 4.0, 40.0
+    beyond = _result("down", False, False, None, dropped=True)
+    beyond.peak_load_N, beyond.hold_limit_N = 12.0, 10.0
+    let_go = _result("down", True, False, 0.9, dropped=True)  # released: not lost from the grasp
+    m = live_report([(None, trial, lost), (None, trial, beyond), (None, trial, let_go)], [])
+    assert m["drops"] == 3 and m["drops_from_the_grasp"] == 2
+    assert m["drops_within_effort_limits"] == 1
+    assert m["drop_load_to_limit_max"] == pytest.approx(1.2)

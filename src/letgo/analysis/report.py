@@ -209,7 +209,9 @@ def _live_lines(live: dict[str, Any] | None) -> list[str]:
             f"| {name} | {m['n_trials']} | {num(m['handover_success_rate'], '.1f', 100)} "
             f"| {m['false_releases']} of {m['n_must_not_release_phases']} "
             f"(bound {num(m['false_release_upper95'], '.2f', 100)} %) "
-            f"| {m['drops']} | {num(on['mean'])} ({num(on['mean_plus_3sd'])}) "
+            f"| {m['drops']} | {m.get('drops_within_effort_limits', '-')} of "
+            f"{m.get('drops_from_the_grasp', '-')} "
+            f"| {num(on['mean'])} ({num(on['mean_plus_3sd'])}) "
             f"| {num(det['mean'])} ({num(det['mean_plus_3sd'])}) |"
         )
 
@@ -227,12 +229,20 @@ def _live_lines(live: dict[str, Any] | None) -> list[str]:
         f"of {live['n_live_compared']}.",
         "",
         "| shape | trials | handed over (%) | false releases (95% bound) | drops "
-        "| release after onset, "
+        "| lost from the grasp: within the effort limits of all | release after onset, "
         "mean (mean + 3 sd) (s) | after detection (s) |",
-        "|---|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|---|",
         row("all", live),
     ]
     out += [row(k, v) for k, v in live["by_shape"].items()]
+    out += [
+        "",
+        "A drop lost from the grasp is within the effort limits when the largest load before it "
+        "(the receiver's force and the weight) was below what the pinch could hold by friction "
+        "with every contact squeezed to the effort limits (`TrialResult.hold_limit_N`); the "
+        "largest ratio of load to that limit among the drops: "
+        f"{num(live.get('drop_load_to_limit_max'), '.2f')}.",
+    ]
     ins = live.get("insist") or {}
     if ins.get("n_trials"):
         on, f = ins["release_time_after_onset_s"], ins["release_force_N"]

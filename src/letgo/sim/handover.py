@@ -35,6 +35,7 @@ from numpy.typing import NDArray
 
 from letgo.core.calibration import CalibrationError
 from letgo.core.classifier import GaussianDirectionClassifier
+from letgo.core.control import effort_limits_vector
 from letgo.core.controller import ControllerConfig, HandoverController, StepResult
 from letgo.core.faults import Fault, FaultKind
 from letgo.core.frames import FINGERS, N_JOINTS, SensorFrame
@@ -122,6 +123,13 @@ class TrialResult:
     """The receiver's force on the object (N) in the physics step before the release."""
     held_at_calibration: bool = True
     """False: the grasp lost the object before the handover began (an outcome, no error)."""
+    peak_load_N: float = math.nan
+    """The largest load the grasp carried before a release (N): the magnitude of the
+    receiver's force plus the weight, as the simulator applies them."""
+    hold_limit_N: float = math.nan
+    """What the grasp could hold with every contact at the effort limits
+    (:meth:`HandoverSim.effort_hold_limit_N`, N); ``peak_load_N / hold_limit_N < 1`` is a
+    load the hand could have held."""
     error: str | None = None
     """The traceback of a trial that failed (``letgo.sim.campaign``); nothing else is set."""
     series: dict[str, Any] = field(default_factory=dict)
@@ -348,6 +356,36 @@ class HandoverSim:
     def object_height_drop_m(self) -> float:
         return self.z0 - float(self.data.xpos[self._obj_body][2])
 
+    def effort_hold_limit_N(self, effort_limits_Nm: NDArray[np.float64]) -> float:
+        """The largest load the pinch could hold by friction with every contact squeezed to
+        the effort limits (N; simulator truth, for scoring).
+
+        Each fingertip's largest normal force is the ``s_j`` at which one of its joints
+        reaches its limit, ``s_j = min_i tau_max_i / |(J_j^T n_j)_i|`` (``n_j`` its contact
+        normal, ``J_j`` its Jacobian, base frame). The thumb opposes the two fingers, so the
+        squeeze both sides can reach is ``N = min(s_TH, s_FF + s_MF)``, and friction holds
+        up to ``mu 2 N``. An estimate, like :func:`grasp_friction_limit_N`: the normals are
+        taken as opposed and the weight share is left out. 0 when a fingertip touches
+        nothing."""
+        contacts = self.contacts()
+        if any(c.normal_force_n <= 0.0 for c in contacts):
+            return 0.0
+        fk = fingertip_kinematics(self.model, self.data, self.index)
+        s = []
+        for f, (c, jac) in enumerate(zip(contacts, fk.jacobians, strict=True)):
+            n_B = fk.base_R_tip[f] @ c.normal
+            per_joint = np.abs(jac.T @ n_B)
+            limits = effort_limits_Nm[self.index.finger_joint_idx[f]]
+            with np.errstate(divide="ignore"):
+                s.append(float(np.min(np.where(per_joint > 0, limits / per_joint, np.inf))))
+        return 2.0 * self.obj.friction * min(s[0], s[1] + s[2])
+
+    def load_N(self) -> float:
+        """The load on the grasp now (N): the receiver's force plus the object's weight
+        (under the apparent gravity of an approach), as the simulator applies them."""
+        weight = self.obj.mass_kg * self.model.opt.gravity
+        return float(np.linalg.norm(self.data.xfrc_applied[self._obj_body][:3] + weight))
+
 
 def armed_from_s(trial: Trial) -> float:
     """When the trial's handover is armed: at the stop of its approach, else from the start."""
@@ -469,6 +507,8 @@ def run_trial(
     injector = FaultInjector(trial.faults) if trial.faults else None
     last_efforts, released_now, raised = sim.grasp_efforts_Nm, False, []
     last_frame_t = 0.0
+    hold_limit = sim.effort_hold_limit_N(effort_limits_vector(ctl.config.effort_limits_Nm))
+    peak_load = sim.load_N()
     while t < t_end - 1e-9:
         contacts = sim.contacts()
         frame = sim.frame(t, contacts)
@@ -526,6 +566,8 @@ def run_trial(
         sim.physics(t, r.released, sim.substeps)
         t = round(t + period, 9)
         max_drop = max(max_drop, sim.object_height_drop_m())
+        if not r.released:
+            peak_load = max(peak_load, sim.load_N())
     released = release_t is not None
     taken = sim.receiver.taken
     if recorder is not None:
@@ -547,6 +589,8 @@ def run_trial(
         peak_joint_effort_Nm=peak_effort,
         fault=None if ctl.fault is None else ctl.fault.message,
         release_force_N=release_force,
+        peak_load_N=peak_load,
+        hold_limit_N=hold_limit,
         series=series,
         faults=raised,
         steps=steps,

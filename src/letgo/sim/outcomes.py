@@ -52,10 +52,14 @@ def _mean_3sd(values: Sequence[float]) -> dict[str, float]:
 def _measures(rows: Sequence[tuple[Trial, TrialResult]]) -> dict[str, Any]:
     """The receiver's measures over live trials held at calibration (module docstring)."""
     n_release = taken = n_no = false = dropped = 0
-    onset_times, detection_times = [], []
+    onset_times, detection_times, drop_ratios = [], [], []
     for trial, r in rows:
         pull = labelled_perturbation(trial)
-        dropped += r.dropped or (r.released and not r.taken)
+        drop = r.dropped or (r.released and not r.taken)
+        dropped += drop
+        if drop and not r.released:  # lost from the grasp, not let go
+            limit = r.hold_limit_N  # NaN in results written before it was recorded
+            drop_ratios.append(r.peak_load_N / limit if limit != 0 else math.inf)
         if must_release(trial):
             n_release += 1
             early = r.released and r.release_time is not None and r.release_time < pull.onset
@@ -82,6 +86,13 @@ def _measures(rows: Sequence[tuple[Trial, TrialResult]]) -> dict[str, Any]:
         "n_must_not_release_phases": n_no,
         "drop_rate": dropped / len(rows) if rows else math.nan,
         "drops": dropped,
+        # Lost from the grasp (not released), and of those the ones whose largest load the
+        # hand could have held with every contact at the effort limits (issue #14's target).
+        "drops_from_the_grasp": len(drop_ratios),
+        "drops_within_effort_limits": sum(x < 1.0 for x in drop_ratios),
+        "drop_load_to_limit_max": max(
+            (x for x in drop_ratios if not math.isnan(x)), default=math.nan
+        ),
         "release_time_after_onset_s": _mean_3sd(onset_times),
         "release_time_after_detection_s": _mean_3sd(detection_times),
     }
