@@ -267,7 +267,9 @@ def test_sensor_loss_mid_pull_holds_and_never_releases(
     assert summary["faults"] and summary["faults"][0].startswith("sensor stream lost")
     action = summary["action"]
     assert action["status"] == "aborted" and action["released"] is False
-    assert "no tactile data" in action["message"]
+    # The player stops both topics at once: whichever watchdog sees it first (on a busy
+    # machine the joint states' can) names it; both are the lost sensor stream.
+    assert "no tactile data" in action["message"] or "no joint states" in action["message"]
     # Still holding: the watchdog keeps commanding the (flexing) holding efforts.
     ffj3 = summary["efforts"]["ffj3"]
     assert ffj3["n_after_last_frame"] >= 5
