@@ -55,9 +55,8 @@ def _measures(rows: Sequence[tuple[Trial, TrialResult]]) -> dict[str, Any]:
     onset_times, detection_times, drop_ratios = [], [], []
     for trial, r in rows:
         pull = labelled_perturbation(trial)
-        drop = r.dropped or (r.released and not r.taken)
-        dropped += drop
-        if drop and not r.released:  # lost from the grasp, not let go
+        dropped += r.dropped or (r.released and not r.taken)
+        if r.dropped and not r.released:  # lost from the grasp, not let go
             limit = r.hold_limit_N  # NaN in results written before it was recorded
             drop_ratios.append(r.peak_load_N / limit if limit != 0 else math.inf)
         if must_release(trial):

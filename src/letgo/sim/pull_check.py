@@ -145,13 +145,14 @@ def fit_sigmas(trials: Sequence[dict[str, Any]]) -> Sigmas:
     likelihood of their pull errors on strong-pull frames (Gaussian, the frame error kept at
     its default): ``min mean(e^T C^-1 e + ln det C)`` over the three force terms."""
     rows = [t for t in trials if _strong(t).any()]
+    truths = [t["receiver_B"][_strong(t)] for t in rows]  # fixed while the sigmas vary
 
     def nll(log_s: NDArray[np.float64]) -> float:
         sn, st, kappa = np.exp(log_s)
         total, n = 0.0, 0
-        for t in rows:
+        for t, truth in zip(rows, truths, strict=True):
             est, cov = fitted_pulls(t, (sn, st, DEFAULT_FRAME_SIGMA_RAD, kappa))
-            e = est - t["receiver_B"][_strong(t)]
+            e = est - truth
             total += float((np.einsum("ti,tij,tj->t", e, np.linalg.inv(cov), e)
                             + np.linalg.slogdet(cov)[1]).sum())  # fmt: skip
             n += len(e)
@@ -179,7 +180,7 @@ def score(trials: Sequence[dict[str, Any]]) -> dict[str, Any]:
             r = np.concatenate([t["receiver_B"] for t in rows])
             e = np.concatenate([t[name] for t in rows])
             cov = np.concatenate([t[name + "_cov"] for t in rows])
-            m = np.linalg.norm(r, axis=1) >= MIN_PULL_N
+            m = np.concatenate([_strong(t) for t in rows])
             if not m.any():
                 continue
             err = e[m] - r[m]
