@@ -6,7 +6,9 @@ finger ``s_j``, around it ``phi_j``) and where on the object's faces (``offset``
 * contact: the thumb's contact point ``P_T`` and normal ``a = n_T`` face the first and middle
   finger's, ``n_F = n_M = -a``, across the object's grasp width ``w``:
   ``(P_F - P_T) . a = (P_M - P_T) . a = w`` and ``P_T + w a = (P_F + P_M) / 2`` (for the sphere:
-  ``P_j + (w/2) n_j`` is the same centre for all three); ``|P_F - P_M|`` = the finger spacing;
+  ``P_j + (w/2) n_j`` is the same centre for all three and the thumb's normal is opposite the
+  fingers' mean normal, ``n_T = -(n_F + n_M) / |n_F + n_M|``); ``|P_F - P_M|`` = the finger
+  spacing;
 * clearance: every other hand link at least :data:`CLEARANCE_M` from the object
   (``mj_geomDistance``);
 * soft preferences: joints a margin inside their limits, near the documented pinch pose, the
@@ -209,7 +211,11 @@ def solve_pinch(
         spacing = [np.linalg.norm(P[1] - P[2]) - cand.spacing_m]
         if sphere:
             c = P + (width / 2) * N
-            return np.concatenate([c[1] - c[0], c[2] - c[0], spacing])
+            # Opposed: the thumb's normal against the fingers' mean normal (without it the
+            # thumb may sit anywhere on the sphere; the stored grasp had it 69 deg off).
+            fingers = N[1] + N[2]
+            oppose = 0.1 * (N[0] + fingers / np.linalg.norm(fingers))
+            return np.concatenate([c[1] - c[0], c[2] - c[0], oppose, spacing])
         a = N[0]
         gaps = [(P[1] - P[0]) @ a - width, (P[2] - P[0]) @ a - width]
         # Normals in rad-ish units weigh 0.1 against metres: 1 deg ~ 1.7 mm.

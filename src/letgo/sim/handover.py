@@ -49,7 +49,7 @@ from letgo.sim.biotac_emulator import (
 )
 from letgo.sim.fault_injection import FaultInjector
 from letgo.sim.fingertips import HandIndex, fingertip_kinematics
-from letgo.sim.grasps import get_grasp
+from letgo.sim.grasps import Grasp, get_grasp
 from letgo.sim.hand_errors import HandErrorModel
 from letgo.sim.hand_model import TIP_GEOM
 from letgo.sim.objects import OBJECT_BODY, OBJECT_GEOM, get_object
@@ -195,13 +195,20 @@ class HandoverSim:
     """The simulated hand, object, sensors and receiver of one trial."""
 
     def __init__(
-        self, trial: Trial, seed: int, config: SimConfig | None = None, actuation: str = "effort"
+        self,
+        trial: Trial,
+        seed: int,
+        config: SimConfig | None = None,
+        actuation: str = "effort",
+        grasp: Grasp | None = None,
     ) -> None:
+        """``grasp``: a grasp other than the stored one (the offline tools check candidates
+        with the trial's own hold); default: the object's stored grasp."""
         self.trial = trial
         self.config = config or SimConfig()
         self.obj = object_spec_for(trial)
-        self.grasp = get_grasp(self.obj.name)
-        self.model = build_scene(self.obj, actuation=actuation)  # type: ignore[arg-type]
+        self.grasp = get_grasp(self.obj.name) if grasp is None else grasp
+        self.model = build_scene(self.obj, actuation=actuation, grasp=self.grasp)  # type: ignore[arg-type]
         self.data = mujoco.MjData(self.model)
         self.index = HandIndex(self.model)
         m = self.model
