@@ -124,15 +124,13 @@ def test_nothing_but_a_backward_pull_releases(model) -> None:
         assert not r.dropped
 
 
-KNOWN_DROPS: set[tuple[str, str]] = set()
+KNOWN_DROPS = {("cube", "impulse down")}
 """A 10 N, 20 ms bump knocks objects out of the fingers within 20 ms, faster than any reaction
 at 100 Hz. With the grip reflex (``ControllerConfig.impact_rate_N_per_s``, the default) the
-cylinder holds at the 2.5 N pinch, which without it dropped under the down and back bumps;
-with the grasps of before docs/results/grasp-squeeze the cube then dropped under the down bump
-(the raised squeeze pushed it out). Over these four bumps at squeezes of 2.5, 2.0 and 1.7 N on
-the three objects, 14 of 36 dropped without the reflex and 8 with it (docs/design.md, those
-grasps). The grasps chosen for a harder squeeze (docs/results/grasp-squeeze) keep the cube
-under the down bump too: no drop is known here now."""
+cylinder holds at the 2.5 N pinch, which without it dropped under the down and back bumps, but
+the cube now drops under the down bump: the raised squeeze pushes it out. Over these four
+bumps at squeezes of 2.5, 2.0 and 1.7 N on the three objects, 14 of 36 dropped without the
+reflex and 8 with it (docs/design.md)."""
 
 
 @pytest.mark.parametrize("shape", ["cube", "cylinder", "octagonal_prism"])

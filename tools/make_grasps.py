@@ -504,9 +504,17 @@ def main(argv: list[str] | None = None) -> int:
         "grasp holds better in the trial-hold checks",
     )
     ap.add_argument(
+        "--wrj1",
+        nargs="*",
+        type=float,
+        help="search only candidates with these wrist extensions (rad)",
+    )
+    ap.add_argument(
         "--equal-share", action="store_true", help="carry the weight 1/3 per finger (as before)"
     )
     args = ap.parse_args(argv)
+    if args.wrj1:
+        CANDIDATES[:] = [c for c in CANDIDATES if c.wrist_rad[1] in args.wrj1]
     grasps = load_grasps() if GRASPS_PATH.exists() else {}
     failed = []
     for name in args.objects:
