@@ -101,9 +101,11 @@ def test_protocol_and_evaluate_write_the_report(tmp_path: Path) -> None:
         assert (out / "fig_identification_vs_rise.png").stat().st_size > 500
     bumps = report["bumps_vs_friction_limit"]  # the protocol's one bump on the cube
     assert bumps["n_bumps"] == 1 and (out / "fig_bumps_friction.png").stat().st_size > 500
+    from letgo.sim.handover import grasp_force_N
+
     (force_N, limit_N, _, _), trial = bumps["points"][0], _bump_trial(proto)
     assert force_N == trial.perturbations[0].magnitude
-    assert limit_N == pytest.approx(3.0 * trial.object.friction * trial.grasp_force)
+    assert limit_N == pytest.approx(3.0 * trial.object.friction * grasp_force_N(trial))
 
 
 def _bump_trial(protocol: Path):
@@ -140,6 +142,10 @@ def test_evaluate_on_a_collected_dataset_equals_simulating_it(tmp_path: Path) ->
     rows = [json.loads(line) for line in trials[0].splitlines()]
     assert [r["trial"] for r in rows] == list(range(9))
     assert {"name", "must_release", "released", "release_time_s"} <= set(rows[0])
+    # Each live outcome rides along, and it agrees with the offline sweep's release.
+    held = [r for r in rows if r["held_at_calibration"]]
+    assert held and all(r["live"]["released"] == r["released"] for r in held)
+    assert all(r["live"]["peak_load_N"] > 0 for r in held)
 
 
 def test_evaluate_paper_runs_the_papers_method_throughout(tmp_path: Path) -> None:

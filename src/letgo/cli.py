@@ -342,7 +342,7 @@ def _cmd_evaluate(args: argparse.Namespace) -> int:
     for p in write_report(report, model.classes, out):
         console.print(f"wrote {p}")
     with (out / "trials.jsonl").open("w") as fh:
-        for row in trial_rows(sequences, ev.not_held):
+        for row in trial_rows(sequences, ev.not_held, ev.live):
             fh.write(json.dumps(row) + "\n")
     console.print(f"wrote {out / 'trials.jsonl'}")
     k = "0.25"

@@ -167,14 +167,22 @@ def live_report(
     return out
 
 
+LIVE_FIELDS = ("released", "release_time", "dropped", "taken", "false_release",
+               "peak_load_N", "hold_limit_N", "fault")  # fmt: skip
+"""A live trial's outcome in ``trials.jsonl`` (its ``live`` entry), as ``results.jsonl``."""
+
+
 def trial_rows(
     sequences: Sequence[DecisionSequence],
     not_held: Sequence[tuple[int, TrialResult]] = (),
+    live: Sequence[tuple[int | None, Trial, TrialResult]] = (),
 ) -> list[dict[str, Any]]:
     """``trials.jsonl``: every trial's offline outcome at the configuration's ``t_th``, in
     scenario order; ``release_time_s`` on the clock of ``letgo simulate``'s ``release_time``.
     A trial not held at calibration is listed too (never released, ``held_at_calibration``
-    false); a trial that failed has no outcome."""
+    false); a trial that failed has no outcome. A trial that also ran live (``live``, as
+    :class:`letgo.sim.campaign.Evaluation` keeps them) carries its live outcome under
+    ``"live"`` (:data:`LIVE_FIELDS`), so two runs of one draw compare trial by trial."""
     rows = [
         {
             "trial": r.trial,
@@ -202,4 +210,17 @@ def trial_rows(
                 "held_at_calibration": True,
             }
         )
+    outcome = {
+        (r.name, r.trial): {k: _plain(getattr(r, k)) for k in LIVE_FIELDS}
+        for _, _, r in live
+        if r.held_at_calibration and r.error is None
+    }
+    for row in rows:
+        if (row["name"], row["trial"]) in outcome:
+            row["live"] = outcome[(row["name"], row["trial"])]
     return sorted(rows, key=lambda row: (row["scenario"], row["trial"]))
+
+
+def _plain(x: Any) -> Any:
+    """JSON's value of a result field (NaN, which JSON lacks, as null)."""
+    return None if isinstance(x, float) and math.isnan(x) else x
