@@ -129,16 +129,18 @@ def test_example_scenarios_in_the_repo_are_valid() -> None:
 
 
 def test_the_grasps_friction_limit_is_three_mu_times_the_squeeze() -> None:
-    from letgo.sim.handover import SimConfig, grasp_friction_limit_N
+    from letgo.core.grip import FrictionGrip
+    from letgo.sim.handover import SimConfig, grasp_force_N, grasp_friction_limit_N
 
     trial = parse_scenario(GOOD).trials[0]
-    default = SimConfig().default_grasp_force_N
+    default = grasp_force_N(trial)
     assert grasp_friction_limit_N(trial) == pytest.approx(3.0 * 1.0 * default)
     firm = trial.model_copy(
         update={"grasp_force": 2.0, "object": trial.object.model_copy(update={"friction": 0.8})}
     )
     assert grasp_friction_limit_N(firm) == pytest.approx(4.8)
-    assert grasp_friction_limit_N(trial, SimConfig(default_grasp_force_N=1.0)) == 3.0
+    light = SimConfig(grip=FrictionGrip(margin=1.0, min_squeeze_N=1.0, friction_coefficient=50))
+    assert grasp_friction_limit_N(trial, light) == 3.0
 
 
 def test_the_protocol_covers_five_shapes_masses_friction_and_insisting_receivers() -> None:

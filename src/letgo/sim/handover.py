@@ -39,6 +39,7 @@ from letgo.core.control import effort_limits_vector
 from letgo.core.controller import ControllerConfig, HandoverController, StepResult
 from letgo.core.faults import Fault, FaultKind
 from letgo.core.frames import FINGERS, N_JOINTS, SensorFrame
+from letgo.core.grip import STANDARD_GRAVITY_M_PER_S2, FrictionGrip
 from letgo.io.messages import RECEIVER_WRENCH_TOPIC
 from letgo.io.sinks import Sink
 from letgo.sim.approach import ApproachPath
@@ -80,10 +81,10 @@ class SimConfig:
         after_release_s: simulated time after a release (to see a drop or the taking).
         posture_kp_Nm_per_rad, damping_Nms_per_rad: the low level's posture spring and damping.
         drop_height_m: the object counts as dropped once this far below its grasp height.
-        default_grasp_force_N: squeeze per finger when a trial gives no ``grasp_force``. The
-            stored grasps were found at 1.5 N; at 2 N a 10 N, 20 ms bump backwards or
-            downwards still knocked a 60 g object out of the fingers, at 2.5 N only the
-            cylinder's.
+        grip: how the robot's grasp squeezes when a trial gives no ``grasp_force``: the
+            squeeze per finger that carries the object's weight by friction with a margin
+            (:class:`letgo.core.grip.FrictionGrip`). The simulated robot knows the mass of
+            what it picked up, as it does for its grasp efforts' weight share.
         sensor_timeout_s: during a ``dropout`` fault (no frames), the driver's watchdog
             latches ``SENSOR_LOST`` after this long without a frame and commands the fault
             hold, as the ROS node does (its ``~sensor_timeout_s``, 0.1 s); until then the
@@ -99,7 +100,7 @@ class SimConfig:
     posture_kp_Nm_per_rad: float = 0.3
     damping_Nms_per_rad: float = 0.01
     drop_height_m: float = 0.05
-    default_grasp_force_N: float = 2.5
+    grip: FrictionGrip = field(default_factory=FrictionGrip)
     sensor_timeout_s: float = 0.1
 
 
@@ -185,8 +186,12 @@ def object_spec_for(trial: Trial):
 
 
 def grasp_force_N(trial: Trial, config: SimConfig | None = None) -> float:
-    """The trial's squeeze per finger (N): its ``grasp_force``, else the configured default."""
-    return trial.grasp_force or (config or SimConfig()).default_grasp_force_N
+    """The trial's squeeze per finger (N): its ``grasp_force``, else what the configured grip
+    needs for the object's weight (:class:`letgo.core.grip.FrictionGrip`)."""
+    if trial.grasp_force:
+        return trial.grasp_force
+    weight_N = object_spec_for(trial).mass_kg * STANDARD_GRAVITY_M_PER_S2
+    return (config or SimConfig()).grip.squeeze_N(weight_N)
 
 
 def grasp_friction_limit_N(trial: Trial, config: SimConfig | None = None) -> float:

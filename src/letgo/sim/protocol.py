@@ -1,11 +1,11 @@
 """The evaluation protocol (issue: reproduce Sect. 3.2-3.3 at scale) and decision sequences
 from simulated trials.
 
-``protocol_scenario`` varies what the paper's 48 trials could not: grasp force, pull
-magnitude (1-5 N), rise time, off-axis angle (up to 20 degrees) and sensor noise, on any
-objects; twists and bumps are included as trials that must not release, and the Sect. 3.3
-sequences (two non-release perturbations, then a backward pull) as trials that must release
-on the pull only.
+``protocol_scenario`` varies what the paper's 48 trials could not: the object's mass (and with
+it the squeeze the grip chooses), friction, pull magnitude (1-5 N), rise time, off-axis angle
+(up to 20 degrees) and sensor noise, on any objects; twists and bumps are included as trials
+that must not release, and the Sect. 3.3 sequences (two non-release perturbations, then a
+backward pull) as trials that must release on the pull only.
 """
 
 from __future__ import annotations
@@ -25,9 +25,9 @@ from letgo.sim.scenario import Perturbation, Scenario, Trial, parse_scenario
 
 PULL_CLASSES = ("back", "front", "up", "down")
 GRASP_FORCE_RANGE_N = (1.7, 2.3)
-"""Squeeze per finger varied over this range. The stored grasps of round objects are stable
-only up to about 2-2.5 N in the simulator: squeezed harder, the cylinder rolls out of the pinch
-(even with nobody touching it), so the range stops there."""
+"""Squeeze per finger (N) the fault campaign varies over (its trials give ``grasp_force``).
+The protocol's trials give none: the simulated robot squeezes for the object's weight
+(:class:`letgo.core.grip.FrictionGrip`, ``SimConfig.grip``), as issue #14 asks."""
 NON_RELEASE = ("front", "up", "down", "twist", "bump")
 MASS_RANGE_KG = (0.05, 0.5)
 FRICTION_RANGE = (0.5, 1.5)
@@ -175,9 +175,6 @@ def protocol_scenario(
                         "name": f"{shape}-{label}-{k}",
                         "label": "back" if label == INSIST else label,
                         "object": _object(rng, shape, mass_range_kg),
-                        "grasp_force": float(
-                            rng.uniform(GRASP_FORCE_RANGE_N[0], GRASP_FORCE_RANGE_N[1])
-                        ),
                         "sensor_noise": float(rng.uniform(0.5, 2.0)),
                         "perturbations": [perturbation(rng, label, 0.5)],
                     }
