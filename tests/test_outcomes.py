@@ -59,8 +59,9 @@ def test_success_is_taken_and_a_sequence_that_releases_before_its_pull_fails() -
 
 def test_simulate_writes_every_trial_then_fails_on_errors(tmp_path: Path, capsys) -> None:
     trials = [
+        # squeezed far below what its weight needs (an explicit grasp_force): it slips out
         {"name": "heavy", "label": "back", "object": {"shape": "cube", "mass": 0.5},
-         "perturbations": [PULL]},
+         "grasp_force": 1.0, "perturbations": [PULL]},
         # a size the stored grasp was not found for: the trial fails with an error
         {"name": "broken", "label": "back",
          "object": {"shape": "cube", "mass": 0.05, "size": [0.05, 0.05, 0.05]},
@@ -132,3 +133,36 @@ def test_drops_are_split_by_what_the_hand_could_hold_at_its_effort_limits() -> N
     assert m["drops"] == 3 and m["drops_from_the_grasp"] == 2
     assert m["drops_within_effort_limits"] == 1
     assert m["drop_load_to_limit_max"] == pytest.approx(1.2)
+
+
+def test_each_missed_handover_is_placed_where_the_pipeline_stopped() -> None:
+    from letgo.sim.outcomes import MISSED, handover_stage, handover_stages
+
+    trial = parse_scenario({"seed": 0, "trials": [
+        {"label": "back", "object": {"shape": "cube", "mass": 0.05}, "perturbations": [PULL]},
+    ]}).trials[0]  # fmt: skip
+
+    def ran(classified, direction, release_input, dropped=False, released=False, taken=False):
+        r = _result("back", released, taken, 0.9 if released else None, dropped)
+        t = [0.4, 0.6, 0.8, 1.0]  # the pull: 0.5 to 2.0 s; 0.4 s is before it
+        r.series = {"t": t, "event": classified, "classified": classified,
+                    "direction": direction, "release_input": release_input}  # fmt: skip
+        return r
+
+    no, before_only = [False] * 4, [True, False, False, False]
+    back = ["back"] * 4
+    gated = ["up", "<returning>", "<struck>", "up"]
+    cases = {
+        "taken": ran(before_only, back, back, released=True, taken=True),
+        "released_not_taken": ran(before_only, back, back, released=True, dropped=True),
+        "lost_before_the_pull": ran(before_only, back, back, dropped=True),
+        "never_detected": ran(no, [None] * 4, [None] * 4),
+        "never_back": ran([True] * 4, ["back", "up", "up", "down"], [None] * 4),
+        "back_gated": ran([True] * 4, ["up", "back", "back", "up"], gated),
+        "back_not_long_enough": ran([True] * 4, back, ["back", "<returning>", "back", "up"]),
+    }
+    assert set(cases) == set(MISSED)
+    for stage, r in cases.items():
+        assert handover_stage(trial, r) == stage
+    counts = handover_stages([(trial, r) for r in cases.values()])
+    assert counts == dict.fromkeys(MISSED, 1)

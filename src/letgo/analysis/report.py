@@ -243,6 +243,25 @@ def _live_lines(live: dict[str, Any] | None) -> list[str]:
         "largest ratio of load to that limit among the drops: "
         f"{num(live.get('drop_load_to_limit_max'), '.2f')}.",
     ]
+    ended = live.get("must_release_ended")
+    if ended:
+        stages = list(ended)
+        out += [
+            "",
+            "Where the must-release trials ended (`letgo.sim.outcomes.handover_stage`): taken; "
+            "released and fallen; lost before the pull was classified; the pull never "
+            "detected; never classified `back`; `back` only behind a gate; `back` never long "
+            "enough or locked.",
+            "",
+            "| shape | " + " | ".join(stages) + " |",
+            "|---|" + "---|" * len(stages),
+            "| all | " + " | ".join(str(ended[k]) for k in stages) + " |",
+        ]
+        out += [
+            f"| {k} | " + " | ".join(str(v["must_release_ended"][s]) for s in stages) + " |"
+            for k, v in live["by_shape"].items()
+            if "must_release_ended" in v
+        ]
     ins = live.get("insist") or {}
     if ins.get("n_trials"):
         on, f = ins["release_time_after_onset_s"], ins["release_force_N"]

@@ -49,6 +49,54 @@ def _mean_3sd(values: Sequence[float]) -> dict[str, float]:
     return {"mean": float(v.mean()), "mean_plus_3sd": float(v.mean() + 3 * v.std())}
 
 
+MISSED = (
+    "taken", "released_not_taken", "lost_before_the_pull", "never_detected", "never_back",
+    "back_gated", "back_not_long_enough",
+)  # fmt: skip
+"""Where a must-release trial ended, in the order of the pipeline (:func:`handover_stage`)."""
+
+
+def handover_stage(trial: Trial, result: TrialResult) -> str:
+    """Where a must-release trial held at calibration ended, read off its live series over
+    the labelled pull (onset to end):
+
+    * ``taken``: handed over; ``released_not_taken``: released, and the object fell;
+    * ``lost_before_the_pull``: dropped, with no frame classified during the pull;
+    * ``never_detected``: no frame of the pull was classified (no load-force change, Eq. 6);
+    * ``never_back``: classified, but never as the release direction (Eq. 7-8's MAP);
+    * ``back_gated``: ``back`` was the MAP, but every such frame reached the release rule
+      as a gate's ``<returning>`` or ``<struck>`` (the pull's size or angle, a lost contact,
+      the grip reflex; ``HandoverController.step``);
+    * ``back_not_long_enough``: ``back`` reached the rule, but never long enough or only in a
+      locked episode (``t_th``, the event frames, the lock; ``letgo.core.release``).
+    """
+    if result.taken:
+        return "taken"
+    if result.released:
+        return "released_not_taken"
+    pull = labelled_perturbation(trial)
+    s = result.series
+    end = pull.onset + pull.duration
+    window = [k for k, t in enumerate(s["t"]) if pull.onset - 1e-9 <= t <= end + 1e-9]
+    classified = [k for k in window if s["classified"][k]]
+    if not classified:
+        return "lost_before_the_pull" if result.dropped else "never_detected"
+    if not any(s["direction"][k] == "back" for k in classified):
+        return "never_back"
+    if not any(s["release_input"][k] == "back" for k in window):
+        return "back_gated"
+    return "back_not_long_enough"
+
+
+def handover_stages(rows: Sequence[tuple[Trial, TrialResult]]) -> dict[str, int]:
+    """How many must-release trials ended at each of :data:`MISSED`."""
+    out = dict.fromkeys(MISSED, 0)
+    for trial, r in rows:
+        if must_release(trial):
+            out[handover_stage(trial, r)] += 1
+    return out
+
+
 def _measures(rows: Sequence[tuple[Trial, TrialResult]]) -> dict[str, Any]:
     """The receiver's measures over live trials held at calibration (module docstring)."""
     n_release = taken = n_no = false = dropped = 0
@@ -94,6 +142,7 @@ def _measures(rows: Sequence[tuple[Trial, TrialResult]]) -> dict[str, Any]:
         ),
         "release_time_after_onset_s": _mean_3sd(onset_times),
         "release_time_after_detection_s": _mean_3sd(detection_times),
+        "must_release_ended": handover_stages(rows),
     }
 
 
