@@ -191,3 +191,17 @@ def test_identical_seeds_give_identical_results(model) -> None:
     b = run_scenario(sc, model, executor=ProcessExecutor(1))[0]
     assert a.release_time == b.release_time
     assert a.series["force_E_N"] == b.series["force_E_N"]
+
+
+def test_a_training_trial_whose_grasp_did_not_hold_adds_no_samples() -> None:
+    from letgo.sim.handover import TrialResult
+    from letgo.sim.training import training_samples
+
+    t = scenario([{**trial("cube", pull("back", 2.0)), "label": "back"}]).trials[0]
+    lost = TrialResult(
+        trial=0, name=None, label="back", object="cube", released=False, release_time=None,
+        dropped=False, taken=False, false_release=False, peak_contact_force_N=0.0,
+        peak_joint_effort_Nm=0.0, fault=None, held_at_calibration=False,
+    )  # fmt: skip
+    X, y = training_samples(t, lost)
+    assert X.shape[0] == 0 and y == []

@@ -107,8 +107,9 @@ def training_samples(
             elif relax and r.classified and p.end - p.rise <= t < p.end + RELAX_TAIL_S:
                 X.append(r.features)
                 y.append(RELAX)
-    dim = len(steps[0].features) if steps else 12
-    return np.array(X).reshape(-1, dim), y
+    if not X:  # no samples (e.g. a grasp that lost the object at calibration: no steps)
+        return np.empty((0, len(steps[0].features) if steps else 0)), y
+    return np.array(X), y
 
 
 def fit_model(
@@ -192,8 +193,11 @@ def train_model(
         for i, (t, s) in enumerate(zip(scenario.trials, seeds, strict=True))
     ]
     parts = map_trials(_run_one, jobs, executor, progress)
-    X = np.concatenate([p[0] for p in parts])
+    # Trials without samples (their grasp lost the object before calibration ended) add none.
     y = [label for p in parts for label in p[1]]
+    if not y:
+        raise ValueError("no training samples: no trial's grasp held its object and was pulled")
+    X = np.concatenate([p[0] for p in parts if p[1]])
     model = fit_model(ccfg, X, y)
     direction = pull_direction([v for p in parts for v in p[2]])
     model.metadata = {
@@ -346,8 +350,11 @@ def train_from_dataset(
     index = json.loads((dataset / DATASET_INDEX).read_text())
     files = [dataset.resolve() / row["file"] for row in index["trials"]]  # see collect_dataset
     parts = map_trials(_samples_from, [(f, ccfg) for f in files], executor, progress)
-    X = np.concatenate([p[0] for p in parts])
+    # Trials without samples (their grasp lost the object before calibration ended) add none.
     y = [label for p in parts for label in p[1]]
+    if not y:
+        raise ValueError("no training samples: no trial's grasp held its object and was pulled")
+    X = np.concatenate([p[0] for p in parts if p[1]])
     model = fit_model(ccfg, X, y)
     direction = pull_direction([v for p in parts for v in p[2]])
     model.metadata = {
