@@ -7,7 +7,7 @@
 The hold is the trial's own (:mod:`letgo.sim.handover`): the stored keyframe, the hand's
 pre-handover grasp (the keyframe's squeeze efforts scaled to the trial's ``grasp_force``, plus
 the weight share of this object) for the 0.5 s settle and 5 s calibration, then the core
-(:class:`letgo.controller.HandoverController`, Eq. 2 with feed-forward through
+(:class:`letgo.core.controller.HandoverController`, Eq. 2 with feed-forward through
 :mod:`letgo.control`, no classifier: it never releases) for ``--hold-s``. The squeeze factor
 ``k`` is the trial's ``grasp_force = k * grasp.hold.squeeze_N`` (``k = 1``: the efforts the
 grasp was stored with). Hand errors are off; sensor noise is the default.
@@ -40,7 +40,7 @@ import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
-from letgo.controller import HandoverController
+from letgo.core.controller import HandoverController
 from letgo.sim.grasps import Grasp, get_grasp, load_grasps
 from letgo.sim.handover import SHAPE_TO_OBJECT, HandoverSim
 from letgo.sim.objects import OBJECTS
