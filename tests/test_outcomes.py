@@ -55,6 +55,15 @@ def test_success_is_taken_and_a_sequence_that_releases_before_its_pull_fails() -
     assert r["by_shape"]["sphere"]["handover_success_rate"] == 0.0
     assert r["by_shape"]["cube"]["handover_success_rate"] == 0.5
     assert math.isnan(r["live_offline_agreement"])  # nothing to compare
+    # Not held at calibration: fallen, or still held but refused by the calibration.
+    fell, refused = (
+        TrialResult(**{**_result("back", False, False, None, dropped=d).__dict__,
+                       "held_at_calibration": False})
+        for d in (True, False)
+    )  # fmt: skip
+    r = live_report([*live, (None, t[0], fell), (None, t[0], refused)], [])
+    assert r["n_not_held_at_calibration"] == 2 and r["n_calibration_refused"] == 1
+    assert r["by_shape"]["cube"]["n_calibration_refused"] == 1
 
 
 def test_simulate_writes_every_trial_then_fails_on_errors(tmp_path: Path, capsys) -> None:
@@ -77,6 +86,7 @@ def test_simulate_writes_every_trial_then_fails_on_errors(tmp_path: Path, capsys
     rows = [json.loads(x) for x in (out / "results.jsonl").read_text().splitlines()]
     assert [r["name"] for r in rows] == ["heavy", "broken", "light"]
     assert rows[0]["held_at_calibration"] is False and rows[0]["error"] is None
+    assert rows[0]["dropped"]  # it fell: not a grasp the calibration refused
     assert "object.size" in rows[1]["error"]
     assert rows[2]["taken"] and rows[2]["error"] is None
     assert "1 trial(s) failed" in capsys.readouterr().out

@@ -488,8 +488,9 @@ def run_trial(
             recorder.write_frame(frame)
         if t >= calibration_start:
             calib.append(frame)
+    fell = sim.object_height_drop_m() >= cfg.drop_height_m
     try:
-        if sim.object_height_drop_m() >= cfg.drop_height_m:
+        if fell:
             raise CalibrationError("the object fell out of the grasp before calibration ended")
         ctl.calibrate(calib, hold_efforts_Nm=sim.grasp_efforts_Nm)
     except CalibrationError as exc:  # the grasp could not hold this object: an outcome
@@ -497,7 +498,9 @@ def run_trial(
             recorder.update_metadata({"held_at_calibration": False, "calibration": str(exc)})
         return TrialResult(
             trial=index, name=trial.name, label=trial.label, object=trial.object.shape,
-            released=False, release_time=None, dropped=True, taken=False, false_release=False,
+            # dropped: the object fell; otherwise the calibration refused a grasp that still
+            # held it (a fingertip's force read too weak or unsteady, Eq. 5's contact check).
+            released=False, release_time=None, dropped=fell, taken=False, false_release=False,
             peak_contact_force_N=math.nan, peak_joint_effort_Nm=math.nan, fault=str(exc),
             held_at_calibration=False,
         )  # fmt: skip

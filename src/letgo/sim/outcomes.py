@@ -182,6 +182,11 @@ def live_report(
             "n_not_held_at_calibration": sum(
                 1 for _, t, r in live if t.object.shape == shape and not r.held_at_calibration
             ),
+            "n_calibration_refused": sum(
+                1
+                for _, t, r in live
+                if t.object.shape == shape and not r.held_at_calibration and not r.dropped
+            ),
         }
         for shape in sorted({t.object.shape for _, t, _ in live})
     }
@@ -212,6 +217,10 @@ def live_report(
     out["live_offline_agreement"] = agree / compared if compared else math.nan
     out["live_offline_disagreements"] = disagreements
     out["n_not_held_at_calibration"] = sum(1 for _, _, r in live if not r.held_at_calibration)
+    # Of those, the grasps that still held the object: the calibration refused them.
+    out["n_calibration_refused"] = sum(
+        1 for _, _, r in live if not r.held_at_calibration and r.error is None and not r.dropped
+    )
     out["n_failed"] = sum(1 for _, _, r in live if r.error is not None)
     return out
 
