@@ -146,7 +146,7 @@ def test_drops_are_split_by_what_the_hand_could_hold_at_its_effort_limits() -> N
 
 
 def test_each_missed_handover_is_placed_where_the_pipeline_stopped() -> None:
-    from letgo.sim.outcomes import MISSED, handover_stage, handover_stages
+    from letgo.sim.outcomes import HANDOVER_STAGES, handover_stage, handover_stages
 
     trial = parse_scenario({"seed": 0, "trials": [
         {"label": "back", "object": {"shape": "cube", "mass": 0.05}, "perturbations": [PULL]},
@@ -171,8 +171,8 @@ def test_each_missed_handover_is_placed_where_the_pipeline_stopped() -> None:
         "back_gated": ran([True] * 4, ["up", "back", "back", "up"], gated),
         "back_not_long_enough": ran([True] * 4, back, ["back", "<returning>", "back", "up"]),
     }
-    assert set(cases) == set(MISSED)
+    assert set(cases) == set(HANDOVER_STAGES)
     for stage, r in cases.items():
         assert handover_stage(trial, r) == stage
     counts = handover_stages([(trial, r) for r in cases.values()])
-    assert counts == dict.fromkeys(MISSED, 1)
+    assert counts == dict.fromkeys(HANDOVER_STAGES, 1)

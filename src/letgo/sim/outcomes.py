@@ -49,7 +49,7 @@ def _mean_3sd(values: Sequence[float]) -> dict[str, float]:
     return {"mean": float(v.mean()), "mean_plus_3sd": float(v.mean() + 3 * v.std())}
 
 
-MISSED = (
+HANDOVER_STAGES = (
     "taken", "released_not_taken", "lost_before_the_pull", "never_detected", "never_back",
     "back_gated", "back_not_long_enough",
 )  # fmt: skip
@@ -89,8 +89,8 @@ def handover_stage(trial: Trial, result: TrialResult) -> str:
 
 
 def handover_stages(rows: Sequence[tuple[Trial, TrialResult]]) -> dict[str, int]:
-    """How many must-release trials ended at each of :data:`MISSED`."""
-    out = dict.fromkeys(MISSED, 0)
+    """How many must-release trials ended at each of :data:`HANDOVER_STAGES`."""
+    out = dict.fromkeys(HANDOVER_STAGES, 0)
     for trial, r in rows:
         if must_release(trial):
             out[handover_stage(trial, r)] += 1
