@@ -170,14 +170,7 @@ def run_case(
     t_cal_end = cfg.tare_s + cfg.settle_s + cfg.calibration_s
     ctl.tare([sim.frame(k * period - t_cal_end, None) for k in range(round(cfg.tare_s / period))])
     min_tips, samples, calib = 3, [], []
-    n_hold = round((cfg.settle_s + cfg.calibration_s) / period)
-    t = cfg.tare_s - t_cal_end
-    for k in range(n_hold):
-        sim.apply_efforts(sim.grasp_efforts_Nm)
-        sim.physics(t, False, sim.substeps)
-        t = round(cfg.tare_s + (k + 1) * period - t_cal_end, 9)
-        if t >= -1e-9:
-            break
+    for t in sim.hold_grasp():
         s = probe.sample()
         samples.append(s)
         min_tips = min(min_tips, sum(1 for x in s["tips"] if x["n"]))

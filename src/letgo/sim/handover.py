@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -365,6 +365,23 @@ class HandoverSim:
                 d.xfrc_applied[b] = 0.0
             mujoco.mj_step(m, d)
 
+    def hold_grasp(self) -> Iterator[float]:
+        """The grasp phase after the tare (settling, then calibration): each frame period,
+        apply the grasp's open-loop efforts, step the physics and yield the frame time
+        (s from the end of calibration, negative). It stops before ``t = 0``, the
+        handover's first frame."""
+        cfg = self.config
+        period = cfg.frame_period_s
+        t_cal_end = cfg.tare_s + cfg.settle_s + cfg.calibration_s
+        t = cfg.tare_s - t_cal_end
+        for k in range(round((cfg.settle_s + cfg.calibration_s) / period)):
+            self.apply_efforts(self.grasp_efforts_Nm)
+            self.physics(t, False, self.substeps)
+            t = round(cfg.tare_s + (k + 1) * period - t_cal_end, 9)
+            if t >= -1e-9:
+                return
+            yield t
+
     def object_height_drop_m(self) -> float:
         return self.z0 - float(self.data.xpos[self._obj_body][2])
 
@@ -475,14 +492,7 @@ def run_trial(
             recorder.write_frame(f)
     # 2. Grasp (open-loop keyframe torques) and 5 s of calibration frames.
     calib: list[SensorFrame] = []
-    n_hold = round((cfg.settle_s + cfg.calibration_s) / period)
-    t = cfg.tare_s - t_cal_end
-    for k in range(n_hold):
-        sim.apply_efforts(sim.grasp_efforts_Nm)
-        sim.physics(t, False, sim.substeps)
-        t = round(cfg.tare_s + (k + 1) * period - t_cal_end, 9)
-        if t >= -1e-9:
-            break  # the frame at t = 0 is the handover's first
+    for t in sim.hold_grasp():
         frame = sim.frame(t, sim.contacts())
         if recorder is not None:
             recorder.write_frame(frame)
