@@ -2,10 +2,9 @@
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
-from letgo.core.grip import STANDARD_GRAVITY_M_PER_S2, FrictionGrip, internal_forces
+from letgo.core.grip import STANDARD_GRAVITY_M_PER_S2, FrictionGrip
 
 
 def test_the_squeeze_carries_the_load_with_the_margin() -> None:
@@ -32,13 +31,6 @@ def test_a_bad_load_is_refused() -> None:
     for bad in (float("nan"), -1.0, float("inf")):
         with pytest.raises(ValueError):
             FrictionGrip().squeeze_N(bad)
-
-
-def test_internal_forces_sum_to_zero() -> None:
-    f = np.random.default_rng(0).normal(size=(3, 3))
-    internal = internal_forces(f)
-    np.testing.assert_allclose(internal.sum(axis=0), 0.0, atol=1e-12)
-    np.testing.assert_allclose(f - internal, np.tile(f.mean(axis=0), (3, 1)))
 
 
 def test_the_simulated_grasp_squeezes_for_the_weight_unless_told() -> None:

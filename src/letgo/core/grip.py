@@ -20,11 +20,6 @@ with at least 2 N held 227 trials at calibration against 166 at the protocol's f
 1.7-2.3 N, and on the 156 trials both held it dropped 18 against 26 and handed over 22 of 89
 against 15. A margin of 1.0 held fewer (179); a least squeeze of 1.5 N dropped more light
 objects, 2.5 N handed fewer over.
-
-Squeezing is split from carrying with the **internal forces** of the grasp: of per-finger
-forces ``f_j``, the part ``f_j - \frac{1}{n}\sum_k f_k`` sums to zero, so scaling it changes
-how hard the fingers press without moving the object; the remainder, the same for every
-finger, carries the load.
 """
 
 from __future__ import annotations
@@ -32,17 +27,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numpy as np
-from numpy.typing import NDArray
-
 STANDARD_GRAVITY_M_PER_S2 = 9.80665
 """``g`` (m/s^2): a mass's weight in newtons."""
-
-
-def internal_forces(reference_force_B_N: NDArray[np.float64]) -> NDArray[np.float64]:
-    """``(n, 3)`` the internal part of per-finger forces: each minus the mean (sums to 0)."""
-    f = np.asarray(reference_force_B_N, dtype=np.float64)
-    return f - f.mean(axis=0)
 
 
 @dataclass(frozen=True)

@@ -165,6 +165,12 @@ def insist_measures(rows: Sequence[tuple[Trial, TrialResult]]) -> dict[str, Any]
     }
 
 
+def _calibration_refused(r: TrialResult) -> bool:
+    """Not held at calibration although the grasp still held the object: the calibration
+    refused it (a fingertip's force read too weak or unsteady), the object did not fall."""
+    return not r.held_at_calibration and not r.dropped
+
+
 def live_report(
     live: Sequence[LiveTrial],
     sequences: Sequence[DecisionSequence],
@@ -183,9 +189,7 @@ def live_report(
                 1 for _, t, r in live if t.object.shape == shape and not r.held_at_calibration
             ),
             "n_calibration_refused": sum(
-                1
-                for _, t, r in live
-                if t.object.shape == shape and not r.held_at_calibration and not r.dropped
+                1 for _, t, r in live if t.object.shape == shape and _calibration_refused(r)
             ),
         }
         for shape in sorted({t.object.shape for _, t, _ in live})
@@ -218,9 +222,7 @@ def live_report(
     out["live_offline_disagreements"] = disagreements
     out["n_not_held_at_calibration"] = sum(1 for _, _, r in live if not r.held_at_calibration)
     # Of those, the grasps that still held the object: the calibration refused them.
-    out["n_calibration_refused"] = sum(
-        1 for _, _, r in live if not r.held_at_calibration and r.error is None and not r.dropped
-    )
+    out["n_calibration_refused"] = sum(1 for _, _, r in live if _calibration_refused(r))
     out["n_failed"] = sum(1 for _, _, r in live if r.error is not None)
     return out
 
