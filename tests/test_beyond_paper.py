@@ -101,6 +101,42 @@ def test_back_pull_releases_others_do_not(trained) -> None:
     assert first.release_time_s - first_event >= 0.25 - 1e-9
 
 
+def test_a_grasp_whose_thumb_does_not_oppose_the_fingers_is_never_handed_over(trained) -> None:
+    """``max_contact_opposition_deg``: the calibration measures how far the thumb is from
+    opposing the fingers (Eq. 5's directions); beyond the limit a back pull never releases,
+    the grasp holds; the measure survives a calibration record; the paper's method has no
+    such gate."""
+    from letgo.core.frames import SensorFrame
+    from letgo.core.kinematics import PINCH_POSE_RAD, joint_vector
+
+    model, tare, calib = trained
+    ctl = controller(model, tare, calib)
+    opposition = ctl.calibration.contact_opposition_deg
+    assert 10.0 < opposition < 40.0  # the synthetic pinch (the simulator's cube grasp)
+    again = Calibration.from_dict(ctl.calibration.to_dict())
+    assert again.contact_opposition_deg == pytest.approx(opposition)
+
+    def back(**changes) -> list:
+        c = controller(model, tare, calib, **changes)
+        return [c.step(f) for f in perturbation_frames(6.0 + DT, "back", np.random.default_rng(21))]
+
+    assert any(r.released for r in back(max_contact_opposition_deg=opposition + 1.0))
+    held = back(max_contact_opposition_deg=opposition - 1.0)
+    assert not any(r.released for r in held)
+    assert any(r.direction == "back" for r in held)  # it read the pull, and held
+    assert any(r.released for r in back(max_contact_opposition_deg=None))
+    assert ControllerConfig.paper().max_contact_opposition_deg is None
+    assert ControllerConfig.paper_like().max_contact_opposition_deg is None
+    with pytest.raises(ValueError, match="opposition"):
+        ControllerConfig(max_contact_opposition_deg=-1.0)
+    # The model's own starting pinch: the thumb presses across the fingers, not against them.
+    q = joint_vector(PINCH_POSE_RAD)
+    at = [SensorFrame(f.timestamp_s, f.pdc_counts, f.electrodes_counts, q) for f in calib]
+    c = HandoverController(model=model)
+    c.tare(tare)
+    assert c.calibrate(at).contact_opposition_deg > ControllerConfig().max_contact_opposition_deg
+
+
 def test_episode_frames_are_classified_between_events_but_not_at_rest(trained) -> None:
     model, tare, calib = trained
     ctl = controller(model, tare, calib, t_th_s=10.0)

@@ -224,11 +224,11 @@ def test_joint_checks_pass_clean_motion_and_judge_the_joint_states_own_time() ->
     drift = []
     for k, f in enumerate(frames[40:]):
         q = f.joint_positions_rad.copy()
-        q[11] -= 0.02 * (k + 1)  # THJ4, 2 rad/s away from the grasp (inside its range)
+        q[11] -= 0.02 * k + 0.01  # THJ4, 2 rad/s away from the grasp (inside its range)
         drift.append(ctl.step(SensorFrame(f.timestamp_s, f.pdc_counts, f.electrodes_counts, q)))
     first = next(r for r in drift if r.fault is not None)
     assert first.fault.kind is FaultKind.GRASP_CHANGED and "THJ4" in first.fault.message
-    assert drift.index(first) == 25  # 0.52 rad: the first frame beyond 0.5 rad
+    assert drift.index(first) == 25  # 0.51 rad: the first frame beyond 0.5 rad
 
 
 def test_no_release_while_a_frozen_sensor_is_being_confirmed(

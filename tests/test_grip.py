@@ -50,3 +50,17 @@ def test_the_simulated_grasp_squeezes_for_the_weight_unless_told() -> None:
     assert heavy == pytest.approx(grip.squeeze_N(0.5 * STANDARD_GRAVITY_M_PER_S2))
     assert light == grip.min_squeeze_N < heavy
     assert grasp_force_N(trial(0.5, grasp_force=2.0)) == 2.0  # an explicit override
+
+
+def test_opposition_is_the_thumbs_angle_from_opposing_the_fingers() -> None:
+    import math
+
+    from letgo.core.grip import opposition_deg
+
+    fingers = [[0.0, 0.0, 1.0], [0.1, 0.0, 1.0]]
+    assert opposition_deg([[0.0, 0.0, -2.0], *fingers]) == pytest.approx(2.86, abs=0.01)
+    assert opposition_deg([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, 1.0]]) == 90.0
+    assert opposition_deg([[0.0, 0.0, 1.0], [0.0, 0.0, 1.0], [0.0, 0.0, 1.0]]) == 180.0
+    assert math.isnan(opposition_deg([[0.0, 0.0, 0.0], *fingers]))  # no thumb normal
+    with pytest.raises(ValueError, match="3, 3"):
+        opposition_deg([[0.0, 0.0, 1.0]])

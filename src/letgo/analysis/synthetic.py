@@ -18,7 +18,6 @@ from numpy.typing import NDArray
 from letgo.core import biotac
 from letgo.core.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
 from letgo.core.frames import SensorFrame
-from letgo.core.kinematics import PINCH_POSE_RAD, joint_vector
 
 if TYPE_CHECKING:
     from letgo.core.controller import ControllerConfig
@@ -27,7 +26,15 @@ REST_E = np.tile(np.linspace(2600.0, 3300.0, 19), (3, 1))
 """No-contact electrode levels of the synthetic sensors (counts)."""
 REST_PDC = np.array([1200.0, 1700.0, 2400.0])
 """No-contact PDC levels of the synthetic sensors (counts)."""
-Q_PINCH = joint_vector(PINCH_POSE_RAD)
+Q_PINCH = np.array(
+    [0.0, -0.5242, 0.2658, 0.7023, 0.5099, 0.405, 0.1926, 0.8617, 0.5483, 0.1972,
+     0.7098, 1.1095, 0.0205, -0.0582, -0.1367]
+)  # fmt: skip
+"""The joints of the synthetic grasp (rad, :data:`letgo.core.frames.JOINT_NAMES` order): the
+simulator's stored cube pinch (``letgo.sim.grasps``, rounded), whose thumb opposes the fingers
+(:attr:`letgo.core.calibration.Calibration.contact_opposition_deg` about 25 degrees here);
+:data:`letgo.core.kinematics.PINCH_POSE_RAD`, a starting point for the model's pinch, reads 72
+and would never be handed over (``ControllerConfig.max_contact_opposition_deg``)."""
 GRASP_FORCE_E = np.array([[0.3, 0.0, -1.5], [0.2, 0.1, -1.2], [0.2, -0.1, -1.2]])
 """Resting grasp forces per finger, fingertip frames (N): out of the pad, a little along x."""
 PUSH_E = {

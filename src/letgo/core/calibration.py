@@ -15,6 +15,7 @@ Two kinds of rest, because Eq. 4 and the rest of the algorithm need different on
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -85,6 +86,10 @@ class Calibration:
             written before those feature sets existed.
         duration_s: length of the calibration data.
         n_frames: number of frames used.
+        contact_opposition_deg: how far the thumb's contact normal is from opposing the
+            fingers' (deg; NaN: not measured): the angle between ``-n_TH`` and ``n_FF + n_MF``,
+            each ``n_j`` the mean Eq. 5 direction (the weighted electrode normals) of the
+            calibration in the base frame. ``ControllerConfig.max_contact_opposition_deg``.
         scaled_to_newtons: whether ``force_scale`` came from known hold efforts (Eq. 1), so
             that scaled estimates are in newtons.
     """
@@ -103,6 +108,7 @@ class Calibration:
     n_frames: int
     scaled_to_newtons: bool = False
     feature_noise_covs: dict[str, NDArray[np.float64]] = field(default_factory=dict)
+    contact_opposition_deg: float = math.nan
 
     def to_dict(self) -> dict[str, Any]:
         out: dict[str, Any] = {"sensor_rest": self.sensor_rest.to_dict()}
@@ -121,6 +127,8 @@ class Calibration:
         out["duration_s"] = self.duration_s
         out["n_frames"] = self.n_frames
         out["scaled_to_newtons"] = self.scaled_to_newtons
+        if math.isfinite(self.contact_opposition_deg):
+            out["contact_opposition_deg"] = self.contact_opposition_deg
         out["feature_noise_covs"] = {
             k: np.asarray(v).tolist() for k, v in self.feature_noise_covs.items()
         }
@@ -143,6 +151,7 @@ class Calibration:
                 duration_s=float(d["duration_s"]),
                 n_frames=int(d["n_frames"]),
                 scaled_to_newtons=bool(d.get("scaled_to_newtons", False)),
+                contact_opposition_deg=float(d.get("contact_opposition_deg", math.nan)),
                 feature_noise_covs={
                     str(k): np.asarray(v, float)
                     for k, v in dict(d.get("feature_noise_covs", {})).items()

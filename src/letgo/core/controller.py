@@ -53,6 +53,7 @@ from letgo.core.features import (
 )
 from letgo.core.force_model import SHIPPED_MODEL, load_force_models
 from letgo.core.frames import FINGERS, N_JOINTS, SensorFrame
+from letgo.core.grip import opposition_deg
 from letgo.core.kinematics import HandKinematics
 from letgo.core.kinematics_mj import MujocoHandKinematics
 from letgo.core.release import STRUCK, ReleaseRule, SequentialReleaseRule
@@ -174,6 +175,17 @@ class ControllerConfig:
             In simulation, strong down pulls tore the cylinder out of the thumb's contact and
             the two remaining fingers' forces were then taken for ``back``; a hand that has
             lost a contact is no longer holding the object the way the model knows.
+        max_contact_opposition_deg: beyond the paper, ``h*`` counts towards ``t_th`` only in
+            a grasp whose thumb opposes the fingers: the angle between the thumb's contact
+            normal and the opposite of the fingers' (``Calibration.contact_opposition_deg``,
+            from Eq. 5's directions at calibration) at most this. A pinch reads a pull as its
+            contacts' force changes; a grasp whose contacts do not oppose holds by friction
+            across them, rolls under a pull, and its forces' change then points anywhere. In
+            simulation the stored sphere grasp (a tripod, thumb 69 degrees off the fingers)
+            read 55-69 degrees and every other shape's 5-42 (exploration draw 70); the learnt
+            forces took the sphere's forward pulls for backward ones (docs/design.md, "A
+            pinch that opposes"). Such a grasp holds, and is never handed over: regrasp. None
+            disables; a calibration that did not measure it (NaN, an older record) passes.
         feature_set: which features the classifier sees (:data:`letgo.core.features.FEATURE_SETS`):
             ``"angles"`` is the paper's (per-finger force-direction deviations, Sect. 2.4);
             ``"load"``, beyond the paper, the base-frame load force in newtons relative to rest
@@ -294,6 +306,7 @@ class ControllerConfig:
     min_pull_N: float = 0.5
     release_max_angle_deg: float | None = 40.0
     release_needs_contact: bool = True
+    max_contact_opposition_deg: float | None = 50.0
     feature_set: str = "fingers"
     load_kalman_process_psd: float = 200.0
     load_feature_noise_floor_N: float = 0.005
@@ -347,6 +360,7 @@ class ControllerConfig:
             "covariance_regularization": 0.01,
             "release_max_angle_deg": None,
             "release_needs_contact": False,
+            "max_contact_opposition_deg": None,
             "release_lock_directions": (),
             "training_augment_copies": 0,
             "impact_rate_N_per_s": None,
@@ -401,6 +415,10 @@ class ControllerConfig:
             raise ValueError(f"force_estimator {self.force_estimator!r} is not 'eq5' or 'learnt'")
         if self.release_rule not in ("t_th", "sequential"):
             raise ValueError(f"release_rule {self.release_rule!r} is not 't_th' or 'sequential'")
+        if self.max_contact_opposition_deg is not None and not (
+            0.0 <= self.max_contact_opposition_deg <= 180.0
+        ):
+            raise ValueError("max_contact_opposition_deg must be None or within 0-180 degrees")
 
 
 @dataclass(slots=True)  # not frozen: a frozen __init__ costs microseconds the loop lacks
@@ -585,19 +603,25 @@ class HandoverController:
         self.sensor_rest = SensorRest(el, pdc)
         return self.sensor_rest
 
+    def _eq5_E(self, frame: SensorFrame) -> NDArray[np.float64]:
+        """Eq. 3-5 per finger, fingertip frames: ``(3, 3)``."""
+        rest = self.sensor_rest
+        assert rest is not None
+        return biotac._estimate_frame_force(
+            frame.electrodes_counts,
+            frame.pdc_counts,
+            rest.electrodes_counts,
+            rest.pdc_counts,
+            1.0 / self.config.saturation_drop_counts,
+        )
+
     def _forces(self, frame: SensorFrame) -> tuple[NDArray[np.float64], NDArray[np.float64], tuple]:
         rest = self.sensor_rest
         assert rest is not None
         if self._force_model is not None:
             f_E = self._force_model.frame_force_E(frame.electrodes_counts, rest.electrodes_counts)
         else:
-            f_E = biotac._estimate_frame_force(
-                frame.electrodes_counts,
-                frame.pdc_counts,
-                rest.electrodes_counts,
-                rest.pdc_counts,
-                1.0 / self.config.saturation_drop_counts,
-            )
+            f_E = self._eq5_E(frame)
         kin = self.kinematics.fingertips(frame.joint_positions_rad)
         f_B = np.matvec(kin.base_R_tip, f_E)  # ^B f_j = ^B R_E f_j, all fingers in one call
         return f_E, f_B, kin.jacobians
@@ -685,6 +709,7 @@ class HandoverController:
             cfg.finger_feature_noise_floor**2
         )
         self.calibration = Calibration(
+            contact_opposition_deg=self._opposition_deg(frames),
             sensor_rest=self.sensor_rest,
             reference_force_B_N=ref_B,
             estimated_force_B_N=est_B,
@@ -705,6 +730,17 @@ class HandoverController:
         self.validator.grasp_joints_rad = np.mean([f.joint_positions_rad for f in frames], axis=0)
         self.reset()
         return self.calibration
+
+    def _opposition_deg(self, frames: Sequence[SensorFrame]) -> float:
+        """``Calibration.contact_opposition_deg``: from Eq. 5's directions (the contact
+        normals the electrodes see), whichever force estimator runs the loop."""
+        normals = np.zeros((3, 3))
+        for f in frames:
+            f_B = np.matvec(
+                self.kinematics.fingertips(f.joint_positions_rad).base_R_tip, self._eq5_E(f)
+            )
+            normals += f_B / np.maximum(np.linalg.norm(f_B, axis=1, keepdims=True), 1e-12)
+        return opposition_deg(normals)
 
     def load_calibration(
         self, calibration: Calibration, hold_joint_positions_rad: NDArray[np.float64]
@@ -906,6 +942,12 @@ class HandoverController:
                         and (p.pull_N < cfg.min_pull_N or p.pull_cos < self._min_pull_cos)
                     )
                     or (cfg.release_needs_contact and not touching)
+                    # A grasp that does not oppose is never handed over; a NaN opposition
+                    # (not measured: an older calibration record) passes ("not >").
+                    or (
+                        cfg.max_contact_opposition_deg is not None
+                        and cal.contact_opposition_deg > cfg.max_contact_opposition_deg
+                    )
                     or self.validator.suspect  # a fault not confirmed yet (frozen, stale)
                 )
                 held_back = struck or weak

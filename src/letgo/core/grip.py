@@ -27,6 +27,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+from numpy.typing import ArrayLike
+
 STANDARD_GRAVITY_M_PER_S2 = 9.80665
 """``g`` (m/s^2): a mass's weight in newtons."""
 
@@ -71,3 +74,24 @@ class FrictionGrip:
     def capacity_N(self, squeeze_N: float) -> float:
         """The load (N) a squeeze per contact carries at the design friction, no margin."""
         return self.n_contacts * self.friction_coefficient * squeeze_N
+
+
+def opposition_deg(contact_normals_B: ArrayLike) -> float:
+    r"""How far a pinch's thumb is from opposing its fingers (deg).
+
+    ``(3, 3)`` contact normals (any length, base frame; rows TH, FF, MF) give
+    ``angle(-n_TH, n_FF + n_MF)``: 0 for a thumb pressing straight against the fingers, 90 for
+    one pressing across them. A pinch carries a pull through its contacts' normal forces and
+    reads it from their change; the further from opposed, the more the grasp holds by
+    friction alone and rolls under a pull
+    (``letgo.core.controller.ControllerConfig.max_contact_opposition_deg``). NaN when a
+    normal is zero or not finite.
+    """
+    n = np.asarray(contact_normals_B, dtype=np.float64)
+    if n.shape != (3, 3):
+        raise ValueError(f"contact normals must be (3, 3), got {n.shape}")
+    thumb, fingers = -n[0], n[1] + n[2]
+    den = float(np.linalg.norm(thumb) * np.linalg.norm(fingers))
+    if not (den > 0.0 and math.isfinite(den)):
+        return math.nan
+    return math.degrees(math.acos(max(-1.0, min(1.0, float(thumb @ fingers) / den))))
