@@ -26,6 +26,7 @@ def test_train_with_pull_then_hand_over_a_cylinder_and_hold_a_push(tmp_path: Pat
     model = GaussianDirectionClassifier.load(model_path)
     config = _config(build_parser().parse_args([*args, "--out", "x"])).for_model(model)
     assert config.feature_set == "load" and config.force_estimator == "learnt"
+    assert "relax" in config.locked_directions()  # the end of a push locks its episode
     # At 2.5 N (grasp_force): the grip's 2 N floor leaves this cylinder's 4 N pull held.
     sc = parse_scenario({"seed": 5, "trials": [
         {"name": "pull", "label": "back", "object": {"shape": "cylinder", "mass": 0.1},

@@ -98,10 +98,15 @@ def _config(args: argparse.Namespace):
     elif getattr(args, "pull", False):
         from letgo.sim.sensor_fit import SIMULATED_FORCE_MODELS
 
+        # relax locks too: the end of a forward pull on the cube, read as a backward pull
+        # once its push ramps down, was the pipeline's recurring false release (docs/design.md,
+        # "A pinch that opposes"; draw 70 and fresh seed 105: one false release fewer each,
+        # for one handover each).
         base = ControllerConfig(
             force_estimator="learnt",
             force_model_path=str(SIMULATED_FORCE_MODELS),
             feature_set="load",
+            release_lock_directions=("front", "up", "down", "relax"),
         )
     else:
         base = ControllerConfig()
