@@ -32,7 +32,7 @@ Q_PINCH = np.array(
 )  # fmt: skip
 """The joints of the synthetic grasp (rad, :data:`letgo.core.frames.JOINT_NAMES` order): the
 simulator's stored cube pinch (``letgo.sim.grasps``, rounded), whose thumb opposes the fingers
-(:attr:`letgo.core.calibration.Calibration.contact_opposition_deg` about 25 degrees here);
+(:attr:`letgo.core.calibration.Calibration.contact_opposition_deg` about 21 degrees here);
 :data:`letgo.core.kinematics.PINCH_POSE_RAD`, a starting point for the model's pinch, reads 72
 and would never be handed over (``ControllerConfig.max_contact_opposition_deg``)."""
 GRASP_FORCE_E = np.array([[0.3, 0.0, -1.5], [0.2, 0.1, -1.2], [0.2, -0.1, -1.2]])

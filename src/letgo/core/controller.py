@@ -54,7 +54,7 @@ from letgo.core.features import (
 from letgo.core.force_model import SHIPPED_MODEL, load_force_models
 from letgo.core.frames import FINGERS, N_JOINTS, SensorFrame
 from letgo.core.grip import opposition_deg
-from letgo.core.kinematics import HandKinematics
+from letgo.core.kinematics import FingertipKinematics, HandKinematics
 from letgo.core.kinematics_mj import MujocoHandKinematics
 from letgo.core.release import STRUCK, ReleaseRule, SequentialReleaseRule
 from letgo.core.window import TimeWindow
@@ -380,6 +380,13 @@ class ControllerConfig:
         values = {k: tuple(v) if isinstance(v, list) else v for k, v in overrides.items()}
         return dataclasses.replace(self, **values)
 
+    def grasp_opposes(self, contact_opposition_deg: float) -> bool:
+        """Whether a grasp whose thumb is ``contact_opposition_deg`` from opposing the
+        fingers may be handed over (``max_contact_opposition_deg``). A NaN (not measured: an
+        older calibration record) may: "not >"."""
+        limit = self.max_contact_opposition_deg
+        return limit is None or not contact_opposition_deg > limit
+
     def locked_directions(self) -> tuple[str, ...]:
         """``release_lock_directions`` without ``release_direction``, which never locks."""
         return tuple(d for d in self.release_lock_directions if d != self.release_direction)
@@ -615,7 +622,11 @@ class HandoverController:
             1.0 / self.config.saturation_drop_counts,
         )
 
-    def _forces(self, frame: SensorFrame) -> tuple[NDArray[np.float64], NDArray[np.float64], tuple]:
+    def _forces(
+        self, frame: SensorFrame
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], FingertipKinematics]:
+        """The loop's fingertip forces (fingertip and base frames) and the kinematics they
+        were turned with."""
         rest = self.sensor_rest
         assert rest is not None
         if self._force_model is not None:
@@ -624,7 +635,7 @@ class HandoverController:
             f_E = self._eq5_E(frame)
         kin = self.kinematics.fingertips(frame.joint_positions_rad)
         f_B = np.matvec(kin.base_R_tip, f_E)  # ^B f_j = ^B R_E f_j, all fingers in one call
-        return f_E, f_B, kin.jacobians
+        return f_E, f_B, kin
 
     def calibrate(
         self,
@@ -709,7 +720,7 @@ class HandoverController:
             cfg.finger_feature_noise_floor**2
         )
         self.calibration = Calibration(
-            contact_opposition_deg=self._opposition_deg(frames),
+            contact_opposition_deg=self._opposition_deg(frames, forces),
             sensor_rest=self.sensor_rest,
             reference_force_B_N=ref_B,
             estimated_force_B_N=est_B,
@@ -726,19 +737,23 @@ class HandoverController:
             scaled_to_newtons=hold_efforts_Nm is not None,
             feature_noise_covs={"load": R_load, "fingers": R_fingers},
         )
-        self._hold_jacobians = forces[-1][2]
+        self._hold_jacobians = forces[-1][2].jacobians
         self.validator.grasp_joints_rad = np.mean([f.joint_positions_rad for f in frames], axis=0)
         self.reset()
         return self.calibration
 
-    def _opposition_deg(self, frames: Sequence[SensorFrame]) -> float:
+    def _opposition_deg(
+        self,
+        frames: Sequence[SensorFrame],
+        forces: Sequence[tuple[NDArray[np.float64], NDArray[np.float64], FingertipKinematics]],
+    ) -> float:
         """``Calibration.contact_opposition_deg``: from Eq. 5's directions (the contact
-        normals the electrodes see), whichever force estimator runs the loop."""
+        normals the electrodes see), whichever force estimator runs the loop. ``forces``:
+        :meth:`_forces` of ``frames``, whose kinematics (and, with Eq. 5, forces) it reuses."""
         normals = np.zeros((3, 3))
-        for f in frames:
-            f_B = np.matvec(
-                self.kinematics.fingertips(f.joint_positions_rad).base_R_tip, self._eq5_E(f)
-            )
+        for f, (_, f_B, kin) in zip(frames, forces, strict=True):
+            if self._force_model is not None:  # the loop's forces are learnt: Eq. 5's own
+                f_B = np.matvec(kin.base_R_tip, self._eq5_E(f))
             normals += f_B / np.maximum(np.linalg.norm(f_B, axis=1, keepdims=True), 1e-12)
         return opposition_deg(normals)
 
@@ -851,7 +866,8 @@ class HandoverController:
             return self._hold_result(frame.timestamp_s)
 
         t = frame.timestamp_s
-        f_E, f_B, jacobians = self._forces(frame)  # Eq. 3-5, line 2
+        f_E, f_B, kin = self._forces(frame)  # Eq. 3-5, line 2
+        jacobians = kin.jacobians
         load = f_B.sum(axis=0)
         change = p.detector.update(t, load)  # lines 4-5
 
@@ -942,12 +958,7 @@ class HandoverController:
                         and (p.pull_N < cfg.min_pull_N or p.pull_cos < self._min_pull_cos)
                     )
                     or (cfg.release_needs_contact and not touching)
-                    # A grasp that does not oppose is never handed over; a NaN opposition
-                    # (not measured: an older calibration record) passes ("not >").
-                    or (
-                        cfg.max_contact_opposition_deg is not None
-                        and cal.contact_opposition_deg > cfg.max_contact_opposition_deg
-                    )
+                    or not cfg.grasp_opposes(cal.contact_opposition_deg)
                     or self.validator.suspect  # a fault not confirmed yet (frozen, stale)
                 )
                 held_back = struck or weak

@@ -528,11 +528,11 @@ class HandoverNode:
             self._end_goal(False, f"calibration failed: {exc}")
             return
         opposition = self.ctl.calibration.contact_opposition_deg  # type: ignore[union-attr]
-        limit = self._idle_config.max_contact_opposition_deg
-        if limit is not None and opposition > limit:
+        if not self._idle_config.grasp_opposes(opposition):
             self._rospy.logwarn(
                 f"letgo: the thumb is {opposition:.0f} deg from opposing the fingers (limit "
-                f"{limit:.0f}): this grasp will hold but never be handed over; regrasp"
+                f"{self._idle_config.max_contact_opposition_deg:.0f}): this grasp will hold "
+                "but never be handed over; regrasp"
             )
         self._hold_efforts = hold
         self._calib_frames = frames
