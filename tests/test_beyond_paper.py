@@ -11,11 +11,11 @@ import pytest
 
 from conftest import grasp_frames, perturbation_frames
 from letgo.analysis.evaluation import DecisionSequence, first_consistent, release_time
-from letgo.analysis.synthetic import train_synthetic_model
+from letgo.analysis.synthetic import synthetic_config, train_synthetic_model
 from letgo.core.calibration import Calibration
 from letgo.core.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
 from letgo.core.controller import ControllerConfig, HandoverController
-from letgo.core.features import FEATURE_NAMES, FEATURE_SETS, FINGER_FEATURE_NAMES
+from letgo.core.features import FEATURE_NAMES, FEATURE_SETS, LOAD_FEATURE_NAMES
 from letgo.core.release import ReleaseRule
 from letgo.sim.training import pull_direction
 
@@ -42,7 +42,7 @@ def stream_sequence(
 
 
 def controller(model, tare, calib, **changes) -> HandoverController:
-    ctl = HandoverController(model=model, config=ControllerConfig(**changes))
+    ctl = HandoverController(model=model, config=synthetic_config(**changes))
     ctl.tare(tare)
     ctl.calibrate(calib)
     return ctl
@@ -50,16 +50,11 @@ def controller(model, tare, calib, **changes) -> HandoverController:
 
 def test_defaults_are_the_documented_choices_and_paper_restores_the_paper() -> None:
     cfg, paper = ControllerConfig(), ControllerConfig.paper()
-    assert (cfg.feature_set, cfg.classify_on, cfg.release_min_event_frames) == (
-        "fingers",
-        "episode",
-        2,
-    )
-    assert (paper.feature_set, paper.classify_on, paper.release_min_event_frames) == (
-        "angles",
-        "events",
-        1,
-    )
+    got = (cfg.force_estimator, cfg.feature_set, cfg.classify_on, cfg.release_min_event_frames)
+    assert got == ("learnt", "load", "episode", 2) and cfg.force_model_path is None
+    paper_got = (paper.force_estimator, paper.feature_set, paper.classify_on)
+    assert paper_got == ("eq5", "angles", "events") and paper.release_min_event_frames == 1
+    assert ControllerConfig.paper_like().force_estimator == "eq5"
     assert paper.covariance_pooling == 0.0
     assert ControllerConfig.paper(t_th_s=0.15).t_th_s == 0.15
     with pytest.raises(ValueError, match="feature_set"):
@@ -68,23 +63,24 @@ def test_defaults_are_the_documented_choices_and_paper_restores_the_paper() -> N
         ControllerConfig(classify_on="always")
 
 
-def test_finger_features_are_relative_base_frame_forces(trained) -> None:
+def test_load_features_are_the_base_frame_load_change_and_its_rate(trained) -> None:
     model, tare, calib = trained
-    assert model.feature_names == FINGER_FEATURE_NAMES
+    assert model.feature_names == LOAD_FEATURE_NAMES
     ctl = controller(model, tare, calib, t_th_s=10.0)  # never releases: forces stay visible
     cal = ctl.calibration
-    assert cal is not None and cal.feature_noise_covs["fingers"].shape == (9, 9)
+    assert cal is not None and cal.feature_noise_covs["load"].shape == (3, 3)
     # At rest the features are near zero; in a back pull the state's position part is the
-    # window-mean base-frame change per finger over the resting length.
+    # window-mean change of the scaled load force sum_j s_j ^B f_j from rest.
     rest = [ctl.step(f) for f in grasp_frames(6.0 + DT, 1.0, np.random.default_rng(4))]
-    assert np.abs(rest[-1].features[:9]).max() < 0.05
+    assert np.abs(rest[-1].features[:3]).max() < 0.05
     pull = [ctl.step(f) for f in perturbation_frames(7.0 + DT, "back", np.random.default_rng(5))]
-    last = pull[-1]
     expected = (
-        np.mean([r.tip_force_B_N for r in pull[-5:]], axis=0) - cal.estimated_force_B_N
-    ) / np.linalg.norm(cal.estimated_force_B_N, axis=1, keepdims=True)
-    np.testing.assert_allclose(last.features[:9], expected.ravel(), atol=0.03)
-    assert np.abs(expected).max() > 0.1  # the pull is well above that tolerance
+        np.mean([cal.force_scale @ r.tip_force_B_N for r in pull[-5:]], axis=0)
+        - cal.force_scale @ cal.estimated_force_B_N
+    )
+    np.testing.assert_allclose(pull[-1].features[:3], expected, atol=0.05)
+    assert np.abs(expected).max() > 0.5  # the pull is well above that tolerance
+    assert np.abs(pull[-1].features[3:]).max() < 0.5  # held: the rate has settled
 
 
 def test_back_pull_releases_others_do_not(trained) -> None:
@@ -208,7 +204,7 @@ def test_pooled_covariances_are_shared() -> None:
 
 def test_config_follows_the_model(trained) -> None:
     model, _, _ = trained
-    assert ControllerConfig.paper().for_model(model).feature_set == "fingers"
+    assert ControllerConfig.paper().for_model(model).feature_set == "load"
     paper_model = GaussianDirectionClassifier(DEFAULT_CLASSES).fit(
         np.random.default_rng(1).normal(size=(60, 12)), [c for c in DEFAULT_CLASSES] * 12
     )
@@ -219,15 +215,15 @@ def test_config_follows_the_model(trained) -> None:
         1,
     )
     assert cfg.t_th_s == 0.15
-    assert set(FEATURE_SETS) == {"angles", "load", "fingers"}
+    assert set(FEATURE_SETS) == {"angles", "load"}
     assert FEATURE_SETS["angles"] == FEATURE_NAMES
     with pytest.raises(ValueError, match="feature set"):
-        HandoverController(model=paper_model)  # default fingers config, angle model
+        HandoverController(model=paper_model)  # default load config, angle model
 
 
-@pytest.mark.parametrize("feature_set", ["load", "fingers"])
-def test_other_feature_sets_hold_on_faults_and_roundtrip(feature_set: str) -> None:
-    cfg = ControllerConfig(feature_set=feature_set)
+def test_load_features_hold_on_faults_and_roundtrip() -> None:
+    feature_set = "load"
+    cfg = synthetic_config()
     model, tare, calib = train_synthetic_model(2, 3, cfg)
     ctl = HandoverController(model=model, config=cfg)
     ctl.tare(tare)
@@ -305,7 +301,9 @@ def test_no_release_once_a_finger_has_lost_contact(trained) -> None:
     assert not results[-1].in_contact and results[0].in_contact
     ctl = controller(model, tare, calib, release_needs_contact=False)
     assert ControllerConfig.paper().release_needs_contact is False
-    assert [ctl.step(f).in_contact for f in frames(True)][-1] is False
+    ungated = [ctl.step(f) for f in frames(True)]
+    assert any(not r.in_contact for r in ungated)  # still measured, no longer a gate:
+    assert any(r.released for r in ungated)  # the two fingers left read as the pull
 
 
 def test_an_episode_identified_as_another_pull_never_releases_until_a_new_one() -> None:
@@ -387,11 +385,11 @@ def test_a_struck_frame_locks_the_episode_until_a_new_one() -> None:
 
 
 def test_the_controller_locks_the_release_on_other_pulls_except_its_own(trained) -> None:
-    assert ControllerConfig().release_lock_directions == ("front", "up", "down")
+    assert ControllerConfig().release_lock_directions == ("front", "up", "down", "relax")
     assert ControllerConfig.paper().release_lock_directions == ()
     model, tare, calib = trained
     ctl = controller(model, tare, calib, release_direction="up")
-    assert ctl._p.release.lock_on == ("front", "down")  # h* itself never locks
+    assert ctl._p.release.lock_on == ("front", "down", "relax")  # h* itself never locks
     assert ctl._p.release.lock_after_s == ControllerConfig().release_lock_after_s
     ctl = controller(model, tare, calib, release_rule="sequential", release_lock_after_s=0.1)
     assert ctl._p.release.lock_after_s == 0.1

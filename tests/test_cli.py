@@ -160,7 +160,8 @@ def test_evaluate_paper_runs_the_papers_method_throughout(tmp_path: Path) -> Non
     ours = evaluate_scenarios([scenario], model, ControllerConfig(), live_every=10)
     # no letgo release lock
     assert all(s.config.locked_directions() == () for s in paper.sequences)
-    assert all(s.config.locked_directions() == ("front", "up", "down") for s in ours.sequences)
+    locks = ("front", "up", "down", "relax")
+    assert all(s.config.locked_directions() == locks for s in ours.sequences)
     proto = tmp_path / "p.yaml"
     assert main(["protocol", "--per-class", "1", "--shapes", "cube", "--no-sequences",
                  "--masses", "0.05", "0.1", "--out", str(proto)]) == 0  # fmt: skip

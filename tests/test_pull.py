@@ -134,7 +134,7 @@ def test_in_the_simulator_the_true_forces_balance_the_receivers_pull() -> None:
         "perturbations": [{"kind": "pull", "direction": "back", "magnitude": 3.0,
                            "onset": 0.5, "duration": 1.2, "rise": 0.3}],
     }]}).trials[0]  # fmt: skip
-    from letgo.sim.sensor_fit import SIMULATED_FORCE_MODELS
+    from letgo.sim.biotac_emulator import SIMULATED_FORCE_MODELS
 
     got = trial_pulls(trial, 0, 7, str(SIMULATED_FORCE_MODELS))
     assert got is not None

@@ -11,6 +11,7 @@ import pytest
 
 from conftest import REAL_DATA, RESULTS_MODEL, record_pull
 from letgo.analysis.replay import ReplayError, read_tactile_bag, replay_bag, replay_recording
+from letgo.sim.biotac_emulator import SIMULATED_FORCE_MODELS
 
 SHADOW_BAGS = REAL_DATA / "shadow_biotac_bags"
 
@@ -178,7 +179,11 @@ def test_a_stream_bag_runs_the_whole_core_as_its_mcap_does(tmp_path: Path) -> No
     model = GaussianDirectionClassifier.load(RESULTS_MODEL)
     want = replay_recording(mcap, model, tmp_path / "from_mcap")
     # The recording's tare is t < -5.5 s and its calibration -5 to 0 s; it starts at -6.1 s.
-    got = replay_bag_stream(bag, model, tmp_path / "from_bag", (0.0, 0.6), (1.1, 6.1))
+    # A bag carries no sensor calibration: the simulated hand's, as the recording has it.
+    got = replay_bag_stream(
+        bag, model, tmp_path / "from_bag", (0.0, 0.6), (1.1, 6.1),
+        force_models_path=SIMULATED_FORCE_MODELS,
+    )  # fmt: skip
     assert got["tactile_topic"] == "/rh/tactile" and got["joints_topic"] == "/joint_states"
     assert got["hold_efforts"] is True
     assert got["frames"] == want["frames"] > 250
@@ -197,10 +202,32 @@ def test_a_stream_bag_runs_the_whole_core_as_its_mcap_does(tmp_path: Path) -> No
     argv = [
         "replay", str(bag), "--model", str(RESULTS_MODEL), "--out", str(out),
         "--tactile-topic", "/rh/tactile", "--joints-topic", "/joint_states",
-        "--tare", "0:0.6", "--calibrate", "1.1:6.1",
+        "--tare", "0:0.6", "--calibrate", "1.1:6.1", "--force-models", str(SIMULATED_FORCE_MODELS),
     ]  # fmt: skip
     assert main(argv) == 0
     assert (out / "decisions.jsonl").read_text() == (
         tmp_path / "from_bag" / "decisions.jsonl"
     ).read_text()
-    assert main([*argv[:-4], "--calibrate", "6:1"]) == 2  # an empty span is refused
+    assert main([*argv[:-6], "--calibrate", "6:1"]) == 2  # an empty span is refused
+
+
+def test_a_replay_computes_the_forces_of_the_hand_the_recording_carries(tmp_path: Path) -> None:
+    """A simulated recording stores its hand's force models (metadata ``force_models``); the
+    replay runs on them, not on the real-BioTAC models letgo ships, unless told otherwise."""
+    from letgo.core.force_model import SHIPPED_MODEL
+
+    mcap = record_pull(tmp_path / "trial.mcap", "back", 4.0)
+    own = replay_recording(mcap, None, tmp_path / "own")
+    named = replay_recording(
+        mcap, None, tmp_path / "named", force_models_path=SIMULATED_FORCE_MODELS
+    )
+    shipped = replay_recording(mcap, None, tmp_path / "shipped", force_models_path=SHIPPED_MODEL)
+
+    def forces(summary: dict) -> np.ndarray:
+        rows = [json.loads(x) for x in Path(summary["out"]).read_text().splitlines()]
+        return np.array([[r["forces_E_N"][f] for f in ("TH", "FF", "MF")] for r in rows])
+
+    np.testing.assert_array_equal(forces(own), forces(named))
+    assert np.abs(forces(own) - forces(shipped)).max() > 0.1  # another sensor's calibration
+    with pytest.raises(ReplayError, match="force model"):
+        replay_recording(mcap, None, tmp_path / "bad", force_models_path=tmp_path / "none.json")

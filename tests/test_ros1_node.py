@@ -28,6 +28,7 @@ from conftest import REPO, RESULTS_MODEL, record_pull
 from letgo.analysis.replay import replay_recording
 from letgo.core.classifier import GaussianDirectionClassifier
 from letgo.io.recording import read_recording
+from letgo.sim.biotac_emulator import SIMULATED_FORCE_MODELS
 
 MODEL = RESULTS_MODEL
 PULL_ONSET_S = 0.5
@@ -126,7 +127,8 @@ def _handover(
     live = [] if foxglove_port is None else ["--foxglove", "--foxglove-port", str(foxglove_port)]
     node = subprocess.Popen(
         [ROS_PY, "-m", "letgo", "ros1", "node", "--model", str(MODEL), "--record", str(record),
-         *live, f"_sensor_timeout_s:={SENSOR_TIMEOUT_S}"],
+         "--force-models", str(SIMULATED_FORCE_MODELS), *live,
+         f"_sensor_timeout_s:={SENSOR_TIMEOUT_S}"],
         env=env, stdout=node_log, stderr=subprocess.STDOUT, start_new_session=True,
     )  # fmt: skip
     summary_path = out / "summary.json"

@@ -95,19 +95,6 @@ def _config(args: argparse.Namespace):
         base = ControllerConfig.paper()
     elif getattr(args, "paper_like", False):
         base = ControllerConfig.paper_like()
-    elif getattr(args, "pull", False):
-        from letgo.sim.sensor_fit import SIMULATED_FORCE_MODELS
-
-        # relax locks too: the end of a forward pull on the cube, read as a backward pull
-        # once its push ramps down, was the pipeline's recurring false release (docs/design.md,
-        # "A pinch that opposes"; draw 70 and fresh seed 105: one false release fewer each,
-        # for one handover each).
-        base = ControllerConfig(
-            force_estimator="learnt",
-            force_model_path=str(SIMULATED_FORCE_MODELS),
-            feature_set="load",
-            release_lock_directions=("front", "up", "down", "relax"),
-        )
     else:
         base = ControllerConfig()
     overrides = {}
@@ -466,7 +453,7 @@ def _cmd_replay(args: argparse.Namespace) -> int:
                 model = GaussianDirectionClassifier.load(args.model) if args.model else None
                 summary = replay_bag_stream(
                     path, model, Path(args.out), args.tare or (0.0, 0.5), args.calibrate,
-                    args.tactile_topic, args.joints_topic,
+                    args.tactile_topic, args.joints_topic, args.force_models,
                 )  # fmt: skip
         elif path.suffix == ".mcap":
             model = None
@@ -475,7 +462,9 @@ def _cmd_replay(args: argparse.Namespace) -> int:
 
                 model = GaussianDirectionClassifier.load(args.model)
             if not args.foxglove:
-                summary = replay_recording(path, model, Path(args.out))
+                summary = replay_recording(
+                    path, model, Path(args.out), force_models_path=args.force_models
+                )
             else:
                 from letgo.io.sinks import Paced
 
@@ -484,7 +473,10 @@ def _cmd_replay(args: argparse.Namespace) -> int:
                     return 2
                 with live:
                     paced = Paced(live, args.speed)
-                    summary = replay_recording(path, model, Path(args.out), live=paced)
+                    summary = replay_recording(
+                        path, model, Path(args.out), live=paced,
+                        force_models_path=args.force_models,
+                    )  # fmt: skip
         else:
             print(f"{path}: expected a .mcap recording or a .bag", file=sys.stderr)
             return 2
@@ -616,11 +608,6 @@ def _add_paper_args(p: argparse.ArgumentParser) -> None:
         "--paper-like", action="store_true",
         help="the paper's pipeline with letgo's classifier details (ControllerConfig.paper_like())",
     )  # fmt: skip
-    group.add_argument(
-        "--pull", action="store_true",
-        help="the pull pipeline in simulation (issue #14): each simulated BioTAC's own learnt "
-        "3-D force (letgo.sim.sensor_fit) and the load-force features",
-    )  # fmt: skip
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -736,6 +723,11 @@ def build_parser() -> argparse.ArgumentParser:
     replay.add_argument("--out", required=True, help="output folder")
     replay.add_argument("--tactile-topic", help=".bag: the BiotacAll topic (default: by type)")
     replay.add_argument("--joints-topic", help=".bag: the JointState topic (default: by type)")
+    replay.add_argument(
+        "--force-models",
+        help="the recorded hand's fingertip force models (a letgo force model file) for the "
+        "learnt forces (default: those the .mcap carries, else the models letgo ships)",
+    )
     replay.add_argument(
         "--tare", type=_span, metavar="A:B",
         help=".bag: tare on seconds A to B from the first tactile message (default 0:0.5)",

@@ -23,7 +23,9 @@ def bench_core(
     n_frames: int = 10_000, seed: int = 0, config: ControllerConfig | None = None
 ) -> dict[str, Any]:
     """Time ``HandoverController.step`` over at least ``n_frames`` frames (``config``:
-    default ``ControllerConfig()``)."""
+    default ``ControllerConfig()``, learnt forces included: the synthetic stream means little
+    to them, but a step takes as long, :mod:`letgo.analysis.synthetic`)."""
+    config = config or ControllerConfig()
     model, tare, calib = train_synthetic_model(seed, config=config)
     ctl = HandoverController(model=model, config=config)
     ctl.tare(tare)

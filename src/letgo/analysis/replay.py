@@ -354,10 +354,12 @@ def replay_bag_stream(
     calibration_s: tuple[float, float],
     tactile_topic: str | None = None,
     joints_topic: str | None = None,
+    force_models_path: str | Path | None = None,
 ) -> dict[str, Any]:
     """Run the whole core over a ROS 1 bag recorded from a hand at its sensor rate (e.g.
     ``rosbag record /rh/tactile /joint_states``), as :func:`replay_recording` does for a
-    letgo recording.
+    letgo recording. A bag carries no sensor calibration: the learnt forces come from
+    ``force_models_path`` (the hand's force model file), else from the models letgo ships.
 
     Each tactile message becomes a frame with the latest joint state at or before it. Times
     are seconds from the first tactile message: tare on ``tare_s = (start, end)``, calibrate
@@ -386,7 +388,8 @@ def replay_bag_stream(
         in_calibration = (rel >= c) & (rel < d)
         if in_calibration.any():
             hold = joints.efforts_Nm[in_calibration].mean(axis=0)
-    steps = _run_core(frames, b - d, c - d, hold, model, path)
+    hand = None if force_models_path is None else _load_force_models(force_models_path)
+    steps = _run_core(frames, b - d, c - d, hold, model, path, hand)
     summary = _write_outputs(steps, model, Path(out_dir))
     return {
         "file": str(path), "tactile_topic": tactile.topic, "joints_topic": joints.topic,
@@ -496,12 +499,16 @@ def replay_recording(
     model: Any = None,
     out_dir: str | Path = "letgo-replay",
     live: Sink | None = None,
+    force_models_path: str | Path | None = None,
 ) -> dict[str, Any]:
     """Replay a letgo MCAP recording through the core as it ran: tare on its tare frames,
     calibrate on its calibration frames with the recorded hold efforts, step on every
     handover frame (``timestamp_s >= 0``), with ``model`` (a direction model) if given.
     With ``live`` (e.g. a paced :class:`letgo.io.live.LiveView`), the replay is also written to
-    it (:func:`stream_replay`) once the outputs are written.
+    it (:func:`stream_replay`) once the outputs are written. The learnt forces come from the
+    hand's force models the recording carries (metadata ``force_models``, written by the
+    simulator and the ROS node), or from ``force_models_path`` if given, else from the models
+    letgo ships.
 
     Writes ``out_dir/decisions.jsonl`` (per handover frame: ``t``, ``forces_E_N`` per finger,
     ``load_change`` (null while the window fills), ``event``, ``posterior``, ``direction``,
@@ -518,9 +525,20 @@ def replay_recording(
     missing = [k for k in ("tare_end_s", "calibration_start_s", "hold_efforts_Nm") if k not in meta]
     if missing:
         raise ReplayError(f"{path}: recording metadata lacks {', '.join(missing)}")
+    if force_models_path is not None:
+        hand = _load_force_models(force_models_path)
+    elif meta.get("force_models") is not None:
+        from letgo.core.force_model import ForceModelError, force_models_from_json
+
+        try:
+            hand = force_models_from_json(meta["force_models"], f"{path}: metadata force_models")
+        except ForceModelError as exc:
+            raise ReplayError(str(exc)) from None
+    else:
+        hand = None
     steps = _run_core(
         rec.frames, meta["tare_end_s"], meta["calibration_start_s"],
-        np.asarray(meta["hold_efforts_Nm"]), model, path,
+        np.asarray(meta["hold_efforts_Nm"]), model, path, hand,
     )  # fmt: skip
     summary = _write_outputs(steps, model, Path(out_dir))
     if live is not None:
@@ -537,22 +555,33 @@ def _run_core(
     hold_efforts_Nm: NDArray[np.float64] | None,
     model: Any,
     path: str | Path,
+    force_models: Any = None,
 ) -> list[StepResult]:
     """Tare on the frames before ``tare_end_s``, calibrate on those from
-    ``calibration_start_s`` to 0, step on every frame from 0 on."""
+    ``calibration_start_s`` to 0, step on every frame from 0 on. ``force_models``: the
+    recorded hand's force models, else the ones letgo ships for real BioTACs."""
     from letgo.core.controller import ControllerConfig, HandoverController
     from letgo.io.recording import phases
 
     config = ControllerConfig()
     if model is not None:  # the feature pipeline the model was trained with
         config = config.for_model(model)
-    ctl = HandoverController(model=model, config=config)
+    ctl = HandoverController(model=model, config=config, force_models=force_models)
     tare, calib, handover = phases(frames, tare_end_s, calibration_start_s)
     if not tare or not calib:
         raise ReplayError(f"{path}: no tare or calibration frames (cut too early?)")
     ctl.tare(tare)
     ctl.calibrate(calib, hold_efforts_Nm=hold_efforts_Nm)
     return [ctl.step(f) for f in handover]
+
+
+def _load_force_models(path: str | Path) -> Any:
+    from letgo.core.force_model import ForceModelError, load_force_models
+
+    try:
+        return load_force_models(path)
+    except ForceModelError as exc:
+        raise ReplayError(str(exc)) from None
 
 
 def _write_outputs(steps: Sequence[StepResult], model: Any, out: Path) -> dict[str, Any]:

@@ -5,12 +5,16 @@ face the force drop, PDC carries the magnitude), so that a chosen fingertip forc
 :func:`letgo.core.biotac.estimate_force` with the right magnitude and about the right direction.
 It is **not a sensor model** — the simulator's BioTAC emulator (``letgo.sim``) is — and it
 never feeds an evaluation: it exists so that the core can be driven and timed without a
-simulator.
+simulator. Its electrodes say only where a force points, its PDC how strong it is, as Eq. 5
+reads them; a learnt force model reads electrodes alone and finds no magnitude there, so the
+core runs on this stream with Eq. 5's forces (:func:`synthetic_config`), every other choice
+letgo's default. ``letgo bench`` times the default's learnt forces on it all the same: the
+time of a step does not depend on what the counts mean.
 """
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -103,17 +107,25 @@ def perturbation_frames(
     return frames
 
 
+def synthetic_config(**changes: Any) -> ControllerConfig:
+    """letgo's default configuration with the estimator this stream is built for, Eq. 5
+    (module docstring), and ``changes``."""
+    from letgo.core.controller import ControllerConfig  # above the core
+
+    return ControllerConfig(**{"force_estimator": "eq5", **changes})
+
+
 def train_synthetic_model(
     seed: int = 0, trials_per_class: int = 6, config: ControllerConfig | None = None
 ) -> tuple[GaussianDirectionClassifier, list[SensorFrame], list[SensorFrame]]:
     """Fit a direction model on synthetic perturbations the way the paper trained (the
     classified frames of each push, joint grasp at a fixed rate), for the feature set and
-    fitting choices of ``config`` (default: ``ControllerConfig()``). Returns the model and
+    fitting choices of ``config`` (default: :func:`synthetic_config`). Returns the model and
     the tare and calibration frames used."""
-    from letgo.core.controller import ControllerConfig, HandoverController  # above the core
+    from letgo.core.controller import HandoverController  # above the core
     from letgo.core.features import FEATURE_SETS
 
-    cfg = config or ControllerConfig()
+    cfg = config or synthetic_config()
     rng = np.random.default_rng(seed)
     tare, calib = rest_frames(0.0, 1.0, rng), grasp_frames(1.0, 5.0, rng)
     ctl = HandoverController(config=cfg)

@@ -82,8 +82,8 @@ class Calibration:
         feature_noise_cov_rad2: ``(6, 6)`` covariance of ``vartheta`` at rest: ``R``.
         feature_noise_covs: ``R`` of the Kalman filter of each feature set beyond the
             paper's (``load``: ``(3, 3)`` covariance at rest of the window-mean scaled load in
-            N^2; ``fingers``: ``(9, 9)`` of the normalised per-finger forces); empty in records
-            written before those feature sets existed.
+            N^2); empty in records written before it existed (records of the removed
+            ``fingers`` set keep its key, unused).
         duration_s: length of the calibration data.
         n_frames: number of frames used.
         contact_opposition_deg: how far the thumb's contact normal is from opposing the

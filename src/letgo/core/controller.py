@@ -51,7 +51,12 @@ from letgo.core.features import (
     angle_deviation,
     spherical_angles,
 )
-from letgo.core.force_model import SHIPPED_MODEL, load_force_models
+from letgo.core.force_model import (
+    SHIPPED_MODEL,
+    FingertipForceModels,
+    ForceModel,
+    load_force_models,
+)
 from letgo.core.frames import FINGERS, N_JOINTS, SensorFrame
 from letgo.core.grip import opposition_deg
 from letgo.core.kinematics import FingertipKinematics, HandKinematics
@@ -187,17 +192,14 @@ class ControllerConfig:
             pinch that opposes"). Such a grasp holds, and is never handed over: regrasp. None
             disables; a calibration that did not measure it (NaN, an older record) passes.
         feature_set: which features the classifier sees (:data:`letgo.core.features.FEATURE_SETS`):
-            ``"angles"`` is the paper's (per-finger force-direction deviations, Sect. 2.4);
-            ``"load"``, beyond the paper, the base-frame load force in newtons relative to rest
-            and its rate, which does not depend on the object's shape; ``"fingers"``, beyond
-            the paper, each finger's base-frame force relative to rest, divided by its resting
-            length, and the rates. A model must have been trained with the same set.
+            ``"load"`` (the default), beyond the paper, the base-frame load force in newtons
+            relative to rest and its rate, which does not depend on the object's shape (the
+            receiver's pull, with the learnt forces); ``"angles"``, the paper's (per-finger
+            force-direction deviations, Sect. 2.4). A model must have been trained with the
+            same set.
         load_kalman_process_psd: ``q`` of the constant-velocity filter of the ``load`` set
             (N^2/s^3).
         load_feature_noise_floor_N: floor on the standard deviation of that filter's ``R``.
-        finger_kalman_process_psd: ``q`` of the filter of the ``fingers`` set (1/s^3).
-        finger_feature_noise_floor: floor on the standard deviation of that filter's ``R``
-            (a fraction of the resting force).
         classify_on: when the posterior is updated (Eq. 7-8) and the release rule runs.
             ``"events"``: the paper's, only on frames whose load-force change exceeds ``f_th``
             (Algorithm 1, line 14). ``"episode"``, beyond the paper: on every frame of an
@@ -227,7 +229,10 @@ class ControllerConfig:
         release_lock_directions: beyond the paper, once one of these directions has been the
             MAP class for ``t_th``, the episode is no handover and cannot release until a new
             episode begins (:class:`letgo.core.release.ReleaseRule` ``lock_on``): the pulls that
-            must not release. ``release_direction`` itself is never locked; with another
+            must not release, and ``relax``: the end of a forward pull on the cube, read as a
+            backward pull as the push ramped down, was the learnt-force pipeline's recurring
+            false release (exploration draw 70; fresh seed 105: one false release fewer, for
+            one handover fewer). ``release_direction`` itself is never locked; with another
             ``release_direction``, list the other pulls. Empty disables.
         release_lock_after_s: how long one of ``release_lock_directions`` must have been the
             MAP class to lock the episode (s); None: ``t_th_s``. 0.15 s: in the held-out
@@ -236,12 +241,6 @@ class ControllerConfig:
             fingers and the direction swung to ``back``; both were released. A lock at
             ``t_th`` let them through; at 0.15 s it held them, for 3 of 204 pulls and 2 of 60
             Sect. 3.3 sequences no longer released on the tuning protocol (docs/design.md).
-        training_augment_copies, training_rotation_deg, training_scale_sigma: beyond the
-            paper, how a model of the ``fingers`` set is trained
-            (:func:`letgo.core.features.augment_contact_geometry`): each training sample gets this
-            many replicas with every finger's force change rotated by about
-            ``training_rotation_deg`` and scaled by a log-normal factor of ``sigma``, so that a
-            model trained on the cube carries to other contact geometries. 0 copies disables.
         training_relax_class: beyond the paper, train a sixth class ``relax`` on the frames
             of a pull's ramp-down (:data:`letgo.sim.training.RELAX`); the paper's five events
             have none (:meth:`paper`).
@@ -269,13 +268,20 @@ class ControllerConfig:
             ``sequential_alpha``, ``sequential_dependence_frames``), with the same gates and
             lock; ``t_th_s`` is then the identification time of the locking directions.
         sequential_alpha, sequential_dependence_frames: see ``release_rule``.
-        force_estimator: ``"eq5"``, the paper's contact force (Eq. 3-5: a magnitude from PDC
-            along the weighted electrode normals), or beyond the paper ``"learnt"``: a 3-D
-            force with shear, learnt from real BioTACs paired with a force sensor
-            (:class:`letgo.core.force_model.ForceModel`, ``docs/force/README.md``).
+        force_estimator: ``"learnt"``, beyond the paper: a 3-D force with shear, learnt from
+            real BioTACs paired with a force sensor (:class:`letgo.core.force_model.ForceModel`,
+            ``docs/force/README.md``), so that the load force's change is the receiver's pull
+            in newtons whatever the object's shape; or ``"eq5"``, the paper's contact force
+            (Eq. 3-5: a magnitude from PDC along the weighted electrode normals). With the
+            ``load`` features the learnt forces handed over 2.4 times as many pulls as Eq. 5
+            with the per-finger features that were letgo's default before, at the same false
+            releases (fresh seed 103, ``docs/results/opposition/``).
         force_model_path: the ``"learnt"`` model's file, one model for all fingers or one per
-            finger (:func:`letgo.core.force_model.load_force_models`); ``None`` is the one letgo
-            ships (fitted on two real BioTACs, :data:`letgo.core.force_model.SHIPPED_MODEL`).
+            finger (:func:`letgo.core.force_model.load_force_models`): the hand's sensor
+            calibration. ``None`` is the one letgo ships (fitted on two real BioTACs,
+            :data:`letgo.core.force_model.SHIPPED_MODEL`), unless the controller is given
+            the hand's models directly (``HandoverController(force_models=...)``, as the
+            simulator does for its emulated BioTACs).
     """
 
     window_s: float = DEFAULT_WINDOW_S
@@ -307,20 +313,15 @@ class ControllerConfig:
     release_max_angle_deg: float | None = 40.0
     release_needs_contact: bool = True
     max_contact_opposition_deg: float | None = 50.0
-    feature_set: str = "fingers"
+    feature_set: str = "load"
     load_kalman_process_psd: float = 200.0
     load_feature_noise_floor_N: float = 0.005
-    finger_kalman_process_psd: float = 20.0
-    finger_feature_noise_floor: float = 0.002
     classify_on: str = "episode"
     release_min_event_frames: int = 2
     covariance_pooling: float = 1.0
     covariance_regularization: float = 0.1
-    release_lock_directions: tuple[str, ...] = ("front", "up", "down")
+    release_lock_directions: tuple[str, ...] = ("front", "up", "down", "relax")
     release_lock_after_s: float | None = 0.15
-    training_augment_copies: int = 4
-    training_rotation_deg: float = 45.0
-    training_scale_sigma: float = 0.7
     training_relax_class: bool = True
     impact_rate_N_per_s: float | None = 200.0
     impact_grip_gain: float = 1.5
@@ -328,19 +329,19 @@ class ControllerConfig:
     release_rule: str = "t_th"
     sequential_alpha: float = 1e-3
     sequential_dependence_frames: float = 5.0
-    force_estimator: str = "eq5"
+    force_estimator: str = "learnt"
     force_model_path: str | None = None
 
     @classmethod
     def paper(cls, **changes: Any) -> ControllerConfig:
-        """The paper's method, as close as the paper states it: the angle features
-        (Sect. 2.4), classification on load-force-change frames only (Algorithm 1, line 14),
-        its five events without letgo's ``relax`` class, Eq. 7-8 as a plain recursion (no
-        forgetting, no floor), one Gaussian per class with its own covariance (Sect. 2.5),
-        and the plain ``t_th`` rule with none of letgo's gates, lock or grip reflex (Sect.
-        2.6). What it cannot take from the paper stays letgo's: ``f_th`` on letgo's scale,
-        the episode reset after ``quiet_reset_s``, the covariance's small regularisation, the
-        effort law's gain (docs/design.md)."""
+        """The paper's method, as close as the paper states it: the contact force of Eq. 3-5,
+        the angle features (Sect. 2.4), classification on load-force-change frames only
+        (Algorithm 1, line 14), its five events without letgo's ``relax`` class, Eq. 7-8 as
+        a plain recursion (no forgetting, no floor), one Gaussian per class with its own
+        covariance (Sect. 2.5), and the plain ``t_th`` rule with none of letgo's gates, lock
+        or grip reflex (Sect. 2.6). What it cannot take from the paper stays letgo's:
+        ``f_th`` on letgo's scale, the episode reset after ``quiet_reset_s``, the
+        covariance's small regularisation, the effort law's gain (docs/design.md)."""
         return cls.paper_like(
             **{"posterior_forgetting": 1.0, "posterior_floor": 0.0, "min_pull_N": 0.0,
                "training_relax_class": False, **changes}
@@ -349,10 +350,11 @@ class ControllerConfig:
     @classmethod
     def paper_like(cls, **changes: Any) -> ControllerConfig:
         """The paper's pipeline with letgo's classifier details kept (posterior forgetting
-        and floor, the ``relax`` class, the ``min_pull_N`` gate): the angle features,
-        event frames, the plain ``t_th`` rule and one Gaussian per class. Beside
+        and floor, the ``relax`` class, the ``min_pull_N`` gate): Eq. 5's forces, the angle
+        features, event frames, the plain ``t_th`` rule and one Gaussian per class. Beside
         :meth:`paper` it shows which of those details matter."""
         base: dict[str, Any] = {
+            "force_estimator": "eq5",
             "feature_set": "angles",
             "classify_on": "events",
             "release_min_event_frames": 1,
@@ -362,7 +364,6 @@ class ControllerConfig:
             "release_needs_contact": False,
             "max_contact_opposition_deg": None,
             "release_lock_directions": (),
-            "training_augment_copies": 0,
             "impact_rate_N_per_s": None,
         }
         return cls(**{**base, **changes})
@@ -440,7 +441,7 @@ class StepResult:
         load_change: ``Delta f_L`` of Eq. 6 (NaN while the window fills).
         event: ``load_change > f_th`` (line 14).
         features: the Kalman state ``X``: ``(12,)`` for the ``angles`` feature set (layout
-            :data:`letgo.core.features.FEATURE_NAMES`), ``(18,)`` for ``fingers``, ``(6,)`` for
+            :data:`letgo.core.features.FEATURE_NAMES`), ``(6,)`` for
             ``load``.
         posterior: ``(n_classes,)`` ``p(h | X)``, or None without a model.
         direction: the MAP class of the current episode, or None.
@@ -513,7 +514,6 @@ class _Pipeline:
     pull_B_N: NDArray[np.float64] | None = None
     pull_cos: float = 1.0
     load_feature_window: TimeWindow | None = None  # newtons, for the "load" feature set
-    inv_rest_length: NDArray[np.float64] = field(default_factory=lambda: np.ones((3, 1)))
     impact_until_t: float = -math.inf  # the grip reflex holds its raised forces until then
 
 
@@ -526,6 +526,9 @@ class HandoverController:
             releases.
         config: tunables.
         kinematics: the hand's geometry (default: the numpy Shadow hand).
+        force_models: the hand's fingertip force models (its sensor calibration) for the
+            ``"learnt"`` estimator; default: loaded from ``config.force_model_path``, or the
+            ones letgo ships. Ignored by ``"eq5"``.
     """
 
     def __init__(
@@ -533,13 +536,14 @@ class HandoverController:
         model: GaussianDirectionClassifier | None = None,
         config: ControllerConfig | None = None,
         kinematics: HandKinematics | None = None,
+        force_models: ForceModel | FingertipForceModels | None = None,
     ) -> None:
         self.config = config or ControllerConfig()
-        self._force_model = (
-            load_force_models(self.config.force_model_path or SHIPPED_MODEL)
-            if self.config.force_estimator == "learnt"
-            else None
-        )
+        self._force_model: ForceModel | FingertipForceModels | None = None
+        if self.config.force_estimator == "learnt":
+            self._force_model = force_models or load_force_models(
+                self.config.force_model_path or SHIPPED_MODEL
+            )
         self.kinematics = kinematics or MujocoHandKinematics()
         self.model = model
         if model is not None:
@@ -709,16 +713,6 @@ class HandoverController:
         R_load = np.cov(np.array(loads), rowvar=False) + np.eye(3) * (
             cfg.load_feature_noise_floor_N**2
         )
-        # R of the "fingers" feature set: the window-mean normalised per-finger forces at rest.
-        fwin = TimeWindow(cfg.window_s, (3, 3))
-        rel = []
-        inv_len = 1.0 / np.linalg.norm(est_B, axis=1, keepdims=True)
-        for ti, fi in zip(t, f_B, strict=True):
-            fwin.push(float(ti), fi)
-            rel.append(((fwin.mean() - est_B) * inv_len).ravel())
-        R_fingers = np.cov(np.array(rel), rowvar=False) + np.eye(9) * (
-            cfg.finger_feature_noise_floor**2
-        )
         self.calibration = Calibration(
             contact_opposition_deg=self._opposition_deg(frames, forces),
             sensor_rest=self.sensor_rest,
@@ -735,7 +729,7 @@ class HandoverController:
             duration_s=float(t[-1] - t[0]),
             n_frames=len(frames),
             scaled_to_newtons=hold_efforts_Nm is not None,
-            feature_noise_covs={"load": R_load, "fingers": R_fingers},
+            feature_noise_covs={"load": R_load},
         )
         self._hold_jacobians = forces[-1][2].jacobians
         self.validator.grasp_joints_rad = np.mean([f.joint_positions_rad for f in frames], axis=0)
@@ -791,7 +785,6 @@ class HandoverController:
             hold_jacobians=self._hold_jacobians,
             rest_scaled_load=cal.force_scale @ cal.estimated_force_B_N,
             load_feature_window=TimeWindow(cfg.window_s, (3,)),
-            inv_rest_length=1.0 / np.linalg.norm(cal.estimated_force_B_N, axis=1, keepdims=True),
         )
         self.fault = None
         self.validator.reset()
@@ -801,14 +794,10 @@ class HandoverController:
         assert cal is not None
         if cfg.feature_set == "angles":
             return ConstantVelocityKalmanFilter(cal.feature_noise_cov_rad2, cfg.kalman_process_psd)
-        R = cal.feature_noise_covs.get(cfg.feature_set)
-        if cfg.feature_set == "load":
-            if R is None:  # a calibration record from before this feature set
-                R = np.eye(3) * cfg.load_feature_noise_floor_N**2
-            return ConstantVelocityKalmanFilter(R, cfg.load_kalman_process_psd)
-        if R is None:
-            R = np.eye(9) * cfg.finger_feature_noise_floor**2
-        return ConstantVelocityKalmanFilter(R, cfg.finger_kalman_process_psd)
+        R = cal.feature_noise_covs.get("load")
+        if R is None:  # a calibration record from before this feature set
+            R = np.eye(3) * cfg.load_feature_noise_floor_N**2
+        return ConstantVelocityKalmanFilter(R, cfg.load_kalman_process_psd)
 
     def clear_fault(self) -> None:
         """Re-arm after a fault: windows and filter restart (their data may be stale); the
@@ -824,6 +813,12 @@ class HandoverController:
     @property
     def released(self) -> bool:
         return self._p is not None and self._p.release.released
+
+    @property
+    def force_models(self) -> ForceModel | FingertipForceModels | None:
+        """The hand's force models the learnt estimator runs on (None with Eq. 5): what a
+        recording stores so that a replay computes the same forces."""
+        return self._force_model
 
     def latch_fault(self, fault: Fault) -> StepResult:
         """Latch a fault seen outside the frames (a driver whose sensor stream stopped, say)
@@ -872,7 +867,6 @@ class HandoverController:
         change = p.detector.update(t, load)  # lines 4-5
 
         load_features = cfg.feature_set == "load"
-        finger_features = cfg.feature_set == "fingers"
         gate = cfg.min_pull_N > 0.0 and cal.scaled_to_newtons
         reflex = cfg.impact_rate_N_per_s is not None and cal.scaled_to_newtons
         if gate or reflex or load_features:
@@ -889,10 +883,6 @@ class HandoverController:
             assert p.load_feature_window is not None and p.load_N is not None
             p.load_feature_window.push(t, p.load_N)
             p.kalman.update((p.load_feature_window.mean() - p.rest_scaled_load).tolist(), False)
-        elif finger_features:  # beyond the paper: ControllerConfig.feature_set
-            p.feature_window.push(t, f_B)
-            rel = (p.feature_window.mean() - cal.estimated_force_B_N) * p.inv_rest_length
-            p.kalman.update(rel.ravel().tolist(), False)
         else:
             p.feature_window.push(t, f_E)  # line 3
             # Per-finger quantities on Python floats from here: for 3 fingers and 6 angles,

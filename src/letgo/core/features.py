@@ -50,18 +50,9 @@ LOAD_FEATURE_NAMES: tuple[str, ...] = (
 (newtons, each finger's estimate scaled by ``Calibration.force_scale``) minus its calibrated
 resting value, and its rate (N/s)."""
 
-FINGER_FEATURE_NAMES: tuple[str, ...] = tuple(
-    [f"f{a}_{f}" for f in FINGERS for a in "xyz"] + [f"df{a}_{f}" for f in FINGERS for a in "xyz"]
-)
-"""Layout of the 18-dimensional *fingers* feature vector (beyond the paper, see
-:data:`FEATURE_SETS`): per finger the Kalman state of the window-mean base-frame fingertip
-force minus its resting value, divided by the resting force's length (dimensionless), and its
-rate (1/s)."""
-
 FEATURE_SETS: dict[str, tuple[str, ...]] = {
     "angles": FEATURE_NAMES,
     "load": LOAD_FEATURE_NAMES,
-    "fingers": FINGER_FEATURE_NAMES,
 }
 """The feature sets a controller can compute (``ControllerConfig.feature_set``).
 
@@ -76,12 +67,10 @@ FEATURE_SETS: dict[str, tuple[str, ...]] = {
   simulated cylinder and octagonal prism as ``relax`` or not at all (docs/design.md), while
   the mean direction of the load change during a back or front pull's rise differed between
   the three objects by at most about 15 degrees.
-* ``fingers`` — beyond the paper: the same base-frame forces per finger, each finger's change
-  divided by its resting force's length. The sum mixes up what tells the classes apart: in
-  simulation an ``up`` pull barely changes the thumb's force while a ``back`` pull changes it
-  by about a fifth, on all three objects alike, but their summed load changes look alike on
-  the octagonal prism. Dividing by the resting length makes the features independent of the
-  sensor's scale and of the grasp force.
+A third set, ``fingers`` (each finger's base-frame force change over its resting length, with
+training augmented by random contact rotations), was letgo's default on Eq. 5's forces until
+the learnt forces' ``load`` set handed over 2.4 times as many pulls at the same false releases
+(fresh seed 103); it was removed (docs/design.md).
 """
 
 
@@ -269,45 +258,3 @@ class ConstantVelocityKalmanFilter:
         if dt_s == dt_s and change <= 1e-12 * max(p_aa):
             self._steady_dt, self._gains = dt_s, (k_a, k_r)  # converged at this dt
         return k_a, k_r
-
-
-def augment_contact_geometry(
-    X: NDArray[np.float64],
-    y: Sequence[str],
-    copies: int,
-    rotation_deg: float,
-    scale_sigma: float,
-    seed: int = 0,
-) -> tuple[NDArray[np.float64], list[str]]:
-    r"""Training samples of the ``fingers`` set with ``copies`` perturbed replicas each.
-
-    Beyond the paper (``docs/design.md``): a model trained on one object sees one contact
-    geometry, while on another object each contact's normal, and the share of the load each
-    finger takes, differ. Each replica rotates every finger's force change and its rate
-    (the finger's 3-vectors at offsets ``3 j`` and ``9 + 3 j``) by its own random rotation
-    ``R = exp([\omega]_\times)``, ``\omega \sim N(0, (\rho / \sqrt 3)^2 I)`` with ``\rho =``
-    ``rotation_deg``, and scales them by ``e^{s}``, ``s \sim N(0, \sigma^2)``: the model then
-    learns the directions that survive a change of contact geometry. Seeded: the same
-    samples give the same model.
-    """
-    from scipy.spatial.transform import Rotation
-
-    X = np.asarray(X, dtype=np.float64)
-    if X.ndim != 2 or X.shape[1] != len(FINGER_FEATURE_NAMES):
-        raise ValueError(f"augmentation needs the fingers feature set, got X of shape {X.shape}")
-    if copies < 0 or rotation_deg < 0 or scale_sigma < 0:
-        raise ValueError("copies, rotation_deg and scale_sigma must be non-negative")
-    rng = np.random.default_rng(seed)
-    n = len(X)
-    parts, labels = [X], list(y)
-    for _ in range(copies):
-        Xa = np.empty_like(X)
-        for j in range(len(FINGERS)):
-            omega = rng.normal(size=(n, 3)) * (math.radians(rotation_deg) / math.sqrt(3.0))
-            R = Rotation.from_rotvec(omega).as_matrix()  # (n, 3, 3)
-            scale = np.exp(rng.normal(size=(n, 1)) * scale_sigma)
-            for off in (3 * j, 9 + 3 * j):
-                Xa[:, off : off + 3] = scale * np.einsum("nik,nk->ni", R, X[:, off : off + 3])
-        parts.append(Xa)
-        labels += list(y)
-    return np.concatenate(parts), labels

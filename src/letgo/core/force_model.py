@@ -422,16 +422,23 @@ class FingertipForceModels:
 
 def load_force_models(path: str | Path) -> ForceModel | FingertipForceModels:
     """A force model file: one model for every finger, or one per finger."""
-    data = _read_json(path)
+    return force_models_from_json(_read_json(path), str(path))
+
+
+def force_models_from_json(
+    data: Any, source: str = "force models"
+) -> ForceModel | FingertipForceModels:
+    """The models of a force model file's parsed JSON (:func:`load_force_models`; a
+    recording's metadata carries its hand's models so)."""
     if isinstance(data, dict) and data.get("format") == PER_FINGER_FORMAT:
         fingers = data.get("fingers")
         if not isinstance(fingers, dict) or set(fingers) != set(FINGERS):
-            raise ForceModelError(f"{path}: needs one model for each of {list(FINGERS)}")
+            raise ForceModelError(f"{source}: needs one model for each of {list(FINGERS)}")
         return FingertipForceModels(
-            tuple(ForceModel.from_json(fingers[f], f"{path} ({f})") for f in FINGERS),
+            tuple(ForceModel.from_json(fingers[f], f"{source} ({f})") for f in FINGERS),
             dict(data.get("meta", {})),
         )
-    return ForceModel.from_json(data, str(path))
+    return ForceModel.from_json(data, source)
 
 
 def _read_json(path: str | Path) -> Any:

@@ -651,6 +651,8 @@ class HandoverNode:
         }
         if self._hold_efforts is not None:
             meta["hold_efforts_Nm"] = self._hold_efforts.tolist()
+        if self.ctl.force_models is not None:  # the hand's calibration: `letgo replay` uses it
+            meta["force_models"] = self.ctl.force_models.to_json()
         self._recorder = RecordingWriter(path, meta, time_base_ns=base_ns)
         # The tare and calibration frames (several hundred) are written a few per frame from
         # here on, not all at once: at once they stalled the loop for about 60 ms.
@@ -700,6 +702,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--record", help="folder for one MCAP recording per grasp")
     parser.add_argument("--foxglove", action="store_true", help="stream to Foxglove (127.0.0.1)")
     parser.add_argument("--foxglove-port", type=int, default=8765, help="its port (0: free)")
+    parser.add_argument(
+        "--force-models",
+        help="this hand's fingertip force models (a letgo force model file; default: the "
+        "models letgo ships, fitted on real BioTACs); ControllerConfig.force_model_path",
+    )
     args = parser.parse_args(argv)
     model = None
     if args.model:
@@ -707,6 +714,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     rospy.init_node("letgo")
     port = args.foxglove_port if args.foxglove else None
     config = controller_config_from(rospy.get_param("~controller", {}))
+    if args.force_models:
+        config = dataclasses.replace(config, force_model_path=args.force_models)
     node = HandoverNode(
         NodeParams.from_ros(), model, config, record_dir=args.record, foxglove_port=port
     )

@@ -77,15 +77,32 @@ three sensors is one small matrix product and about fifteen numpy operations (se
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from letgo.core.biotac import ELECTRODE_NORMALS, ELECTRODE_POSITIONS_M
+from letgo.core.force_model import FingertipForceModels, ForceModel, load_force_models
 from letgo.core.frames import ADC_MAX_COUNTS, N_ELECTRODES
+
+SIMULATED_FORCE_MODELS = Path(__file__).parent / "data" / "simulated_biotac_force_models.json"
+"""The emulated BioTACs' calibration: one force model per simulated fingertip, fitted on the
+simulator's contact forces as a force sensor would fit a real hand's (``python -m
+letgo.sim.sensor_fit --seed 0 --per-class 8``). The learnt force estimator needs them in
+simulation, as a real hand needs its own sensors calibrated: the models letgo ships were
+fitted on real BioTACs, which this emulator is not (``docs/force/emulator.md``)."""
+
+
+@functools.cache
+def simulated_force_models() -> ForceModel | FingertipForceModels:
+    """:data:`SIMULATED_FORCE_MODELS`, read once per process."""
+    return load_force_models(SIMULATED_FORCE_MODELS)
+
 
 __all__ = [
     "CORE_RADIUS_M",

@@ -19,8 +19,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from letgo.core.controller import ControllerConfig, HandoverController
-from letgo.sim.handover import HandoverSim
+from letgo.sim.handover import HandoverSim, simulated_controller
 from letgo.sim.scenario import parse_scenario
 
 _TRIAL = {
@@ -79,7 +78,7 @@ def _run(actuation: str, push_mm: float, seed: int) -> tuple[np.ndarray, np.ndar
     t = -6.0
     frames, calib = [], []
     if actuation == "effort":
-        ctl = HandoverController(config=ControllerConfig())
+        ctl = simulated_controller()
         ctl.tare([sim.frame(-7.0 + k * period, None) for k in range(60)])
     times, forces = [], []
     onset = 0.5

@@ -49,6 +49,7 @@ from letgo.sim.biotac_emulator import (
     FingertipContact,
     combine_contacts,
     contact_from_mujoco,
+    simulated_force_models,
 )
 from letgo.sim.fault_injection import FaultInjector
 from letgo.sim.fingertips import HandIndex, fingertip_kinematics
@@ -442,6 +443,20 @@ class Arming:
             ctl.reset()
 
 
+def simulated_controller(
+    model: GaussianDirectionClassifier | None = None, config: ControllerConfig | None = None
+) -> HandoverController:
+    """A controller on the simulated hand: ``config`` run on the emulated BioTACs' own force
+    models (:func:`letgo.sim.biotac_emulator.simulated_force_models`), as a real hand runs on
+    its own calibration, unless ``config.force_model_path`` names another file. Every
+    simulated path builds its controller here."""
+    config = config or ControllerConfig()
+    own = config.force_estimator == "learnt" and config.force_model_path is None
+    return HandoverController(
+        model=model, config=config, force_models=simulated_force_models() if own else None
+    )
+
+
 def run_trial(
     trial: Trial,
     index: int,
@@ -464,7 +479,7 @@ def run_trial(
     sim = HandoverSim(trial, seed, sim_config)
     cfg = sim.config
     arming = Arming(trial, controller_config)
-    ctl = HandoverController(model=model, config=arming.initial())
+    ctl = simulated_controller(model, arming.initial())
     period = cfg.frame_period_s
     # 1. Tare: nothing touches the fingertips.
     t_cal_end = cfg.tare_s + cfg.settle_s + cfg.calibration_s
@@ -486,6 +501,9 @@ def run_trial(
                 "calibration_start_s": calibration_start,
                 "hold_efforts_Nm": sim.grasp_efforts_Nm.tolist(),
                 "sim_config": dataclasses.asdict(cfg),
+                # the hand's sensor calibration, for replaying the learnt forces without the
+                # simulator (letgo.analysis.replay)
+                "force_models": (ctl.force_models or simulated_force_models()).to_json(),
             }
         )
         for f in tare:

@@ -75,7 +75,8 @@ def trial_pulls(
     if not tt.handover:
         return None
     n = len(tt.handover)
-    ctl = HandoverController(config=ControllerConfig())
+    # Eq. 5 calibrates: its forces are the reference the learnt estimates are checked beside
+    ctl = HandoverController(config=ControllerConfig(force_estimator="eq5"))
     ctl.tare(tt.tare)
     cal = ctl.calibrate(tt.calibration, hold_efforts_Nm=tt.hold_efforts_Nm)
     rest_el = ctl.sensor_rest.electrodes_counts  # type: ignore[union-attr]

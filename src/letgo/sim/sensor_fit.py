@@ -9,8 +9,9 @@ This fits them as a force sensor would, on the training trials of the cube (the 
 direction models are trained on, :func:`letgo.sim.training.training_scenario`), with each
 handover frame's raw electrodes beside the simulator's true contact force, per finger
 (:meth:`letgo.core.force_model.ForceModel.fit_in_frame`). The result is a
-:class:`letgo.core.force_model.FingertipForceModels` file for ``ControllerConfig.force_model_path``
-with ``force_estimator="learnt"``. Only the fit reads the simulator's truth, never the core.
+:class:`letgo.core.force_model.FingertipForceModels` file, the one letgo ships as
+:data:`letgo.sim.biotac_emulator.SIMULATED_FORCE_MODELS` and every simulated controller runs on.
+Only the fit reads the simulator's truth, never the core.
 """
 
 from __future__ import annotations
@@ -19,7 +20,6 @@ import argparse
 import sys
 from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor
-from pathlib import Path
 
 import numpy as np
 
@@ -30,15 +30,12 @@ from letgo.sim.scenario import Trial
 from letgo.sim.training import training_scenario
 from letgo.sim.truth import run_with_truth
 
-SIMULATED_FORCE_MODELS = Path(__file__).parent / "data" / "simulated_biotac_force_models.json"
-"""The simulated BioTACs' force models letgo ships: ``python -m letgo.sim.sensor_fit --seed 0
---per-class 8`` (``letgo ... --pull`` runs on them)."""
 SIMULATED_PULL_SIGMAS = (0.0, 0.37, 0.035, 0.59)
 """:class:`letgo.core.pull.PullEstimator`'s ``(sigma_n N, sigma_t N, sigma_theta rad, kappa)``
-for forces from :data:`SIMULATED_FORCE_MODELS`: fitted by maximum likelihood on their pull
-errors (``python -m letgo.sim.pull_check --seed 61 --per-class 2 --fit-sigmas``, rounded;
-``docs/results/pull/``). The errors grow with each finger's force change (``kappa``) far more
-than they stand still (``sigma_n`` fitted to 0)."""
+for forces from :data:`letgo.sim.biotac_emulator.SIMULATED_FORCE_MODELS`: fitted by maximum
+likelihood on their pull errors (``python -m letgo.sim.pull_check --seed 61 --per-class 2
+--fit-sigmas``, rounded; ``docs/results/pull/``). The errors grow with each finger's force
+change (``kappa``) far more than they stand still (``sigma_n`` fitted to 0)."""
 MIN_FORCE_N = 0.05
 """Frames in which a fingertip's true force is weaker carry no contact to fit on."""
 

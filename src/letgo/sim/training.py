@@ -26,12 +26,11 @@ from letgo.core.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
 from letgo.core.controller import (
     PULL_DIRECTION_KEY,
     ControllerConfig,
-    HandoverController,
     StepResult,
 )
-from letgo.core.features import FEATURE_SETS, augment_contact_geometry
+from letgo.core.features import FEATURE_SETS
 from letgo.execution import Executor, Progress, map_trials
-from letgo.sim.handover import Arming, SimConfig, TrialResult, run_trial
+from letgo.sim.handover import Arming, SimConfig, TrialResult, run_trial, simulated_controller
 from letgo.sim.scenario import Scenario, Trial, parse_scenario
 
 DIRECTIONAL = ("back", "front", "up", "down")
@@ -115,13 +114,7 @@ def training_samples(
 def fit_model(
     ccfg: ControllerConfig, X: NDArray[np.float64], y: Sequence[str]
 ) -> GaussianDirectionClassifier:
-    """Fit the classifier of ``ccfg`` on training samples, augmented for the ``fingers`` set
-    (``ControllerConfig.training_augment_copies``)."""
-    if ccfg.feature_set == "fingers" and ccfg.training_augment_copies > 0:
-        X, y = augment_contact_geometry(
-            X, y, ccfg.training_augment_copies, ccfg.training_rotation_deg,
-            ccfg.training_scale_sigma,
-        )  # fmt: skip
+    """Fit the classifier of ``ccfg`` on training samples."""
     return _classifier(ccfg).fit(X, y)
 
 
@@ -320,7 +313,7 @@ def replay_steps(
     meta = rec.metadata
     trial = Trial.model_validate(meta["trial"])
     arming = Arming(trial, controller_config)  # armed when its approach stops, as it ran
-    ctl = HandoverController(model=model, config=arming.initial())
+    ctl = simulated_controller(model, arming.initial())
     tare, calib, handover = phases(rec.frames, meta["tare_end_s"], meta["calibration_start_s"])
     ctl.tare(tare)
     ctl.calibrate(calib, hold_efforts_Nm=np.asarray(meta["hold_efforts_Nm"]))
