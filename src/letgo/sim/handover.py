@@ -449,7 +449,7 @@ def simulated_controller(
     """A controller on the simulated hand: ``config`` run on the emulated BioTACs' own force
     models (:func:`letgo.sim.biotac_emulator.simulated_force_models`), as a real hand runs on
     its own calibration, unless ``config.force_model_path`` names another file. Every
-    simulated path builds its controller here."""
+    simulated loop (trials, training replays, Fig. 2) builds its controller here."""
     config = config or ControllerConfig()
     own = config.force_estimator == "learnt" and config.force_model_path is None
     return HandoverController(
