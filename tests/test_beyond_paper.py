@@ -214,7 +214,14 @@ def test_config_follows_the_model(trained) -> None:
         "events",
         1,
     )
-    assert cfg.t_th_s == 0.15
+    assert cfg.t_th_s == 0.15 and cfg.force_estimator == "eq5"  # from before the learnt one
+    learnt = GaussianDirectionClassifier(DEFAULT_CLASSES, feature_names=FEATURE_SETS["load"])
+    learnt.fit(np.random.default_rng(2).normal(size=(60, 6)), [c for c in DEFAULT_CLASSES] * 12)
+    learnt.metadata = {"controller_config": {"force_estimator": "learnt", "classify_on": "episode"}}
+    assert ControllerConfig.paper().for_model(learnt).force_estimator == "learnt"
+    paper_trained = dict(learnt.metadata["controller_config"], force_estimator="eq5")
+    learnt.metadata = {"controller_config": paper_trained}
+    assert ControllerConfig().for_model(learnt).force_estimator == "eq5"
     assert set(FEATURE_SETS) == {"angles", "load"}
     assert FEATURE_SETS["angles"] == FEATURE_NAMES
     with pytest.raises(ValueError, match="feature set"):

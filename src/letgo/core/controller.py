@@ -394,8 +394,9 @@ class ControllerConfig:
 
     def for_model(self, model: GaussianDirectionClassifier) -> ControllerConfig:
         """This configuration with the feature pipeline ``model`` was trained with (its
-        feature set, and when the model records it, when it was classified): a model's
-        features mean nothing under another pipeline. Everything else is kept."""
+        feature set, its force estimator, and when the model records it, when it was
+        classified): a model's features mean nothing under another pipeline. Everything else
+        is kept, the hand's force models (``force_model_path``) too."""
         names = tuple(model.feature_names)
         feature_set = next((k for k, v in FEATURE_SETS.items() if v == names), None)
         if feature_set is None:
@@ -404,6 +405,8 @@ class ControllerConfig:
         # Models from before these switches were trained on event frames only.
         classify_on = str(trained.get("classify_on", "events"))
         changes: dict[str, Any] = {"feature_set": feature_set, "classify_on": classify_on}
+        # Models from before the learnt estimator were trained on Eq. 5's forces.
+        changes["force_estimator"] = str(trained.get("force_estimator", "eq5"))
         if classify_on == "events" and "release_min_event_frames" not in trained:
             changes["release_min_event_frames"] = 1
         if PULL_DIRECTION_KEY not in model.metadata:
