@@ -24,9 +24,11 @@ RESULTS_MODEL = REPO / "docs" / "results" / "model.json"
 """The committed campaign model (trained on the simulated cube)."""
 
 
-def record_pull(path: Path, direction: str, magnitude_N: float, seed: int = 1) -> Path:
-    """Simulate one pull on the cube (onset 0.5 s, rise 0.3 s, 1.5 s long; no direction model,
-    so nothing is released) and record it as ``letgo collect`` does."""
+def record_pull(
+    path: Path, direction: str, magnitude_N: float, seed: int = 1, shape: str = "cube"
+) -> Path:
+    """Simulate one pull on the cube, or ``shape`` (onset 0.5 s, rise 0.3 s, 1.5 s long; no
+    direction model, so nothing is released) and record it as ``letgo collect`` does."""
     from letgo.io.recording import RecordingWriter
     from letgo.sim.handover import run_trial
     from letgo.sim.scenario import parse_scenario
@@ -35,7 +37,7 @@ def record_pull(path: Path, direction: str, magnitude_N: float, seed: int = 1) -
             "duration": 1.5, "rise": 0.3}  # fmt: skip
     # An exact hand (hand_errors off): the stamps on the 10 ms grid the replay tests' windows
     # are given in.
-    trial = {"object": {"shape": "cube", "mass": 0.05}, "perturbations": [pull],
+    trial = {"object": {"shape": shape, "mass": 0.05}, "perturbations": [pull],
              "hand_errors": False}  # fmt: skip
     scenario = parse_scenario({"seed": seed, "trials": [trial]})
     with RecordingWriter(path) as writer:

@@ -256,6 +256,21 @@ def test_handover_through_real_ros_topics_and_the_action(
     assert live.released is False and live.fault == ""
 
 
+def test_a_grasp_whose_thumb_does_not_oppose_warns_at_calibration_and_never_releases(
+    ros_env: dict[str, str], tmp_path: Path
+) -> None:
+    """The simulator's sphere tripod (its thumb 55-69 degrees from opposing the fingers,
+    ``ControllerConfig.max_contact_opposition_deg``): the node says so when it calibrates,
+    holds, and a 4 N backward pull does not release it."""
+    sphere = record_pull(tmp_path / "sphere.mcap", "back", 4.0, shape="sphere")
+    summary, _, _ = _handover(ros_env, sphere, tmp_path / "run")
+    log = (tmp_path / "run" / "node.log").read_text()
+    assert "from opposing the fingers" in log and "regrasp" in log, log
+    assert "holding" in [s for _, s in summary["states"]]
+    assert summary["release_s"] is None and summary["action"]["released"] is False
+    assert summary["decisions"] and not any(d["released"] for d in summary["decisions"])
+
+
 def test_sensor_loss_mid_pull_holds_and_never_releases(
     ros_env: dict[str, str], recording: Path, tmp_path: Path
 ) -> None:
