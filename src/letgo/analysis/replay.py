@@ -388,7 +388,7 @@ def replay_bag_stream(
         in_calibration = (rel >= c) & (rel < d)
         if in_calibration.any():
             hold = joints.efforts_Nm[in_calibration].mean(axis=0)
-    hand = None if force_models_path is None else _load_force_models(force_models_path)
+    hand = _hand_models(path, force_models_path)  # a bag carries none
     steps = _run_core(frames, b - d, c - d, hold, model, path, hand)
     summary = _write_outputs(steps, model, Path(out_dir))
     return {
@@ -525,17 +525,7 @@ def replay_recording(
     missing = [k for k in ("tare_end_s", "calibration_start_s", "hold_efforts_Nm") if k not in meta]
     if missing:
         raise ReplayError(f"{path}: recording metadata lacks {', '.join(missing)}")
-    if force_models_path is not None:
-        hand = _load_force_models(force_models_path)
-    elif meta.get("force_models") is not None:
-        from letgo.core.force_model import ForceModelError, force_models_from_json
-
-        try:
-            hand = force_models_from_json(meta["force_models"], f"{path}: metadata force_models")
-        except ForceModelError as exc:
-            raise ReplayError(str(exc)) from None
-    else:
-        hand = None
+    hand = _hand_models(path, force_models_path, meta.get("force_models"))
     steps = _run_core(
         rec.frames, meta["tare_end_s"], meta["calibration_start_s"],
         np.asarray(meta["hold_efforts_Nm"]), model, path, hand,
@@ -575,13 +565,22 @@ def _run_core(
     return [ctl.step(f) for f in handover]
 
 
-def _load_force_models(path: str | Path) -> Any:
-    from letgo.core.force_model import ForceModelError, load_force_models
+def _hand_models(
+    path: str | Path, force_models_path: str | Path | None, recorded: Any = None
+) -> Any:
+    """The replayed hand's force models: the file named, else those the recording carries
+    (its metadata's ``force_models``), else None (the controller's default, the shipped
+    ones). A model that does not read is a :class:`ReplayError`."""
+    from letgo.core.force_model import ForceModelError, force_models_from_json, load_force_models
 
     try:
-        return load_force_models(path)
+        if force_models_path is not None:
+            return load_force_models(force_models_path)
+        if recorded is not None:
+            return force_models_from_json(recorded, f"{path}: metadata force_models")
     except ForceModelError as exc:
         raise ReplayError(str(exc)) from None
+    return None
 
 
 def _write_outputs(steps: Sequence[StepResult], model: Any, out: Path) -> dict[str, Any]:

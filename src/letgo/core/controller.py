@@ -444,8 +444,7 @@ class StepResult:
         load_change: ``Delta f_L`` of Eq. 6 (NaN while the window fills).
         event: ``load_change > f_th`` (line 14).
         features: the Kalman state ``X``: ``(12,)`` for the ``angles`` feature set (layout
-            :data:`letgo.core.features.FEATURE_NAMES`), ``(6,)`` for
-            ``load``.
+            :data:`letgo.core.features.FEATURE_NAMES`), ``(6,)`` for ``load``.
         posterior: ``(n_classes,)`` ``p(h | X)``, or None without a model.
         direction: the MAP class of the current episode, or None.
         efforts_Nm: ``(15,)`` joint efforts to command.
