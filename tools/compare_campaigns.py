@@ -1,5 +1,6 @@
 """Per-shape comparison of live campaigns: handed over, false releases and drops, one bar
-per campaign (``letgo evaluate``'s ``report.json``, its ``live.by_shape``).
+per campaign (``letgo evaluate``'s ``report.json``, its ``live.by_shape``), each with its
+two-sided 95 % Clopper-Pearson interval.
 
     python tools/compare_campaigns.py --out BY_SHAPE.png \\
         "letgo default=docs/results/learnt-default/default/report.json" \\
@@ -17,6 +18,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+from scipy.stats import beta
 
 SHAPES = ("cube", "cylinder", "octagonal_prism", "triangular_prism", "sphere")
 PANELS = (
@@ -25,6 +27,14 @@ PANELS = (
      "n_must_not_release_phases"),
     ("drops (% of trials held at calibration)", "drop_rate", "n_trials"),
 )  # fmt: skip
+
+
+def clopper_pearson(k: int, n: int, level: float = 0.95) -> tuple[float, float]:
+    """Two-sided exact interval of a rate of ``k`` in ``n`` (0 to 1; (0, 1) for ``n = 0``)."""
+    a = (1.0 - level) / 2.0
+    lo = 0.0 if k == 0 else float(beta.ppf(a, k, n - k + 1))
+    hi = 1.0 if k >= n else float(beta.ppf(1.0 - a, k + 1, n - k))
+    return lo, hi
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -44,7 +54,12 @@ def main(argv: list[str] | None = None) -> int:
     for ax, (title, rate, count) in zip(axes, PANELS, strict=True):
         for k, (label, by_shape) in enumerate(runs):
             values = [100.0 * by_shape[s][rate] for s in SHAPES]
-            bars = ax.bar(x + (k - (len(runs) - 1) / 2) * width, values, width, label=label)
+            ns = [by_shape[s][count] for s in SHAPES]
+            ci = [clopper_pearson(round(v / 100.0 * n), n) for v, n in zip(values, ns, strict=True)]
+            err = [[v - 100.0 * lo for v, (lo, _) in zip(values, ci, strict=True)],
+                   [100.0 * hi - v for v, (_, hi) in zip(values, ci, strict=True)]]  # fmt: skip
+            bars = ax.bar(x + (k - (len(runs) - 1) / 2) * width, values, width, label=label,
+                          yerr=err, capsize=2, error_kw={"elinewidth": 0.8})  # fmt: skip
             for bar, s in zip(bars, SHAPES, strict=True):
                 ax.annotate(str(by_shape[s][count]), (bar.get_x() + bar.get_width() / 2, 0),
                             xytext=(0, -9), textcoords="offset points", ha="center",
@@ -54,8 +69,8 @@ def main(argv: list[str] | None = None) -> int:
         ax.set_ylim(-7, 100)
         ax.grid(axis="y", alpha=0.3)
     axes[0].legend(fontsize=7)
-    fig.text(0.5, 0.01, "numbers under the bars: trials or phases counted", ha="center",
-             fontsize=7)  # fmt: skip
+    fig.text(0.5, 0.01, "numbers under the bars: trials or phases counted; whiskers: 95 % "
+             "Clopper-Pearson intervals", ha="center", fontsize=7)  # fmt: skip
     fig.tight_layout(rect=(0, 0.03, 1, 1))
     fig.savefig(args.out, dpi=130)
     print(f"wrote {args.out}")
