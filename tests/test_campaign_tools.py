@@ -21,20 +21,25 @@ def load_tool(name: str) -> Any:
 
 
 def test_breakdown_counts_by_the_last_backward_pull_and_the_mass() -> None:
+    from letgo.sim.scenario import parse_scenario
+
     tool = load_tool("handover_breakdown")
-    pull = {"kind": "pull", "direction": "back", "magnitude": 3.0}
-    protocol = {
-        "trials": [
-            {"object": {"mass": 0.1}, "perturbations": [pull]},
-            # a sequence: its last backward pull (1.5 N) counts, not the front one
-            {"object": {"mass": 0.4}, "perturbations": [
-                {"kind": "pull", "direction": "front", "magnitude": 4.0},
-                {"kind": "pull", "direction": "back", "magnitude": 1.5}]},
-            {"object": {"mass": 0.4}, "perturbations": [pull]},  # not held
-            {"object": {"mass": 0.25}, "perturbations": [
-                {"kind": "pull", "direction": "front", "magnitude": 3.0}]},  # must not release
-        ]
-    }  # fmt: skip
+
+    def pull(direction: str, magnitude: float, onset: float = 0.5) -> dict:
+        return {"kind": "pull", "direction": direction, "magnitude": magnitude,
+                "onset": onset, "duration": 1.0, "rise": 0.2}  # fmt: skip
+
+    def trial(label: str, mass: float, *perturbations: dict) -> dict:
+        return {"label": label, "object": {"shape": "cube", "mass": mass},
+                "perturbations": list(perturbations)}  # fmt: skip
+
+    protocol = parse_scenario({"seed": 0, "trials": [
+        trial("back", 0.1, pull("back", 3.0)),
+        # a sequence: its last backward pull (1.5 N) counts, not the front one
+        trial("sequence", 0.4, pull("front", 4.0), pull("up", 2.0, 2.0), pull("back", 1.5, 3.5)),
+        trial("back", 0.4, pull("back", 3.0)),  # not held
+        trial("front", 0.25, pull("front", 3.0)),  # must not release
+    ]})  # fmt: skip
     rows = [
         {"trial": 0, "object": "cube", "must_release": True, "held_at_calibration": True,
          "live": {"taken": True}},

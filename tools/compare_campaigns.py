@@ -18,7 +18,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
-from scipy.stats import beta
+
+from letgo.analysis.evaluation import clopper_pearson_upper
 
 SHAPES = ("cube", "cylinder", "octagonal_prism", "triangular_prism", "sphere")
 PANELS = (
@@ -30,11 +31,10 @@ PANELS = (
 
 
 def clopper_pearson(k: int, n: int, level: float = 0.95) -> tuple[float, float]:
-    """Two-sided exact interval of a rate of ``k`` in ``n`` (0 to 1; (0, 1) for ``n = 0``)."""
-    a = (1.0 - level) / 2.0
-    lo = 0.0 if k == 0 else float(beta.ppf(a, k, n - k + 1))
-    hi = 1.0 if k >= n else float(beta.ppf(1.0 - a, k + 1, n - k))
-    return lo, hi
+    """Two-sided exact interval of a rate of ``k`` in ``n`` (0 to 1; (0, 1) for ``n = 0``):
+    each end the one-sided bound at ``(1 + level) / 2``, the lower one that of the complement."""
+    one_sided = (1.0 + level) / 2.0
+    return 1.0 - clopper_pearson_upper(n - k, n, one_sided), clopper_pearson_upper(k, n, one_sided)
 
 
 def main(argv: list[str] | None = None) -> int:
