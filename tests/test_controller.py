@@ -156,6 +156,30 @@ def faulty(kind: str, frame: SensorFrame, prev_t: float) -> SensorFrame:
     return SensorFrame(t, pdc, el, q)
 
 
+def expected_hold(
+    ctl: HandoverController,
+    frame: SensorFrame,
+    bad_joints: tuple[str, ...],
+    no_feedback: tuple[int, ...],
+) -> np.ndarray:
+    """docs/faults.md's fault hold, written out: Eq. 2 at ``frame``'s joints with
+    ``bad_joints`` at their calibrated angles, without feedback on the ``no_feedback``
+    fingers."""
+    cal, ec = ctl.calibration, ctl.effort_controller
+    q = frame.joint_positions_rad.copy()
+    for name in bad_joints:
+        k = JOINT_NAMES.index(name)
+        q[k] = ctl.validator.grasp_joints_rad[k]
+    kin = ctl.kinematics.fingertips(q)
+    with np.errstate(invalid="ignore"):
+        f_B = np.matvec(kin.base_R_tip, ctl._tip_force_E(frame))
+    f_B[list(no_feedback)] = cal.estimated_force_B_N[list(no_feedback)]
+    return ec.efforts(
+        kin.jacobians, cal.reference_force_B_N, f_B, cal.estimated_force_B_N, cal.force_scale,
+        cal.hold_residual_Nm,
+    )  # fmt: skip
+
+
 @pytest.mark.parametrize(
     ("kind", "fault"),
     [
@@ -186,11 +210,24 @@ def test_bad_input_faults_holds_and_never_releases(
     assert bad.fault is not None and bad.fault.kind is fault
     rest = run(ctl, frames[11:])
     assert all(r.fault is not None and not r.released for r in [bad, *rest])
-    hold = ctl.effort_controller.efforts(
-        ctl._p.hold_jacobians, ctl.calibration.reference_force_B_N, None
-    )
-    for r in rest:
-        np.testing.assert_allclose(r.efforts_Nm, hold)  # the feed-forward squeeze
+    named = {"inf_joint": ("FFJ3",), "joint_50_rad_off": ("FFJ3",), "joint_jump": ("FFJ3",)}
+    assert bad.fault.joints == named.get(kind, bad.fault.joints)
+    if kind == "joints_all_zero":
+        assert set(bad.fault.joints) >= {"FFJ3", "MFJ3", "THJ4"}
+    elif kind not in named:
+        assert bad.fault.joints == ()
+    # The hold is Eq. 2 at the frame's joints, with the named ones at their calibrated
+    # angles; the finger whose channels were bad gets the feed-forward alone, for good.
+    sick = {"nan_electrode": 1, "saturated_high": 0, "saturated_low": 2}.get(kind)
+    for frame, r in zip(frames[11:], rest, strict=True):
+        want = expected_hold(ctl, frame, bad.fault.joints, () if sick is None else (sick,))
+        np.testing.assert_allclose(r.efforts_Nm, want, atol=1e-12)
+        if sick is not None:
+            ff = expected_hold(ctl, frame, bad.fault.joints, (0, 1, 2))
+            joints = ctl.effort_controller.finger_joints[sick]
+            np.testing.assert_allclose(r.efforts_Nm[joints], ff[joints], atol=1e-12)
+    feed_forward = expected_hold(ctl, frames[-1], bad.fault.joints, (0, 1, 2))
+    assert not np.allclose(rest[-1].efforts_Nm, feed_forward)  # the feedback acts
     ctl.clear_fault()
     assert ctl.fault is None
 
@@ -260,6 +297,126 @@ def test_frozen_sensor_faults() -> None:
     faults = [r.fault for r in results]
     assert faults[5] is None
     assert faults[-1] is not None and faults[-1].kind is FaultKind.FROZEN
+
+
+def test_the_fault_hold_takes_no_feedback_from_a_frozen_finger() -> None:
+    """Frozen FF: once the fault latches, FF's joints get the feed-forward squeeze alone while
+    the thumb and MF, still live, keep their feedback; a press on the thumb moves only the
+    thumb's efforts."""
+    ctl = calibrated(frozen_after_s=0.1)
+    rng = np.random.default_rng(2)
+    frames = [make_frame(6.0 + DT * (k + 1), GRASP_FORCE_E, rng=rng) for k in range(30)]
+    for f in frames[1:]:
+        f.electrodes_counts[1], f.pdc_counts[1] = (
+            frames[0].electrodes_counts[1],
+            frames[0].pdc_counts[1],
+        )
+    results = run(ctl, frames)
+    held = [r for r in results if r.fault is not None]
+    assert held and held[0].fault.kind is FaultKind.FROZEN and not any(r.released for r in results)
+    cal, ec = ctl.calibration, ctl.effort_controller
+    hold = ec.efforts(ctl._p.hold_jacobians, cal.reference_force_B_N, None, None, None,
+                      cal.hold_residual_Nm)  # fmt: skip
+    ff, th = ec.finger_joints[1], ec.finger_joints[0]
+    for r in held:
+        np.testing.assert_allclose(r.efforts_Nm[ff], hold[ff], atol=1e-12)
+    harder = GRASP_FORCE_E.copy()
+    harder[0] *= 2.0  # the thumb pressed twice as hard
+    f = make_frame(frames[-1].timestamp_s + DT, harder, rng=rng)
+    f.electrodes_counts[1], f.pdc_counts[1] = (
+        frames[0].electrodes_counts[1],
+        frames[0].pdc_counts[1],
+    )
+    pressed = ctl.step(f)
+    assert pressed.fault is not None and not pressed.released
+    np.testing.assert_allclose(pressed.efforts_Nm[ff], hold[ff], atol=1e-12)
+    assert np.abs(pressed.efforts_Nm[th] - held[-1].efforts_Nm[th]).max() > 1e-4
+
+
+def test_the_fault_hold_follows_the_joints_when_they_did_not_fault(
+    model: GaussianDirectionClassifier,
+) -> None:
+    """A NaN on FF's BioTAC: as FF moves on (FFJ3 0.1 rad over 0.2 s), the hold turns the
+    forces and the feed-forward by the current joints, not those of the faulty frame; FF
+    itself, its sensor untrusted, gets no feedback."""
+    rng = np.random.default_rng(5)
+    ctl = calibrated(model)
+    frames = perturbation(6.0 + DT, "back", rng)
+    run(ctl, frames[:10])
+    bad = ctl.step(faulty("nan_electrode", frames[10], frames[9].timestamp_s))
+    assert bad.fault is not None and bad.fault.kind is FaultKind.NONFINITE
+    held_at_fault = ctl._p.hold_jacobians
+    moved = []
+    for k, f in enumerate(frames[11:31]):
+        q = f.joint_positions_rad.copy()
+        q[JOINT_NAMES.index("FFJ3")] += 0.005 * (k + 1)
+        moved.append(dataclasses.replace(f, joint_positions_rad=q))
+    rest = run(ctl, moved)
+    assert all(r.fault is not None and not r.released for r in rest)
+    for f, r in zip(moved, rest, strict=True):
+        np.testing.assert_allclose(r.efforts_Nm, expected_hold(ctl, f, (), (1,)), atol=1e-12)
+    assert not np.allclose(ctl._p.hold_jacobians[1], held_at_fault[1])
+
+
+def test_a_stepped_joint_is_set_aside_for_the_rest_of_the_fault(
+    model: GaussianDirectionClassifier,
+) -> None:
+    """An encoder offset on FFJ3 (a step, judged a sample later) names FFJ3; the hold then
+    uses its calibrated angle, so the efforts do not depend on the offset's size."""
+    held = []
+    for offset in (0.08, 0.12):
+        rng = np.random.default_rng(9)
+        ctl = calibrated(model)
+        frames = grasp_frames(6.0 + DT, 0.6, rng)
+        stepped = []
+        for k, f in enumerate(frames):
+            q = f.joint_positions_rad.copy()
+            if k >= 20:
+                q[JOINT_NAMES.index("FFJ3")] += offset
+            stepped.append(dataclasses.replace(f, joint_positions_rad=q))
+        results = run(ctl, stepped)
+        first = next(r for r in results if r.fault is not None)
+        assert first.fault.kind is FaultKind.JOINT_STEP and first.fault.joints == ("FFJ3",)
+        assert not any(r.released for r in results)
+        after = results[results.index(first) + 1 :]
+        for f, r in zip(stepped[results.index(first) + 1 :], after, strict=True):
+            np.testing.assert_allclose(
+                r.efforts_Nm, expected_hold(ctl, f, ("FFJ3",), ()), atol=1e-12
+            )
+        held.append(after[-1].efforts_Nm)
+    # Same frames but for the offset: the same hold.
+    np.testing.assert_allclose(held[0], held[1], atol=1e-12)
+
+
+def test_stale_joints_hold_feed_forward_until_they_are_fresh_again(
+    model: GaussianDirectionClassifier,
+) -> None:
+    """While the joint state is too old the hold is the feed-forward at the last trusted
+    configuration; once it is fresh again the hold takes Eq. 2's feedback (still a fault, no
+    release)."""
+    rng = np.random.default_rng(13)
+    ctl = calibrated(model)
+    frames = perturbation(6.0 + DT, "back", rng)
+    run(ctl, frames[:10])
+    stale = [dataclasses.replace(f, joint_timestamp_s=frames[9].timestamp_s) for f in frames[10:25]]
+    fresh = frames[25:40]
+    results = run(ctl, stale + fresh)
+    assert all(not r.released for r in results)
+    faulted = [r for r in results if r.fault is not None]
+    assert faulted and faulted[0].fault.kind is FaultKind.JOINTS_STALE
+    cal, ec = ctl.calibration, ctl.effort_controller
+    start = results.index(faulted[0])
+    feed_forward = ec.efforts(
+        ctl.kinematics.fingertips(frames[9].joint_positions_rad).jacobians,
+        cal.reference_force_B_N, None, None, None, cal.hold_residual_Nm,
+    )  # fmt: skip
+    for f, r in zip(stale[start:], results[start : len(stale)], strict=True):
+        if f.timestamp_s - f.joint_timestamp_s > ctl.validator.max_joint_age_s:
+            np.testing.assert_allclose(r.efforts_Nm, feed_forward, atol=1e-12)
+    for f, r in zip(fresh, results[len(stale) :], strict=True):
+        assert r.fault is not None
+        np.testing.assert_allclose(r.efforts_Nm, expected_hold(ctl, f, (), ()), atol=1e-12)
+    assert not np.allclose(results[-1].efforts_Nm, feed_forward)
 
 
 def test_wrong_shapes_raise() -> None:

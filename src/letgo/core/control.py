@@ -116,7 +116,8 @@ class EffortController:
         grasp wrench ``f_ref`` (N); the feedback acts on the measured forces ``f`` against
         their own resting value ``m_ref`` (default ``f_ref``), scaled by ``s`` (default 1) into
         newtons. With the defaults this is Eq. 2 plus feed-forward. ``force_B_N=None`` gives
-        the feed-forward hold only (used in a fault, when the sensors cannot be trusted).
+        the feed-forward hold only (in a fault, while no frame can be trusted; a finger without
+        feedback takes ``f_j = m_ref_j``).
         ``joint_feedforward_Nm`` (15,) is added in joint space before the limits.
         """
         if self.joint_gain is None:

@@ -16,8 +16,8 @@ Usage::
         result = ctl.step(frame)      # efforts to send, released or not, fault or not
 
 Safety: every frame goes through :class:`letgo.core.faults.FrameValidator` first. A fault latches:
-from then on the controller holds (feed-forward efforts from the last trusted joint
-configuration, no feedback from sensors it cannot trust) and never releases, until
+from then on the controller holds (Eq. 2 on what it still trusts: the joints the fault did not
+name, the BioTACs that still read; docs/faults.md) and never releases, until
 :meth:`HandoverController.clear_fault`. Once released it stays released until
 :meth:`HandoverController.reset`.
 """
@@ -43,7 +43,7 @@ from letgo.core.events import (
     half_window_differences,
     steady_state_covariance,
 )
-from letgo.core.faults import Fault, FaultKind, FrameValidator
+from letgo.core.faults import Fault, FaultKind, FingerScreen, FrameValidator
 from letgo.core.features import (
     FEATURE_SETS,
     ConstantVelocityKalmanFilter,
@@ -57,7 +57,7 @@ from letgo.core.force_model import (
     ForceModel,
     load_force_models,
 )
-from letgo.core.frames import FINGERS, N_JOINTS, SensorFrame
+from letgo.core.frames import FINGERS, JOINT_NAMES, N_JOINTS, SensorFrame
 from letgo.core.grip import opposition_deg
 from letgo.core.kinematics import FingertipKinematics, HandKinematics
 from letgo.core.kinematics_mj import MujocoHandKinematics
@@ -583,6 +583,8 @@ class HandoverController:
         self.fault: Fault | None = None
         self._p: _Pipeline | None = None
         self._hold_jacobians: tuple[NDArray[np.float64], ...] = ()
+        self._screen = FingerScreen()  # the healthy fingers of a fault hold
+        self._hold_bad_joints: list[int] = []  # the joints the latched fault names
 
     def _validator(self, frozen_after_s: float) -> FrameValidator:
         c = self.config
@@ -628,17 +630,20 @@ class HandoverController:
             1.0 / self.config.saturation_drop_counts,
         )
 
+    def _tip_force_E(self, frame: SensorFrame) -> NDArray[np.float64]:
+        """``(3, 3)`` each fingertip's force in its own frame: the learnt model, or Eq. 3-5."""
+        rest = self.sensor_rest
+        assert rest is not None
+        if self._force_model is not None:
+            return self._force_model.frame_force_E(frame.electrodes_counts, rest.electrodes_counts)
+        return self._eq5_E(frame)
+
     def _forces(
         self, frame: SensorFrame
     ) -> tuple[NDArray[np.float64], NDArray[np.float64], FingertipKinematics]:
         """The loop's fingertip forces (fingertip and base frames) and the kinematics they
         were turned with."""
-        rest = self.sensor_rest
-        assert rest is not None
-        if self._force_model is not None:
-            f_E = self._force_model.frame_force_E(frame.electrodes_counts, rest.electrodes_counts)
-        else:
-            f_E = self._eq5_E(frame)
+        f_E = self._tip_force_E(frame)
         kin = self.kinematics.fingertips(frame.joint_positions_rad)
         f_B = np.matvec(kin.base_R_tip, f_E)  # ^B f_j = ^B R_E f_j, all fingers in one call
         return f_E, f_B, kin
@@ -829,18 +834,59 @@ class HandoverController:
         """
         if self._p is None or self.calibration is None:
             raise NotCalibratedError("tare() and calibrate() before latch_fault()")
-        if self.fault is None:
-            self.fault = fault
+        self._latch(fault)
         return self._hold_result(fault.timestamp_s)
 
-    def _hold_result(self, t_s: float) -> StepResult:
+    def _latch(self, fault: Fault) -> None:
+        """Latch ``fault`` (the first one stays): set aside the joints it names, for the
+        rest of the fault, and start screening the fingers the hold takes feedback from."""
+        if self.fault is None:
+            self.fault = fault
+            self._hold_bad_joints = sorted(JOINT_NAMES.index(n) for n in fault.joints)
+            self._screen.start(self.validator.last_channels)
+
+    def _hold_result(self, t_s: float, frame: SensorFrame | None = None) -> StepResult:
+        r"""The fault hold (docs/faults.md): the normal grip on what can still be trusted.
+
+        The joints a fault names are set aside for the rest of it, at their calibrated
+        angles (a held grasp stays within about 0.16 rad of them). On a ``frame`` whose
+        joint angles so completed pass
+        :meth:`letgo.core.faults.FrameValidator.joints_plausible`, the hold is Eq. 2 as in
+        :meth:`step` at that configuration, with feedback from the fingers whose BioTACs
+        still read (:class:`letgo.core.faults.FingerScreen`); a finger whose BioTAC does not
+        gets its feed-forward ``J_j^T \bar F_j`` alone. No grip reflex: its load needs all
+        three fingers. On any other frame (stale or implausible joints), and for a fault
+        latched from outside without one, the hold is the feed-forward alone at the last
+        configuration so used (at first, the last frame before the fault). Once released,
+        the hand stays open.
+        """
         p, cal = self._p, self.calibration
         assert p is not None and cal is not None
         z3 = np.zeros((3, 3))
+        f_B = None
+        if frame is not None and not p.release.released:
+            q = frame.joint_positions_rad
+            if self._hold_bad_joints:
+                grasp = self.validator.grasp_joints_rad
+                assert grasp is not None  # set by calibration
+                q = q.copy()
+                q[self._hold_bad_joints] = grasp[self._hold_bad_joints]
+            if self.validator.joints_plausible(frame, q):
+                kin = self.kinematics.fingertips(q)
+                p.hold_jacobians = kin.jacobians  # the last trusted configuration from now on
+                trusted = self._screen.update(frame)
+                if any(trusted):
+                    with np.errstate(invalid="ignore", over="ignore"):  # a faulty finger's NaN
+                        f = np.matvec(kin.base_R_tip, self._tip_force_E(frame))
+                    use = np.array(trusted) & np.isfinite(f).all(axis=1)
+                    # A finger without feedback reads its calibrated force.
+                    f_B = np.where(use[:, None], f, cal.estimated_force_B_N)
         eff = self.effort_controller.efforts(
             p.hold_jacobians,
             cal.reference_force_B_N,
-            None,
+            f_B,
+            cal.estimated_force_B_N,
+            cal.force_scale,
             joint_feedforward_Nm=cal.hold_residual_Nm,
         )
         if p.release.released:  # stays open: a fault after the release does not re-grasp
@@ -857,10 +903,10 @@ class HandoverController:
         p, cfg, cal = self._p, self.config, self.calibration
         # Raises FrameError on wrong shapes. Once released the hand opens: the grasp is gone.
         fault = self.validator.check(frame, grasp=not p.release.released)
-        if fault is not None and self.fault is None:
-            self.fault = fault
+        if fault is not None:
+            self._latch(fault)
         if p.release.released or self.fault is not None:
-            return self._hold_result(frame.timestamp_s)
+            return self._hold_result(frame.timestamp_s, frame)
 
         t = frame.timestamp_s
         f_E, f_B, kin = self._forces(frame)  # Eq. 3-5, line 2
@@ -937,10 +983,10 @@ class HandoverController:
                 if not math.isfinite(math.fsum(post)):
                     # A NaN posterior would make the argmax pick class 0 (by default the
                     # release direction): never decide on it, hold instead.
-                    self.fault = Fault(
-                        FaultKind.NONFINITE, "non-finite posterior (features or model)", t
+                    self._latch(
+                        Fault(FaultKind.NONFINITE, "non-finite posterior (features or model)", t)
                     )
-                    return self._hold_result(frame.timestamp_s)
+                    return self._hold_result(frame.timestamp_s, frame)
                 p.posterior = posterior
                 p.direction = self.model.classes[post.index(max(post))]  # line 16 (argmax)
                 weak = (

@@ -1,7 +1,8 @@
 """Input checks: which frames the core refuses to act on.
 
-A bad frame puts the controller in a fault state, in which it holds the object (feed-forward
-efforts from the last trusted configuration) and never releases. Shapes are checked first and
+A bad frame puts the controller in a fault state, in which it holds the object (Eq. 2 on what it
+still trusts: :class:`FingerScreen`, :meth:`FrameValidator.joints_plausible`, ``Fault.joints``;
+docs/faults.md) and never releases. Shapes are checked first and
 raise (:class:`letgo.core.frames.FrameError`): a wrongly shaped frame is a programming error, not a
 sensor condition.
 """
@@ -46,9 +47,17 @@ class FaultKind(enum.Enum):
 
 @dataclass(frozen=True, slots=True)
 class Fault:
+    """A latched fault: its kind, what was wrong, and the frame time it was seen at.
+
+    ``joints`` names the joints whose angles are what faulted (out of range, jumped, stepped,
+    far from the grasp, non-finite), empty when the fault is not one joint's reading: the
+    fault hold keeps using the other joints (docs/faults.md).
+    """
+
     kind: FaultKind
     message: str
     timestamp_s: float
+    joints: tuple[str, ...] = ()
 
 
 class FrameValidator:
@@ -239,6 +248,29 @@ class FrameValidator:
         self._last_q = self._q
         return None
 
+    def joints_plausible(
+        self, frame: SensorFrame, joint_positions_rad: NDArray[np.float64] | None = None
+    ) -> bool:
+        """Whether ``frame``'s joint angles pass the checks that need no history: finite,
+        within the grasp's bounds (range and calibrated grasp), and a joint state no older
+        than ``max_joint_age_s``; the fault hold's test for using them (docs/faults.md).
+        ``joint_positions_rad`` replaces the frame's angles (the hold's, with a faulted
+        joint's set aside)."""
+        q = frame.joint_positions_rad if joint_positions_rad is None else joint_positions_rad
+        for x, (lo, hi) in zip(q.tolist(), self._grasp_bounds, strict=True):
+            if not lo <= x <= hi:  # NaN: not within
+                return False
+        jt = frame.joint_timestamp_s
+        return jt is None or abs(frame.timestamp_s - jt) <= self.max_joint_age_s
+
+    @property
+    def last_channels(self) -> NDArray[np.float64] | None:
+        """``(3, 20)`` the last accepted frame's electrodes and PDC, or None (for
+        :meth:`FingerScreen.start`)."""
+        if self._last_el is None or self._last_pdc is None:
+            return None
+        return np.concatenate([self._last_el, self._last_pdc[:, None]], axis=1)
+
     def _joint_fault(
         self, t: float, q: NDArray[np.float64], joint_t: float | None, dt: float | None, grasp: bool
     ) -> Fault | None:
@@ -299,6 +331,7 @@ class FrameValidator:
                     f"{JOINT_NAMES[k]} stepped {b:+.3f} rad in one sample (the samples before "
                     f"and after changed {a:+.3f} and {c:+.3f} rad; max {thr} rad beyond them)",
                     t,
+                    (JOINT_NAMES[k],),
                 )
         return None
 
@@ -312,6 +345,7 @@ class FrameValidator:
                 FaultKind.JOINT_RANGE,
                 f"{_named(q, out)} beyond the joints' ranges by more than the margin",
                 t,
+                _names(out),
             )
         ref = self._grasp
         if grasp and ref is not None:
@@ -322,6 +356,7 @@ class FrameValidator:
                     f"{_named(q - ref, far)} from the calibrated grasp "
                     f"(max {self.max_grasp_deviation_rad} rad)",
                     t,
+                    _names(far),
                 )
         assert dt is not None and self._last_q is not None
         d = q - np.array(self._last_q)
@@ -331,6 +366,7 @@ class FrameValidator:
             f"{_named(d, jump)} changed in {dt * 1e3:.0f} ms, faster than "
             f"{self.max_joint_speed_rad_per_s} rad/s",
             t,
+            _names(jump),
         )
 
     @staticmethod
@@ -343,13 +379,59 @@ class FrameValidator:
             if not np.isfinite(arr).all()
         ]
         if bad:
-            return Fault(FaultKind.NONFINITE, f"non-finite values in {', '.join(bad)}", t)
+            joints = _names(~np.isfinite(q))
+            return Fault(FaultKind.NONFINITE, f"non-finite values in {', '.join(bad)}", t, joints)
         if not math.isfinite(float(np.abs(q).sum())):  # finite but huge: the sum overflowed
-            return Fault(FaultKind.NONFINITE, "joint angles out of any range (overflow)", t)
+            return Fault(
+                FaultKind.NONFINITE,
+                "joint angles out of any range (overflow)",
+                t,
+                _names(np.abs(q) > 1e150),
+            )
         rails = (el <= 0).any(axis=1) | (el >= ADC_MAX_COUNTS).any(axis=1)
         rails |= (pdc <= 0) | (pdc >= ADC_MAX_COUNTS)
         names = [FINGERS[j] for j in np.flatnonzero(rails)]
         return Fault(FaultKind.SATURATED, f"BioTAC channel at 0 or 4095 counts on {names}", t)
+
+
+class FingerScreen:
+    """Which fingers' BioTACs the fault hold still takes its force feedback from (Eq. 2 on
+    the healthy fingers, docs/faults.md).
+
+    A fault names a frame the release must not rest on; it need not mean that every sensor
+    is wrong. A finger is dropped for good (until :meth:`start` again) on its first frame with
+    a non-finite channel, a channel at the ADC rails, or all 20 channels bit-identical to its
+    previous frame's (a live BioTAC always shows a count or two of noise; a frozen driver
+    repeats its frame). This is stricter than :class:`FrameValidator`, which waits
+    ``frozen_after_s`` before it calls a finger frozen: a false alarm here only costs that
+    finger's feedback, never a release.
+    """
+
+    def __init__(self) -> None:
+        self.trusted = [True] * N_FINGERS
+        self._last: NDArray[np.float64] | None = None
+
+    def start(self, last_channels: NDArray[np.float64] | None) -> None:
+        """A fault latched: every finger trusted, compared next with ``last_channels``
+        (``(3, 20)``: electrodes then PDC, of the last frame the validator accepted; None if
+        none)."""
+        self.trusted = [True] * N_FINGERS
+        self._last = last_channels
+
+    def update(self, frame: SensorFrame) -> list[bool]:
+        """Screen one frame (shapes already checked); returns :attr:`trusted`."""
+        ch = np.concatenate([frame.electrodes_counts, frame.pdc_counts[:, None]], axis=1)
+        good = (np.isfinite(ch) & (ch > 0.0) & (ch < ADC_MAX_COUNTS)).all(axis=1)
+        if self._last is not None:
+            good &= ~(ch == self._last).all(axis=1)
+        self.trusted = [t and bool(g) for t, g in zip(self.trusted, good, strict=True)]
+        self._last = ch
+        return self.trusted
+
+
+def _names(which: NDArray[np.bool_]) -> tuple[str, ...]:
+    """The names of the flagged joints."""
+    return tuple(JOINT_NAMES[k] for k in np.flatnonzero(which))
 
 
 def _named(values: NDArray[np.float64], which: NDArray[np.bool_]) -> str:
