@@ -647,7 +647,7 @@ def build_parser() -> argparse.ArgumentParser:
     faults.add_argument("--model", help="a model file (default: the cached default model)")
     faults.add_argument("--seed", type=int, default=15)
     faults.add_argument(
-        "--draws", type=int, default=5, help="base trials per shape and context (5: 2,200 trials)"
+        "--draws", type=int, default=5, help="base trials per shape and context (5: 2,300 trials)"
     )
     _add_execution_args(faults)
     _add_config_args(faults)
