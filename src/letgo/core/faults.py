@@ -269,7 +269,7 @@ class FrameValidator:
         :meth:`FingerScreen.start`)."""
         if self._last_el is None or self._last_pdc is None:
             return None
-        return np.concatenate([self._last_el, self._last_pdc[:, None]], axis=1)
+        return _channels(self._last_el, self._last_pdc)
 
     def _joint_fault(
         self, t: float, q: NDArray[np.float64], joint_t: float | None, dt: float | None, grasp: bool
@@ -420,13 +420,19 @@ class FingerScreen:
 
     def update(self, frame: SensorFrame) -> list[bool]:
         """Screen one frame (shapes already checked); returns :attr:`trusted`."""
-        ch = np.concatenate([frame.electrodes_counts, frame.pdc_counts[:, None]], axis=1)
+        ch = _channels(frame.electrodes_counts, frame.pdc_counts)
         good = (np.isfinite(ch) & (ch > 0.0) & (ch < ADC_MAX_COUNTS)).all(axis=1)
         if self._last is not None:
             good &= ~(ch == self._last).all(axis=1)
         self.trusted = [t and bool(g) for t, g in zip(self.trusted, good, strict=True)]
         self._last = ch
         return self.trusted
+
+
+def _channels(electrodes: NDArray[np.float64], pdc: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``(3, 20)`` a frame's channels per finger, electrodes then PDC: what
+    :class:`FingerScreen` compares frame to frame."""
+    return np.concatenate([electrodes, pdc[:, None]], axis=1)
 
 
 def _names(which: NDArray[np.bool_]) -> tuple[str, ...]:
