@@ -64,3 +64,52 @@ def test_opposition_is_the_thumbs_angle_from_opposing_the_fingers() -> None:
     assert math.isnan(opposition_deg([[0.0, 0.0, 0.0], *fingers]))  # no thumb normal
     with pytest.raises(ValueError, match="3, 3"):
         opposition_deg([[0.0, 0.0, 1.0]])
+
+
+TIPS_B_M = [[0.0, 0.0, -0.025], [0.011, 0.0, 0.025], [-0.011, 0.0, 0.025]]
+"""A pinch's fingertips (m): the thumb under a 50 mm wide object, the fingers above it."""
+
+
+def _torque(tips, forces):
+    import numpy as np
+
+    tips = np.asarray(tips)
+    return np.cross(tips - tips.mean(axis=0), forces).sum(axis=0)
+
+
+def test_squeeze_directions_only_squeeze() -> None:
+    import numpy as np
+
+    from letgo.core.grip import squeeze_directions
+
+    D = squeeze_directions(TIPS_B_M)
+    assert np.allclose(D.sum(axis=0), 0.0)  # no net force
+    assert np.allclose(_torque(TIPS_B_M, D), 0.0)  # no net torque
+    assert np.linalg.norm(D, axis=1).mean() == pytest.approx(1.0)
+    assert D[0, 2] > 0 and D[1, 2] < 0  # the thumb pushes up into the object, a finger down
+    for bad in ([[0.0, 0.0, 0.0]] * 3, [[np.nan, 0.0, 0.0], *TIPS_B_M[1:]]):
+        with pytest.raises(ValueError, match="fingertip"):
+            squeeze_directions(bad)
+
+
+def test_the_following_squeeze_keeps_its_size_and_the_net_force() -> None:
+    import numpy as np
+
+    from letgo.core.grip import FollowingSqueeze, squeeze_directions
+
+    weight_support = np.array([[0.0, 0.4, 0.0]] * 3)  # fixed in the base frame, like gravity
+    F = 2.0 * squeeze_directions(TIPS_B_M) + weight_support
+    follow = FollowingSqueeze.from_reference(F, TIPS_B_M)
+    assert follow.squeeze_N == pytest.approx(2.0)  # the support projects to nothing
+    assert np.allclose(follow.reference(np.asarray(TIPS_B_M)), F)  # seamless at calibration
+    # The object turned 20 degrees in the pinch about the y axis.
+    c, s = np.cos(0.35), np.sin(0.35)
+    turned = np.asarray(TIPS_B_M) @ np.array([[c, 0, -s], [0, 1, 0], [s, 0, c]])
+    ref = follow.reference(turned)
+    assert np.allclose(ref.sum(axis=0), F.sum(axis=0))  # the same net force on the object
+    assert np.allclose(_torque(turned, ref - weight_support), 0.0)  # the squeeze turns nothing
+    fixed_torque = _torque(turned, F - weight_support)  # what the fixed reference does
+    assert np.linalg.norm(fixed_torque) > 0.01
+    with pytest.raises(ValueError, match="finite"):
+        FollowingSqueeze.from_reference(np.full((3, 3), np.nan), TIPS_B_M)
+

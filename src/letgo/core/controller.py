@@ -58,7 +58,7 @@ from letgo.core.force_model import (
     load_force_models,
 )
 from letgo.core.frames import FINGERS, JOINT_NAMES, N_JOINTS, SensorFrame
-from letgo.core.grip import opposition_deg
+from letgo.core.grip import FollowingSqueeze, opposition_deg
 from letgo.core.kinematics import FingertipKinematics, HandKinematics
 from letgo.core.kinematics_mj import MujocoHandKinematics
 from letgo.core.release import STRUCK, ReleaseRule, SequentialReleaseRule
@@ -282,6 +282,10 @@ class ControllerConfig:
             :data:`letgo.core.force_model.SHIPPED_MODEL`), unless the controller is given
             the hand's models directly (``HandoverController(force_models=...)``, as the
             simulator does for its emulated BioTACs).
+        squeeze_follows_tips: beyond the paper, the effort law's reference keeps its squeeze
+            aimed at the centre of the current fingertips instead of fixed in the base frame
+            (:class:`letgo.core.grip.FollowingSqueeze`): fixed forces at contacts that moved
+            turn the object further. The paper's method holds the fixed reference.
     """
 
     window_s: float = DEFAULT_WINDOW_S
@@ -331,6 +335,7 @@ class ControllerConfig:
     sequential_dependence_frames: float = 5.0
     force_estimator: str = "learnt"
     force_model_path: str | None = None
+    squeeze_follows_tips: bool = True
 
     @classmethod
     def paper(cls, **changes: Any) -> ControllerConfig:
@@ -365,6 +370,7 @@ class ControllerConfig:
             "max_contact_opposition_deg": None,
             "release_lock_directions": (),
             "impact_rate_N_per_s": None,
+            "squeeze_follows_tips": False,
         }
         return cls(**{**base, **changes})
 
@@ -494,6 +500,15 @@ class StepResult:
     new_episode: bool = False
 
 
+def _inverse_scale(force_scale: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``(3, 1)`` estimate units per newton, per finger (0 where the scale is 0): turns a
+    change of the reference force into the change of the estimate it should read."""
+    s = np.asarray(force_scale, dtype=np.float64).reshape(3, 1)
+    out = np.zeros_like(s)
+    np.divide(1.0, s, out=out, where=s > 0.0)
+    return out
+
+
 @dataclass
 class _Pipeline:
     """Per-handover state, rebuilt by ``reset``."""
@@ -517,6 +532,9 @@ class _Pipeline:
     pull_cos: float = 1.0
     load_feature_window: TimeWindow | None = None  # newtons, for the "load" feature set
     impact_until_t: float = -math.inf  # the grip reflex holds its raised forces until then
+    # The fault hold's reference (feed-forward, feedback's rest) at the last configuration it
+    # used; None: the calibrated one.
+    hold_reference: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None
 
 
 class HandoverController:
@@ -583,6 +601,8 @@ class HandoverController:
         self.fault: Fault | None = None
         self._p: _Pipeline | None = None
         self._hold_jacobians: tuple[NDArray[np.float64], ...] = ()
+        self._squeeze: FollowingSqueeze | None = None
+        self._inv_scale = np.ones((3, 1))
         self._screen = FingerScreen()  # the healthy fingers of a fault hold
         self._hold_bad_joints: list[int] = []  # the joints the latched fault names
 
@@ -692,15 +712,14 @@ class HandoverController:
         R = np.cov(thetas_arr, rowvar=False) + np.eye(6) * cfg.feature_noise_floor_rad**2
         est_B = f_B.mean(axis=0)
         residual = np.zeros(N_JOINTS)
+        kin0 = self.kinematics.fingertips(np.mean([f.joint_positions_rad for f in frames], axis=0))
         if hold_efforts_Nm is None:
             ref_B, scale = est_B, np.ones(3)
         else:
             tau = np.asarray(hold_efforts_Nm, dtype=np.float64)
             if tau.shape != (N_JOINTS,) or not np.isfinite(tau).all():
                 raise CalibrationError("hold_efforts_Nm must be a finite (15,) vector")
-            jacs = self.kinematics.fingertips(
-                np.mean([f.joint_positions_rad for f in frames], axis=0)
-            ).jacobians
+            jacs = kin0.jacobians
             ref_B = np.array(
                 [np.linalg.lstsq(J.T, tau[list(j)], rcond=None)[0]  # Eq. 1: (J^T)^+ Gamma
                  for J, j in zip(jacs, self.kinematics.finger_joints, strict=True)]
@@ -739,6 +758,8 @@ class HandoverController:
             feature_noise_covs={"load": R_load},
         )
         self._hold_jacobians = forces[-1][2].jacobians
+        self._squeeze = FollowingSqueeze.from_reference(ref_B, kin0.base_p_tip_m)
+        self._inv_scale = _inverse_scale(scale)
         self.validator.grasp_joints_rad = np.mean([f.joint_positions_rad for f in frames], axis=0)
         self.reset()
         return self.calibration
@@ -764,7 +785,12 @@ class HandoverController:
         """Use a stored calibration (for example the one a model was trained with)."""
         self.sensor_rest = calibration.sensor_rest
         self.calibration = calibration
-        self._hold_jacobians = self.kinematics.fingertips(hold_joint_positions_rad).jacobians
+        kin0 = self.kinematics.fingertips(hold_joint_positions_rad)
+        self._hold_jacobians = kin0.jacobians
+        self._squeeze = FollowingSqueeze.from_reference(
+            calibration.reference_force_B_N, kin0.base_p_tip_m
+        )
+        self._inv_scale = _inverse_scale(calibration.force_scale)
         self.validator.grasp_joints_rad = np.array(hold_joint_positions_rad, dtype=np.float64)
         self.reset()
 
@@ -845,6 +871,21 @@ class HandoverController:
             self._hold_bad_joints = sorted(JOINT_NAMES.index(n) for n in fault.joints)
             self._screen.start(self.validator.last_channels)
 
+    def _grip_reference(
+        self, kin: FingertipKinematics
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Eq. 2's reference at configuration ``kin``: the feed-forward force (N) and the
+        resting estimate the feedback compares with (estimate units). With
+        ``squeeze_follows_tips`` the squeeze follows the fingertips
+        (:class:`letgo.core.grip.FollowingSqueeze`) and the resting estimate moves with it,
+        so that re-aiming the squeeze is not read as a force error."""
+        cal = self.calibration
+        assert cal is not None
+        if not self.config.squeeze_follows_tips or self._squeeze is None:
+            return cal.reference_force_B_N, cal.estimated_force_B_N
+        f_ref = self._squeeze.reference(kin.base_p_tip_m)
+        return f_ref, cal.estimated_force_B_N + (f_ref - cal.reference_force_B_N) * self._inv_scale
+
     def _hold_result(self, t_s: float, frame: SensorFrame | None = None) -> StepResult:
         r"""The fault hold (docs/faults.md): the normal grip on what can still be trusted.
 
@@ -874,18 +915,25 @@ class HandoverController:
             if self.validator.joints_plausible(frame, q):
                 kin = self.kinematics.fingertips(q)
                 p.hold_jacobians = kin.jacobians  # the last trusted configuration from now on
+                p.hold_reference = self._grip_reference(kin)
                 trusted = self._screen.update(frame)
                 if any(trusted):
                     with np.errstate(invalid="ignore", over="ignore"):  # a faulty finger's NaN
                         f = np.matvec(kin.base_R_tip, self._tip_force_E(frame))
                     use = np.array(trusted) & np.isfinite(f).all(axis=1)
-                    # A finger without feedback reads its calibrated force.
-                    f_B = np.where(use[:, None], f, cal.estimated_force_B_N)
+                    f_B = f
+        f_ref, m_ref = (
+            (cal.reference_force_B_N, cal.estimated_force_B_N)
+            if p.hold_reference is None
+            else p.hold_reference
+        )
+        if f_B is not None:  # a finger without feedback reads its resting force
+            f_B = np.where(use[:, None], f_B, m_ref)
         eff = self.effort_controller.efforts(
             p.hold_jacobians,
-            cal.reference_force_B_N,
+            f_ref,
             f_B,
-            cal.estimated_force_B_N,
+            m_ref,
             cal.force_scale,
             joint_feedforward_Nm=cal.hold_residual_Nm,
         )
@@ -1016,7 +1064,8 @@ class HandoverController:
                 jacobians, cal.reference_force_B_N, None, joint_feedforward_Nm=cal.hold_residual_Nm
             )
         else:
-            f_ref, m_ref = cal.reference_force_B_N, cal.estimated_force_B_N
+            f_ref, m_ref = self._grip_reference(kin)
+            p.hold_reference = (f_ref, m_ref)  # where a fault hold would start from
             if struck:  # squeeze harder, fading out linearly: a step down is a load change
                 left = (p.impact_until_t - t) / cfg.impact_hold_s
                 gain = 1.0 + cfg.impact_grip_gain * min(left, 1.0)

@@ -28,7 +28,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
 STANDARD_GRAVITY_M_PER_S2 = 9.80665
 """``g`` (m/s^2): a mass's weight in newtons."""
@@ -95,3 +95,84 @@ def opposition_deg(contact_normals_B: ArrayLike) -> float:
     if not (den > 0.0 and math.isfinite(den)):
         return math.nan
     return math.degrees(math.acos(max(-1.0, min(1.0, float(thumb @ fingers) / den))))
+
+
+def squeeze_directions(tips_B_m: ArrayLike) -> NDArray[np.float64]:
+    r"""``(3, 3)`` the pinch's squeeze directions at fingertip positions ``p_j`` (base frame):
+
+    .. math::
+        D_j = \frac{c - p_j}{\tfrac{1}{3}\sum_k |c - p_k|}, \qquad c = \tfrac{1}{3}\sum_k p_k,
+
+    each fingertip pushed towards the centre of the three. ``sum_j D_j = 0`` and every
+    ``D_j`` points at ``c``, so forces ``s D_j`` put no net force and no net torque on the
+    object: they only squeeze it. Their mean length is 1.
+    """
+    p = np.asarray(tips_B_m, dtype=np.float64)
+    to_centre = p.mean(axis=0) - p
+    mean_dist = float(np.linalg.norm(to_centre, axis=1).mean())
+    if not (mean_dist > 0.0 and math.isfinite(mean_dist)):
+        raise ValueError("fingertip positions must be finite and not all equal")
+    return to_centre / mean_dist
+
+
+@dataclass(frozen=True)
+class FollowingSqueeze:
+    r"""The effort law's reference force with its squeeze attached to the fingertips.
+
+    Eq. 2 holds the calibrated reference ``\bar F_j`` (Eq. 1) fixed in the base frame. When the
+    object turns or shifts in the pinch, fixed forces at moved contacts put a torque on it
+    that turns it further: in the simulator, 10 of 30 heavy grasps (0.2-0.5 kg, five shapes)
+    held open loop with fixed forces fell within 5.5 s, against 3 of 30 (the sphere at low
+    friction) when the squeeze followed the fingertips (``docs/design.md``, "A squeeze that
+    follows the fingertips"). So the reference's squeeze part ``s D_j`` is re-aimed at the
+    centre of the current fingertips every step, and the rest of ``\bar F_j`` (the weight's
+    support, fixed in the base frame like the weight) is kept:
+
+    .. math::
+        F^{ref}_j(q) = \bar F_j + s \big(D_j(q) - D_j(q_0)\big), \qquad
+        s = \max\Big(0,\ \frac{\sum_j \bar F_j \cdot D_j(q_0)}{\sum_j |D_j(q_0)|^2}\Big),
+
+    with ``D`` of :func:`squeeze_directions`, ``q_0`` the calibrated configuration and ``s``
+    the least-squares squeeze in ``\bar F``. At ``q_0`` the reference is ``\bar F`` (taking
+    over from the grasp is seamless); the change sums to zero, so the net force the fingers
+    put on the object is the calibrated one whatever the configuration.
+
+    Attributes:
+        reference_force_B_N: ``(3, 3)`` ``\bar F_j`` (N, base frame).
+        tips_B_m: ``(3, 3)`` the fingertip positions at calibration (m, base frame).
+        squeeze_N: ``s`` (N).
+    """
+
+    reference_force_B_N: NDArray[np.float64]
+    tips_B_m: NDArray[np.float64]
+    squeeze_N: float
+    _rest: NDArray[np.float64]  # \bar F - s D(q_0): the reference less its present squeeze
+
+    @classmethod
+    def from_reference(
+        cls, reference_force_B_N: ArrayLike, tips_B_m: ArrayLike
+    ) -> FollowingSqueeze:
+        F = np.array(reference_force_B_N, dtype=np.float64)
+        p = np.array(tips_B_m, dtype=np.float64)
+        if F.shape != (3, 3) or p.shape != (3, 3):
+            raise ValueError("reference forces and fingertip positions must be (3, 3)")
+        if not (np.isfinite(F).all() and np.isfinite(p).all()):
+            raise ValueError("reference forces and fingertip positions must be finite")
+        D = squeeze_directions(p)
+        s = max(0.0, float(np.einsum("ij,ij->", F, D) / np.einsum("ij,ij->", D, D)))
+        return cls(F, p, s, F - s * D)
+
+    def reference(self, tips_B_m: NDArray[np.float64]) -> NDArray[np.float64]:
+        """``(3, 3)`` ``F^ref_j(q)`` (N, base frame) at fingertip positions ``tips_B_m``.
+
+        On Python floats: for three points numpy's per-call cost is most of the work, and
+        this runs every control step. Degenerate positions (all equal, not finite) give the
+        calibrated reference: the squeeze has no direction to follow."""
+        (ax, ay, az), (bx, by, bz), (cx, cy, cz) = tips_B_m.tolist()
+        mx, my, mz = (ax + bx + cx) / 3.0, (ay + by + cy) / 3.0, (az + bz + cz) / 3.0
+        d = [(mx - ax, my - ay, mz - az), (mx - bx, my - by, mz - bz), (mx - cx, my - cy, mz - cz)]
+        mean = sum(math.sqrt(x * x + y * y + z * z) for x, y, z in d) / 3.0
+        if not (mean > 0.0 and math.isfinite(mean)):
+            return self.reference_force_B_N.copy()
+        k = self.squeeze_N / mean
+        return self._rest + np.array([[k * x, k * y, k * z] for x, y, z in d])
