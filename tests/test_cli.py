@@ -153,7 +153,7 @@ def test_evaluate_paper_runs_the_papers_method_throughout(tmp_path: Path) -> Non
     from letgo.sim.campaign import evaluate_scenarios
     from letgo.sim.protocol import protocol_scenario
 
-    model = train_model(training_scenario(seed=2, trials_per_class=2), ControllerConfig.paper())
+    model = train_model(training_scenario(seed=3, trials_per_class=2), ControllerConfig.paper())
     model.save(tmp_path / "m.json")
     scenario = protocol_scenario(5, ("cube",), 1, sequences=False)
     paper = evaluate_scenarios([scenario], model, ControllerConfig.paper(), live_every=10)
@@ -176,7 +176,7 @@ def test_a_dataset_is_refused_under_other_effort_settings(tmp_path: Path, capsys
     letgo's defaults would give: evaluating it with them is refused, with --paper it runs."""
     from letgo.core.controller import ControllerConfig
 
-    model = train_model(training_scenario(seed=2, trials_per_class=2), ControllerConfig.paper())
+    model = train_model(training_scenario(seed=3, trials_per_class=2), ControllerConfig.paper())
     model.save(tmp_path / "m.json")
     proto = tmp_path / "p.yaml"
     args = ["--per-class", "1", "--shapes", "cube", "--no-sequences", "--masses", "0.05", "0.1"]

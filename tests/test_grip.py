@@ -113,3 +113,26 @@ def test_the_following_squeeze_keeps_its_size_and_the_net_force() -> None:
     with pytest.raises(ValueError, match="finite"):
         FollowingSqueeze.from_reference(np.full((3, 3), np.nan), TIPS_B_M)
 
+
+@pytest.mark.parametrize(
+    ("shape", "mass_kg", "friction"),
+    [("cube", 0.5, 0.6), ("cylinder", 0.35, 1.2), ("triangular_prism", 0.5, 0.6)],
+)
+def test_the_simulated_grasp_holds_heavy_objects_through_calibration(
+    shape: str, mass_kg: float, friction: float
+) -> None:
+    """The robot's grasp before the handover (settling and 5 s of calibration) holds objects
+    that fell out of it while it held fixed efforts: its squeeze follows the fingertips."""
+    from letgo.sim.handover import HandoverSim
+    from letgo.sim.scenario import parse_scenario
+
+    t = {
+        "name": "t",
+        "object": {"shape": shape, "mass": mass_kg, "friction": friction},
+        "perturbations": [{"kind": "hold", "magnitude": 0.3, "onset": 0.5, "duration": 1.0}],
+    }
+    trial = parse_scenario({"seed": 0, "trials": [t]}).trials[0]
+    sim = HandoverSim(trial, 3)
+    for _ in sim.hold_grasp():
+        pass
+    assert sim.object_height_drop_m() < 0.005  # m: it sank at most 5 mm

@@ -24,7 +24,9 @@ ROOT = Path(__file__).resolve().parents[1]
 
 @pytest.fixture(scope="module")
 def model() -> GaussianDirectionClassifier:
-    return train_model(training_scenario(seed=0, trials_per_class=5))
+    """The shipped model's training set (``docs/results/model.json``). With 5 trials per
+    class the 3 N pull below read `relax` for its first 0.15 s and locked."""
+    return train_model(training_scenario(seed=0, trials_per_class=8))
 
 
 def scenario(trials: list[dict], seed: int = 5):

@@ -39,7 +39,7 @@ from letgo.core.control import effort_limits_vector
 from letgo.core.controller import ControllerConfig, HandoverController, StepResult
 from letgo.core.faults import Fault, FaultKind
 from letgo.core.frames import FINGERS, N_JOINTS, SensorFrame
-from letgo.core.grip import STANDARD_GRAVITY_M_PER_S2, FrictionGrip
+from letgo.core.grip import STANDARD_GRAVITY_M_PER_S2, FollowingSqueeze, FrictionGrip
 from letgo.io.messages import RECEIVER_WRENCH_TOPIC
 from letgo.io.sinks import Sink
 from letgo.sim.approach import ApproachPath
@@ -288,6 +288,15 @@ class HandoverSim:
 
         squeeze = tau - bias - weight_efforts(self.grasp.object_mass_kg)
         self.grasp_efforts_Nm = scale * squeeze + weight_efforts(self.obj.mass_kg)
+        # The robot's grasp holds these efforts' tip forces (Eq. 1 at the keyframe) with the
+        # squeeze following its fingertips, as letgo's effort law does
+        # (letgo.core.grip.FollowingSqueeze): fixed efforts let heavy objects turn out.
+        forces, self._grasp_residual_Nm = np.zeros((3, 3)), self.grasp_efforts_Nm.copy()
+        for f, joints in enumerate(self.index.finger_joint_idx):
+            J = fk.jacobians[f]
+            forces[f] = np.linalg.lstsq(J.T, self.grasp_efforts_Nm[joints], rcond=None)[0]
+            self._grasp_residual_Nm[joints] -= forces[f] @ J
+        self._grasp_squeeze = FollowingSqueeze.from_reference(forces, fk.base_p_tip_m)
         self.z0 = float(self.data.xpos[self._obj_body][2])
 
     # -- sensing -----------------------------------------------------------------------------
@@ -366,22 +375,42 @@ class HandoverSim:
                 d.xfrc_applied[b] = 0.0
             mujoco.mj_step(m, d)
 
+    def grasp_efforts_now(self) -> NDArray[np.float64]:
+        """``(15,)`` the robot's grasp efforts at the hand's present configuration (N m):
+        ``J_j(q)^T F^ref_j(q)`` plus the keyframe's joint-space rest, with the keyframe's tip
+        forces and their squeeze following the fingertips
+        (:class:`letgo.core.grip.FollowingSqueeze`). The robot reads its own joints
+        (simulator truth: its encoders' bias is a letgo-side error, ``hand_errors``)."""
+        fk = fingertip_kinematics(self.model, self.data, self.index)
+        ref = self._grasp_squeeze.reference(fk.base_p_tip_m)
+        out = self._grasp_residual_Nm.copy()
+        for f, joints in enumerate(self.index.finger_joint_idx):
+            out[joints] += ref[f] @ fk.jacobians[f]
+        return out
+
     def hold_grasp(self) -> Iterator[float]:
         """The grasp phase after the tare (settling, then calibration): each frame period,
-        apply the grasp's open-loop efforts, step the physics and yield the frame time
-        (s from the end of calibration, negative). It stops before ``t = 0``, the
-        handover's first frame."""
+        apply the robot's grasp efforts (:meth:`grasp_efforts_now`), step the physics and
+        yield the frame time (s from the end of calibration, negative). It stops before
+        ``t = 0``, the handover's first frame. Afterwards :attr:`grasp_efforts_Nm` is the
+        mean of the efforts commanded during the calibration (Eq. 1's input)."""
         cfg = self.config
         period = cfg.frame_period_s
         t_cal_end = cfg.tare_s + cfg.settle_s + cfg.calibration_s
         t = cfg.tare_s - t_cal_end
+        during_calibration: list[NDArray[np.float64]] = []
         for k in range(round((cfg.settle_s + cfg.calibration_s) / period)):
-            self.apply_efforts(self.grasp_efforts_Nm)
+            efforts = self.grasp_efforts_now()
+            if t >= -cfg.calibration_s - 1e-9:
+                during_calibration.append(efforts)
+            self.apply_efforts(efforts)
             self.physics(t, False, self.substeps)
             t = round(cfg.tare_s + (k + 1) * period - t_cal_end, 9)
             if t >= -1e-9:
-                return
+                break
             yield t
+        if during_calibration:
+            self.grasp_efforts_Nm = np.mean(during_calibration, axis=0)
 
     def object_height_drop_m(self) -> float:
         return self.z0 - float(self.data.xpos[self._obj_body][2])
@@ -517,6 +546,8 @@ def run_trial(
         if t >= calibration_start:
             calib.append(frame)
     fell = sim.object_height_drop_m() >= cfg.drop_height_m
+    if recorder is not None:  # what the robot commanded while the controller calibrated
+        recorder.update_metadata({"hold_efforts_Nm": sim.grasp_efforts_Nm.tolist()})
     try:
         if fell:
             raise CalibrationError("the object fell out of the grasp before calibration ended")
