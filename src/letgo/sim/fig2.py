@@ -76,7 +76,7 @@ def _run(actuation: str, push_mm: float, seed: int) -> tuple[np.ndarray, np.ndar
     ctl = None
     period = sim.config.frame_period_s
     t = -6.0
-    frames, calib = [], []
+    frames, calib, calib_efforts = [], [], []
     if actuation == "effort":
         ctl = simulated_controller()
         ctl.tare([sim.frame(-7.0 + k * period, None) for k in range(60)])
@@ -89,13 +89,16 @@ def _run(actuation: str, push_mm: float, seed: int) -> tuple[np.ndarray, np.ndar
         frame = sim.frame(t, contacts)
         if actuation == "effort":
             assert ctl is not None
-            if t < 0.0:
-                sim.apply_efforts(sim.grasp_efforts_Nm)
+            if t < 0.0:  # the robot's grasp, as a trial's (HandoverSim.hold_grasp)
+                efforts = sim.grasp_efforts_now()
+                sim.apply_efforts(efforts)
                 if t >= -5.0:
                     calib.append(frame)
+                    calib_efforts.append(efforts)
             else:
                 if ctl.calibration is None:
-                    ctl.calibrate(calib, hold_efforts_Nm=sim.grasp_efforts_Nm)
+                    hold = np.mean(calib_efforts, axis=0)  # what it commanded meanwhile
+                    ctl.calibrate(calib, hold_efforts_Nm=hold)
                 sim.apply_efforts(ctl.step(frame).efforts_Nm)
         frames.append(frame)
         if t >= 0.0 and anchor is None:
