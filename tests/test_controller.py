@@ -12,7 +12,14 @@ import math
 import numpy as np
 import pytest
 
-from conftest import GRASP_FORCE_E, grasp_frames, make_frame, perturbation_frames, rest_frames
+from conftest import (
+    GRASP_FORCE_E,
+    Q_PINCH,
+    grasp_frames,
+    make_frame,
+    perturbation_frames,
+    rest_frames,
+)
 from letgo.core.calibration import CalibrationError
 from letgo.core.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
 from letgo.core.controller import ControllerConfig, HandoverController, NotCalibratedError
@@ -595,3 +602,37 @@ def test_encoder_noise_and_smooth_motion_raise_no_step(model: GaussianDirectionC
     results = run(calibrated(model), moving)
     assert all(r.fault is None for r in results)
     assert first_release(results) == k
+
+
+def test_the_reference_squeeze_follows_the_fingertips() -> None:
+    """letgo's Eq. 2 reference re-aims its squeeze at the centre of the present fingertips
+    (letgo.core.grip.FollowingSqueeze); the paper's method keeps it fixed."""
+    from letgo.core.grip import FollowingSqueeze
+
+    follow, fixed = calibrated(squeeze_follows_tips=True), calibrated()
+    rng = np.random.default_rng(5)
+    q = Q_PINCH.copy()
+    moved = [JOINT_NAMES.index(n) for n in ("FFJ3", "MFJ3", "THJ4")]
+    frames = []
+    for i in range(20):  # the fingers close by 0.04 rad over 0.2 s, the forces unchanged
+        q[moved] += 0.002
+        frames.append(make_frame(6.0 + DT * (i + 1), GRASP_FORCE_E, q.copy(), rng))
+    r_follow, r_fixed = run(follow, frames)[-1], run(fixed, frames)[-1]
+    assert r_follow.fault is None and r_fixed.fault is None
+    cal, ec = follow.calibration, follow.effort_controller
+    kin = follow.kinematics.fingertips(frames[-1].joint_positions_rad)
+    f_B = np.matvec(kin.base_R_tip, follow._tip_force_E(frames[-1]))
+    tips0 = follow.kinematics.fingertips(follow.validator.grasp_joints_rad).base_p_tip_m
+    ref = FollowingSqueeze.from_reference(cal.reference_force_B_N, tips0).reference(
+        kin.base_p_tip_m
+    )
+    m_ref = cal.estimated_force_B_N + (ref - cal.reference_force_B_N) / cal.force_scale[:, None]
+    expected = ec.efforts(kin.jacobians, ref, f_B, m_ref, cal.force_scale, cal.hold_residual_Nm)
+    assert np.allclose(r_follow.efforts_Nm, expected, atol=1e-9)
+    as_fixed = ec.efforts(
+        kin.jacobians, cal.reference_force_B_N, f_B, cal.estimated_force_B_N, cal.force_scale,
+        cal.hold_residual_Nm,
+    )  # fmt: skip
+    assert np.allclose(r_fixed.efforts_Nm, as_fixed, atol=1e-9)
+    assert np.abs(r_follow.efforts_Nm - r_fixed.efforts_Nm).max() > 1e-4  # it did re-aim
+    assert np.allclose(ref.sum(axis=0), cal.reference_force_B_N.sum(axis=0))  # same net force

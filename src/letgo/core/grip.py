@@ -1,4 +1,9 @@
-r"""A grip inside the friction cone: the squeeze chosen from the load (beyond the paper).
+r"""The grip (beyond the paper): how hard it squeezes, and where its squeeze points.
+
+:class:`FrictionGrip` chooses the squeeze from the load (below); :class:`FollowingSqueeze`
+keeps the effort law's squeeze aimed at the centre of the present fingertips, so that an
+object that turns in the pinch is not turned further; :func:`opposition_deg` says whether a
+pinch's thumb opposes its fingers.
 
 The paper's effort law (Eq. 2) restores the forces of whatever grasp it was calibrated on; how
 hard that grasp squeezes is left to whoever made it. A pinch holds a load only by friction:
