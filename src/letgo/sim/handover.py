@@ -5,9 +5,10 @@ A trial, in simulated time:
 1. **Tare** (0.6 s): the hand is open, the BioTACs touch nothing; the emulator's frames give
    the sensors' no-contact levels (:meth:`HandoverController.tare`).
 2. **Grasp and calibration** (0.5 s settle + 5 s): the stored grasp keyframe is loaded and held
-   by the hand's own pre-handover grasp (the keyframe's joint torques, open loop, scaled to the
-   trial's grasp force) while the core records 5 s of steady grasp
-   (:meth:`HandoverController.calibrate`). Time 0 of the scenario is the end of calibration.
+   by the hand's own pre-handover grasp (the keyframe's tip forces, their squeeze scaled to
+   the trial's grasp force and following the fingertips, :meth:`HandoverSim.grasp_efforts_now`)
+   while the core records 5 s of steady grasp (:meth:`HandoverController.calibrate`). Time 0
+   of the scenario is the end of calibration.
 3. **Handover**: every 10 ms the emulator turns the fingertip contacts into a raw BioTAC frame,
    the core steps on it (with the joint angles) and its efforts drive the finger motors until
    the next frame; the receiver acts on the object every physics step.
@@ -537,7 +538,7 @@ def run_trial(
         )
         for f in tare:
             recorder.write_frame(f)
-    # 2. Grasp (open-loop keyframe torques) and 5 s of calibration frames.
+    # 2. Grasp (the robot's grasp efforts, HandoverSim.hold_grasp) and 5 s of calibration frames.
     calib: list[SensorFrame] = []
     for t in sim.hold_grasp():
         frame = sim.frame(t, sim.contacts())
