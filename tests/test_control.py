@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from letgo.core.control import EffortController, effort_limits_vector
+from letgo.core.control import EffortController, effort_limits_vector, grasp_wrench
 from letgo.core.frames import JOINT_NAMES
 from letgo.core.kinematics import PINCH_POSE_RAD, ShadowHandKinematics, joint_vector
 
@@ -52,3 +52,21 @@ def test_limits_are_never_exceeded() -> None:
         tau = ctl.efforts(fk.jacobians, rng.normal(0, 50, (3, 3)), rng.normal(0, 50, (3, 3)))
         assert np.all(np.abs(tau) <= limits)
     assert np.any(np.abs(tau) == limits)  # the forces were large enough to saturate
+
+
+def test_eq1_gives_back_the_hold_efforts() -> None:
+    """Eq. 1's forces and residual rebuild the efforts on every finger joint, zero elsewhere."""
+    rng = np.random.default_rng(4)
+    joints = ShadowHandKinematics().finger_joints
+    jacobians = [rng.normal(size=(3, len(j))) * 0.05 for j in joints]
+    tau = rng.normal(size=15) * 0.2
+    forces, residual = grasp_wrench(jacobians, joints, tau)
+    rebuilt = residual.copy()
+    for f, j in enumerate(joints):
+        rebuilt[list(j)] += forces[f] @ jacobians[f]
+        # least squares: the residual is orthogonal to what a tip force can do
+        assert np.allclose(jacobians[f] @ residual[list(j)], 0.0, atol=1e-12)
+    fingers = sorted(k for j in joints for k in j)
+    assert np.allclose(rebuilt[fingers], tau[fingers])
+    others = [k for k in range(15) if k not in fingers]
+    assert np.all(residual[others] == 0.0)

@@ -50,6 +50,28 @@ SHADOW_EFFORT_LIMITS_NM: dict[str, float] = {
 two strongest thumb joints (``docs/shadow_hand.md``); the wrist is not driven by the core."""
 
 
+def grasp_wrench(
+    jacobians: Sequence[NDArray[np.float64]],
+    finger_joints: Sequence[Sequence[int]],
+    hold_efforts_Nm: NDArray[np.float64],
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    r"""Eq. 1: the fingertip forces that efforts ``\Gamma`` hold, ``F_j = (J_j^T)^+ \Gamma_j``.
+
+    Returns ``(forces (n_fingers, 3), residual (15,))``: per finger the least-squares force
+    (N, in the Jacobians' frame), and the part of ``\Gamma`` no fingertip force explains
+    (posture, a thumb's fifth joint; zero outside the fingers' joints), so that
+    ``J_j^T F_j`` plus the residual gives back ``\Gamma`` on every finger joint.
+    """
+    tau = np.asarray(hold_efforts_Nm, dtype=np.float64)
+    forces = np.zeros((len(jacobians), 3))
+    residual = np.zeros(N_JOINTS)
+    for f, (J, joints) in enumerate(zip(jacobians, finger_joints, strict=True)):
+        j = list(joints)
+        forces[f] = np.linalg.lstsq(J.T, tau[j], rcond=None)[0]
+        residual[j] = tau[j] - forces[f] @ J
+    return forces, residual
+
+
 def effort_limits_vector(limits_Nm: dict[str, float] | None = None) -> NDArray[np.float64]:
     limits = SHADOW_EFFORT_LIMITS_NM if limits_Nm is None else limits_Nm
     missing = set(JOINT_NAMES) - set(limits)

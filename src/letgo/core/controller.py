@@ -36,7 +36,7 @@ from numpy.typing import NDArray
 from letgo.core import biotac
 from letgo.core.calibration import Calibration, CalibrationError, SensorRest
 from letgo.core.classifier import GaussianDirectionClassifier, RecursiveBayes
-from letgo.core.control import EffortController, effort_limits_vector
+from letgo.core.control import EffortController, effort_limits_vector, grasp_wrench
 from letgo.core.events import (
     DEFAULT_WINDOW_S,
     LoadForceChangeDetector,
@@ -712,24 +712,19 @@ class HandoverController:
         R = np.cov(thetas_arr, rowvar=False) + np.eye(6) * cfg.feature_noise_floor_rad**2
         est_B = f_B.mean(axis=0)
         residual = np.zeros(N_JOINTS)
-        kin0 = self.kinematics.fingertips(np.mean([f.joint_positions_rad for f in frames], axis=0))
+        grasp_q = np.mean([f.joint_positions_rad for f in frames], axis=0)
+        kin0 = self.kinematics.fingertips(grasp_q)
         if hold_efforts_Nm is None:
             ref_B, scale = est_B, np.ones(3)
         else:
             tau = np.asarray(hold_efforts_Nm, dtype=np.float64)
             if tau.shape != (N_JOINTS,) or not np.isfinite(tau).all():
                 raise CalibrationError("hold_efforts_Nm must be a finite (15,) vector")
-            jacs = kin0.jacobians
-            ref_B = np.array(
-                [np.linalg.lstsq(J.T, tau[list(j)], rcond=None)[0]  # Eq. 1: (J^T)^+ Gamma
-                 for J, j in zip(jacs, self.kinematics.finger_joints, strict=True)]
-            )  # fmt: skip
+            # Eq. 1. The residual (posture, a thumb's fifth joint) is kept as a constant, so
+            # that at the calibrated configuration the feed-forward equals the efforts that
+            # held the grasp and taking over is seamless.
+            ref_B, residual = grasp_wrench(kin0.jacobians, self.kinematics.finger_joints, tau)
             scale = np.linalg.norm(ref_B, axis=1) / np.linalg.norm(est_B, axis=1)
-            # The part of the hold efforts no fingertip force explains (posture, a thumb's
-            # fifth joint): kept as a constant, so that at the calibrated configuration the
-            # feed-forward equals the efforts that held the grasp and taking over is seamless.
-            for J, j, f in zip(jacs, self.kinematics.finger_joints, ref_B, strict=True):
-                residual[list(j)] = tau[list(j)] - f @ J
         # R of the "load" feature set: the window-mean scaled load at rest.
         lwin = TimeWindow(cfg.window_s, (3,))
         loads = []
@@ -760,7 +755,7 @@ class HandoverController:
         self._hold_jacobians = forces[-1][2].jacobians
         self._squeeze = FollowingSqueeze.from_reference(ref_B, kin0.base_p_tip_m)
         self._inv_scale = _inverse_scale(scale)
-        self.validator.grasp_joints_rad = np.mean([f.joint_positions_rad for f in frames], axis=0)
+        self.validator.grasp_joints_rad = grasp_q
         self.reset()
         return self.calibration
 

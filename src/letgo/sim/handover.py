@@ -36,7 +36,7 @@ from numpy.typing import NDArray
 
 from letgo.core.calibration import CalibrationError
 from letgo.core.classifier import GaussianDirectionClassifier
-from letgo.core.control import effort_limits_vector
+from letgo.core.control import effort_limits_vector, grasp_wrench
 from letgo.core.controller import ControllerConfig, HandoverController, StepResult
 from letgo.core.faults import Fault, FaultKind
 from letgo.core.frames import FINGERS, N_JOINTS, SensorFrame
@@ -292,11 +292,9 @@ class HandoverSim:
         # The robot's grasp holds these efforts' tip forces (Eq. 1 at the keyframe) with the
         # squeeze following its fingertips, as letgo's effort law does
         # (letgo.core.grip.FollowingSqueeze): fixed efforts let heavy objects turn out.
-        forces, self._grasp_residual_Nm = np.zeros((3, 3)), self.grasp_efforts_Nm.copy()
-        for f, joints in enumerate(self.index.finger_joint_idx):
-            J = fk.jacobians[f]
-            forces[f] = np.linalg.lstsq(J.T, self.grasp_efforts_Nm[joints], rcond=None)[0]
-            self._grasp_residual_Nm[joints] -= forces[f] @ J
+        forces, self._grasp_residual_Nm = grasp_wrench(
+            fk.jacobians, self.index.finger_joint_idx, self.grasp_efforts_Nm
+        )
         self._grasp_squeeze = FollowingSqueeze.from_reference(forces, fk.base_p_tip_m)
         self.z0 = float(self.data.xpos[self._obj_body][2])
 
