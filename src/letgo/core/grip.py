@@ -112,12 +112,21 @@ def squeeze_directions(tips_B_m: ArrayLike) -> NDArray[np.float64]:
     ``D_j`` points at ``c``, so forces ``s D_j`` put no net force and no net torque on the
     object: they only squeeze it. Their mean length is 1.
     """
-    p = np.asarray(tips_B_m, dtype=np.float64)
-    to_centre = p.mean(axis=0) - p
-    mean_dist = float(np.linalg.norm(to_centre, axis=1).mean())
+    to_centre, mean_dist = _to_centre(np.asarray(tips_B_m, dtype=np.float64))
     if not (mean_dist > 0.0 and math.isfinite(mean_dist)):
         raise ValueError("fingertip positions must be finite and not all equal")
-    return to_centre / mean_dist
+    return np.array(to_centre) / mean_dist
+
+
+def _to_centre(tips_B_m: NDArray[np.float64]) -> tuple[list[tuple[float, float, float]], float]:
+    """``c - p_j`` for the three fingertips, and their mean length (m): the numerator and
+    denominator of :func:`squeeze_directions`. On Python floats: for three points numpy's
+    per-call cost is most of the work, and :meth:`FollowingSqueeze.reference` runs every
+    control step."""
+    (ax, ay, az), (bx, by, bz), (cx, cy, cz) = tips_B_m.tolist()
+    mx, my, mz = (ax + bx + cx) / 3.0, (ay + by + cy) / 3.0, (az + bz + cz) / 3.0
+    d = [(mx - ax, my - ay, mz - az), (mx - bx, my - by, mz - bz), (mx - cx, my - cy, mz - cz)]
+    return d, sum(math.sqrt(x * x + y * y + z * z) for x, y, z in d) / 3.0
 
 
 @dataclass(frozen=True)
@@ -144,12 +153,10 @@ class FollowingSqueeze:
 
     Attributes:
         reference_force_B_N: ``(3, 3)`` ``\bar F_j`` (N, base frame).
-        tips_B_m: ``(3, 3)`` the fingertip positions at calibration (m, base frame).
         squeeze_N: ``s`` (N).
     """
 
     reference_force_B_N: NDArray[np.float64]
-    tips_B_m: NDArray[np.float64]
     squeeze_N: float
     _rest: NDArray[np.float64]  # \bar F - s D(q_0): the reference less its present squeeze
 
@@ -165,18 +172,14 @@ class FollowingSqueeze:
             raise ValueError("reference forces and fingertip positions must be finite")
         D = squeeze_directions(p)
         s = max(0.0, float(np.einsum("ij,ij->", F, D) / np.einsum("ij,ij->", D, D)))
-        return cls(F, p, s, F - s * D)
+        return cls(F, s, F - s * D)
 
     def reference(self, tips_B_m: NDArray[np.float64]) -> NDArray[np.float64]:
         """``(3, 3)`` ``F^ref_j(q)`` (N, base frame) at fingertip positions ``tips_B_m``.
 
-        On Python floats: for three points numpy's per-call cost is most of the work, and
-        this runs every control step. Degenerate positions (all equal, not finite) give the
-        calibrated reference: the squeeze has no direction to follow."""
-        (ax, ay, az), (bx, by, bz), (cx, cy, cz) = tips_B_m.tolist()
-        mx, my, mz = (ax + bx + cx) / 3.0, (ay + by + cy) / 3.0, (az + bz + cz) / 3.0
-        d = [(mx - ax, my - ay, mz - az), (mx - bx, my - by, mz - bz), (mx - cx, my - cy, mz - cz)]
-        mean = sum(math.sqrt(x * x + y * y + z * z) for x, y, z in d) / 3.0
+        Degenerate positions (all equal, not finite) give the calibrated reference: the
+        squeeze has no direction to follow."""
+        d, mean = _to_centre(tips_B_m)
         if not (mean > 0.0 and math.isfinite(mean)):
             return self.reference_force_B_N.copy()
         k = self.squeeze_N / mean
