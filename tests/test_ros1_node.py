@@ -17,7 +17,7 @@ import socket
 import subprocess
 import time
 import xmlrpc.client
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -115,6 +115,7 @@ def _handover(
     out: Path,
     *player_args: str,
     foxglove_port: int | None = None,
+    node_args: Sequence[str] = (),
     during: Callable[[subprocess.Popen, subprocess.Popen], Any] | None = None,
 ) -> tuple[dict, Path, Any]:
     """Start the node, play the recording into it (running ``during(node, player)``
@@ -128,7 +129,7 @@ def _handover(
     node = subprocess.Popen(
         [ROS_PY, "-m", "letgo", "ros1", "node", "--model", str(MODEL), "--record", str(record),
          "--force-models", str(SIMULATED_FORCE_MODELS), *live,
-         f"_sensor_timeout_s:={SENSOR_TIMEOUT_S}"],
+         f"_sensor_timeout_s:={SENSOR_TIMEOUT_S}", *node_args],
         env=env, stdout=node_log, stderr=subprocess.STDOUT, start_new_session=True,
     )  # fmt: skip
     summary_path = out / "summary.json"
@@ -257,13 +258,15 @@ def test_handover_through_real_ros_topics_and_the_action(
 
 
 def test_a_grasp_whose_thumb_does_not_oppose_warns_at_calibration_and_never_releases(
-    ros_env: dict[str, str], tmp_path: Path
+    ros_env: dict[str, str], recording: Path, tmp_path: Path
 ) -> None:
-    """The simulator's sphere tripod (its thumb 55-69 degrees from opposing the fingers,
-    ``ControllerConfig.max_contact_opposition_deg``): the node says so when it calibrates,
-    holds, and a 4 N backward pull does not release it."""
-    sphere = record_pull(tmp_path / "sphere.mcap", "back", 4.0, shape="sphere")
-    summary, _, _ = _handover(ros_env, sphere, tmp_path / "run")
+    """A grasp read beyond ``ControllerConfig.max_contact_opposition_deg``, set here through
+    the node's ``~controller`` parameter below what the cube pinch reads (5-25 degrees): the
+    node says so when it calibrates, holds, and the recording's 4 N backward pull, which it
+    otherwise hands over, does not release it."""
+    assert _offline_release(recording) is not None  # released with the default limit
+    tight = "_controller:={max_contact_opposition_deg: 1.0}"
+    summary, _, _ = _handover(ros_env, recording, tmp_path / "run", node_args=[tight])
     log = (tmp_path / "run" / "node.log").read_text()
     assert "from opposing the fingers" in log and "regrasp" in log, log
     assert "holding" in [s for _, s in summary["states"]]

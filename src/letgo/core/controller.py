@@ -186,9 +186,9 @@ class ControllerConfig:
             from Eq. 5's directions at calibration) at most this. A pinch reads a pull as its
             contacts' force changes; a grasp whose contacts do not oppose holds by friction
             across them, rolls under a pull, and its forces' change then points anywhere. In
-            simulation the stored sphere grasp (a tripod, thumb 69 degrees off the fingers)
-            read 55-69 degrees and every other shape's 5-42 (exploration draw 70); the learnt
-            forces took the sphere's forward pulls for backward ones (docs/design.md, "A
+            simulation a sphere tripod (thumb 69 degrees off the fingers) read 55-69 degrees
+            and the opposed pinches of every shape 5-42 (exploration draw 70); the learnt
+            forces took the tripod's forward pulls for backward ones (docs/design.md, "A
             pinch that opposes"). Such a grasp holds, and is never handed over: regrasp. None
             disables; a calibration that did not measure it (NaN, an older record) passes.
         feature_set: which features the classifier sees (:data:`letgo.core.features.FEATURE_SETS`):
