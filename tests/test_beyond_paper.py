@@ -51,7 +51,7 @@ def controller(model, tare, calib, **changes) -> HandoverController:
 def test_defaults_are_the_documented_choices_and_paper_restores_the_paper() -> None:
     cfg, paper = ControllerConfig(), ControllerConfig.paper()
     got = (cfg.force_estimator, cfg.feature_set, cfg.classify_on, cfg.release_min_event_frames)
-    assert got == ("learnt", "load", "episode", 2) and cfg.force_model_path is None
+    assert got == ("learnt", "load", "episode", 0) and cfg.force_model_path is None
     paper_got = (paper.force_estimator, paper.feature_set, paper.classify_on)
     assert paper_got == ("eq5", "angles", "events") and paper.release_min_event_frames == 1
     assert ControllerConfig.paper_like().force_estimator == "eq5"
@@ -161,6 +161,10 @@ def test_release_needs_event_frames_in_the_run() -> None:
     rule.update(0.01, "front", True)  # a change of direction restarts the count too
     assert not rule.update(0.07, "back", True)
     assert rule.update(0.12, "back", True)
+    # letgo's default asks for none: a gated pull's events are over before back counts.
+    rule = ReleaseRule("back", 0.05, min_event_frames=ControllerConfig().release_min_event_frames)
+    assert not any(rule.update(k * DT, "back", event=False) for k in range(5))
+    assert rule.update(0.05, "back", event=False)
 
 
 def test_evaluation_replays_the_same_rule() -> None:

@@ -208,12 +208,14 @@ class ControllerConfig:
             ``f_th`` on many frames of a slow or noisy rise, so on event frames only a pull
             was often never identified before its episode ended. Episodes still begin only on
             a load-force change, so a resting or steadily held object is never classified.
-        release_min_event_frames: beyond the paper, a release needs at least this many frames
-            with a load-force change among those on which ``h*`` has held for ``t_th``
+        release_min_event_frames: a release needs at least this many frames with a
+            load-force change among those on which ``h*`` has held for ``t_th``
             (:class:`letgo.core.release.ReleaseRule`). With ``classify_on="events"`` every counted
-            frame is one, so 1 is the paper's rule. In episode mode a 10 N bump's two event
-            frames were followed by a settled load offset that the (load-feature) classifier
-            took for ``back`` for the rest of the episode.
+            frame is one, so 1 is the paper's rule. letgo's default asks for none: its
+            episodes classify between events, and a pull's events come while it rises, often
+            before a gate lets ``back`` through, so 2 (once set against a 10 N bump's settled
+            offset, which the grip reflex's lock now holds) stopped held pulls from releasing
+            (docs/design.md, "A release without event frames").
         covariance_pooling, covariance_regularization: how a model is fitted for this
             configuration (:class:`letgo.core.classifier.GaussianDirectionClassifier`
             ``pooling`` and ``regularization``; used by :func:`letgo.sim.training.train_model`).
@@ -321,7 +323,7 @@ class ControllerConfig:
     load_kalman_process_psd: float = 200.0
     load_feature_noise_floor_N: float = 0.005
     classify_on: str = "episode"
-    release_min_event_frames: int = 2
+    release_min_event_frames: int = 0
     covariance_pooling: float = 1.0
     covariance_regularization: float = 0.1
     release_lock_directions: tuple[str, ...] = ("front", "up", "down", "relax")
