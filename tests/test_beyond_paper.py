@@ -14,7 +14,7 @@ from letgo.analysis.evaluation import DecisionSequence, first_consistent, releas
 from letgo.analysis.synthetic import synthetic_config, train_synthetic_model
 from letgo.core.calibration import Calibration
 from letgo.core.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
-from letgo.core.controller import ControllerConfig, HandoverController
+from letgo.core.controller import ControllerConfig, HandoverController, release_rule
 from letgo.core.features import FEATURE_NAMES, FEATURE_SETS, LOAD_FEATURE_NAMES
 from letgo.core.release import ReleaseRule
 from letgo.sim.training import pull_direction
@@ -162,7 +162,7 @@ def test_release_needs_event_frames_in_the_run() -> None:
     assert not rule.update(0.07, "back", True)
     assert rule.update(0.12, "back", True)
     # letgo's default asks for none: a gated pull's events are over before back counts.
-    rule = ReleaseRule("back", 0.05, min_event_frames=ControllerConfig().release_min_event_frames)
+    rule = release_rule(ControllerConfig(t_th_s=0.05), ("back", "up"))
     assert not any(rule.update(k * DT, "back", event=False) for k in range(5))
     assert rule.update(0.05, "back", event=False)
 

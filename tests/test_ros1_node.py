@@ -109,6 +109,12 @@ def recording(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return record_pull(tmp_path_factory.mktemp("stream") / "back_pull.mcap", "back", 4.0)
 
 
+@pytest.fixture(scope="module")
+def recording_release_s(recording: Path) -> float | None:
+    """When the core, run offline on ``recording``, releases (s)."""
+    return _offline_release(recording)
+
+
 def _handover(
     env: dict[str, str],
     recording: Path,
@@ -199,7 +205,7 @@ def test_biotac_all_md5_is_the_real_packages() -> None:
 
 
 def test_handover_through_real_ros_topics_and_the_action(
-    ros_env: dict[str, str], recording: Path, tmp_path: Path
+    ros_env: dict[str, str], recording: Path, recording_release_s: float | None, tmp_path: Path
 ) -> None:
     port = _free_port()
     summary, record, live = _handover(
@@ -213,7 +219,7 @@ def test_handover_through_real_ros_topics_and_the_action(
     # The action's result, the release topic, and the core run offline on the same file agree.
     action = summary["action"]
     assert action["status"] == "succeeded" and action["released"] is True
-    offline = _offline_release(recording)
+    offline = recording_release_s
     assert offline is not None
     assert action["release_time_s"] == pytest.approx(summary["release_s"], abs=1e-6)
     assert action["release_time_s"] == pytest.approx(offline, abs=0.021)
@@ -258,13 +264,13 @@ def test_handover_through_real_ros_topics_and_the_action(
 
 
 def test_a_grasp_whose_thumb_does_not_oppose_warns_at_calibration_and_never_releases(
-    ros_env: dict[str, str], recording: Path, tmp_path: Path
+    ros_env: dict[str, str], recording: Path, recording_release_s: float | None, tmp_path: Path
 ) -> None:
     """A grasp read beyond ``ControllerConfig.max_contact_opposition_deg``, set here through
     the node's ``~controller`` parameter below what the cube pinch reads (5-25 degrees): the
     node says so when it calibrates, holds, and the recording's 4 N backward pull, which it
     otherwise hands over, does not release it."""
-    assert _offline_release(recording) is not None  # released with the default limit
+    assert recording_release_s is not None  # released with the default limit
     tight = "_controller:={max_contact_opposition_deg: 1.0}"
     summary, _, _ = _handover(ros_env, recording, tmp_path / "run", node_args=[tight])
     log = (tmp_path / "run" / "node.log").read_text()
@@ -275,9 +281,9 @@ def test_a_grasp_whose_thumb_does_not_oppose_warns_at_calibration_and_never_rele
 
 
 def test_sensor_loss_mid_pull_holds_and_never_releases(
-    ros_env: dict[str, str], recording: Path, tmp_path: Path
+    ros_env: dict[str, str], recording: Path, recording_release_s: float | None, tmp_path: Path
 ) -> None:
-    offline = _offline_release(recording)
+    offline = recording_release_s
     assert offline is not None and offline > 0.7  # the cut below is before the release
     stop_at = PULL_ONSET_S + 0.15
     summary, _, _ = _handover(ros_env, recording, tmp_path / "run", "--stop-after", str(stop_at))
