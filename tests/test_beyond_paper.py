@@ -55,6 +55,11 @@ def test_defaults_are_the_documented_choices_and_paper_restores_the_paper() -> N
     paper_got = (paper.force_estimator, paper.feature_set, paper.classify_on)
     assert paper_got == ("eq5", "angles", "events") and paper.release_min_event_frames == 1
     assert ControllerConfig.paper_like().force_estimator == "eq5"
+    assert (cfg.ramp_event_window_s, cfg.ramp_event_N) == (0.2, 0.1)
+    assert (
+        paper.ramp_event_window_s is None
+        and ControllerConfig.paper_like().ramp_event_window_s is None
+    )
     assert paper.covariance_pooling == 0.0
     assert ControllerConfig.paper(t_th_s=0.15).t_th_s == 0.15
     with pytest.raises(ValueError, match="feature_set"):
@@ -226,6 +231,13 @@ def test_config_follows_the_model(trained) -> None:
     paper_trained = dict(learnt.metadata["controller_config"], force_estimator="eq5")
     learnt.metadata = {"controller_config": paper_trained}
     assert ControllerConfig().for_model(learnt).force_estimator == "eq5"
+    # Its episodes: Eq. 6's alone for a model from before the ramp event, else as trained.
+    assert ControllerConfig().for_model(learnt).ramp_event_window_s is None
+    learnt.metadata = {
+        "controller_config": dict(paper_trained, ramp_event_window_s=0.3, ramp_event_N=0.2)
+    }
+    cfg = ControllerConfig(ramp_event_window_s=None).for_model(learnt)
+    assert (cfg.ramp_event_window_s, cfg.ramp_event_N) == (0.3, 0.2)
     assert set(FEATURE_SETS) == {"angles", "load"}
     assert FEATURE_SETS["angles"] == FEATURE_NAMES
     with pytest.raises(ValueError, match="feature set"):

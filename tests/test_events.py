@@ -5,6 +5,7 @@ import pytest
 
 from letgo.core.events import (
     LoadForceChangeDetector,
+    LoadRampDetector,
     half_window_differences,
     steady_state_covariance,
 )
@@ -83,3 +84,31 @@ def test_window_size_does_not_jitter_with_epoch_timestamps(base_s: float) -> Non
         if k >= 5:
             sizes.add(len(w))
     assert sizes == {6}
+
+
+def test_a_slow_ramp_that_eq6_misses_is_a_ramp_and_rest_noise_is_not() -> None:
+    rng = np.random.default_rng(3)
+    t = np.arange(0, 5.0, 0.01)
+    noise_N = 0.02  # white, per axis
+    rest = rng.normal(0.0, noise_N, (len(t), 3)) + np.array([0.0, 0.0, -1.0])
+    cov = steady_state_covariance(half_window_differences(t, rest, 0.05), min_std_N=1e-4)
+    eq6 = LoadForceChangeDetector(cov, threshold=30.0)
+    ramp = LoadRampDetector()
+    assert (ramp.window.duration_s, ramp.threshold_N) == (0.2, 0.1)
+    assert not any(ramp.update(ti, fi) for ti, fi in zip(t, rest, strict=True))
+    # A pull rising at 1.5 N/s: 0.045 N between Eq. 6's half means (2.8 sigma of its rest
+    # noise), 0.15 N between the ramp's.
+    t_ramp = 5.0 + np.arange(1, 101) * 0.01
+    pull = np.outer(1.5 * (t_ramp - 5.0), [0.0, 0.0, 1.0]) + np.array([0.0, 0.0, -1.0])
+    pull += rng.normal(0.0, noise_N, pull.shape)
+    for ti, fi in zip(t[-30:], rest[-30:], strict=True):
+        eq6.update(ti, fi)
+    eq6_events = [eq6.is_event(eq6.update(ti, fi)) for ti, fi in zip(t_ramp, pull, strict=True)]
+    ramps = [ramp.update(ti, fi) for ti, fi in zip(t_ramp, pull, strict=True)]
+    assert sum(eq6_events) < 10 and sum(ramps[20:]) == 80  # every frame once the window fills
+    # It ends with the ramp: a held load is no change.
+    held = [ramp.update(6.0 + 0.01 * k, pull[-1]) for k in range(1, 31)]
+    assert not any(held[20:])
+    assert not ramp.update(6.4, np.full(3, np.nan))
+    with pytest.raises(ValueError, match="positive"):
+        LoadRampDetector(0.2, 0.0)

@@ -14,8 +14,9 @@ import pytest
 from letgo.core.classifier import GaussianDirectionClassifier
 from letgo.core.controller import ControllerConfig
 from letgo.execution import ProcessExecutor
-from letgo.sim.campaign import run_scenario, write_results
+from letgo.sim.campaign import run_scenario, trial_seeds, write_results
 from letgo.sim.demo import run_demo
+from letgo.sim.handover import run_trial
 from letgo.sim.scenario import load_scenario, parse_scenario
 from letgo.sim.training import TRAINING_CLASSES, train_model, training_scenario
 
@@ -210,3 +211,25 @@ def test_a_training_trial_whose_grasp_did_not_hold_adds_no_samples() -> None:
     )  # fmt: skip
     X, y = training_samples(t, lost)
     assert X.shape[0] == 0 and y == []
+
+
+def test_a_slow_pull_is_classified_until_it_stops_rising() -> None:
+    """The ramp event (``ControllerConfig.ramp_event_window_s``): a 2 N pull rising over 1 s
+    on a cylinder gives Eq. 6 a few event frames; with them alone the episode ended 0.3 s
+    after the last, with the pull still rising. No model is needed: the episode's frames
+    are classified (``StepResult.classified``) whether or not a model reads them."""
+    sc = scenario([trial("cylinder", pull("back", 2.0, rise=1.0), mass=0.26)])
+    (seed,) = trial_seeds(sc)
+    rising = (1.1, 1.8)  # s: from 0.3 s after the onset (0.6 N) to the top of the rise
+    covered = {}
+    for name, cfg in (
+        ("ramp", ControllerConfig()),
+        ("eq6", ControllerConfig(ramp_event_window_s=None)),
+    ):
+        s = run_trial(sc.trials[0], 0, seed, None, cfg).series
+        frames = [
+            c for x, c in zip(s["t"], s["classified"], strict=True) if rising[0] <= x <= rising[1]
+        ]
+        covered[name] = sum(frames) / len(frames)
+        print(f"{name}: {covered[name]:.0%} of the rising frames classified")
+    assert covered["ramp"] > 0.95 and covered["eq6"] < 0.6

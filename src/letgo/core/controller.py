@@ -40,6 +40,7 @@ from letgo.core.control import EffortController, effort_limits_vector, grasp_wre
 from letgo.core.events import (
     DEFAULT_WINDOW_S,
     LoadForceChangeDetector,
+    LoadRampDetector,
     half_window_differences,
     steady_state_covariance,
 )
@@ -243,6 +244,16 @@ class ControllerConfig:
             fingers and the direction swung to ``back``; both were released. A lock at
             ``t_th`` let them through; at 0.15 s it held them, for 3 of 204 pulls and 2 of 60
             Sect. 3.3 sequences no longer released on the tuning protocol (docs/design.md).
+        ramp_event_window_s, ramp_event_N: beyond the paper, a slow load change is a
+            load-force change too (:class:`letgo.core.events.LoadRampDetector`): the load in
+            newtons whose half-window means over ``ramp_event_window_s`` lie more than
+            ``ramp_event_N`` apart (at 0.2 s and 0.1 N a steady 1 N/s). It opens and extends
+            episodes as an Eq. 6 event does, so a pull that keeps rising slowly is classified
+            until it stops, not only for ``quiet_reset_s`` after its first, fast frames. On
+            exploration draw 70 (model retrained): 107 of 160 backward pulls released instead
+            of 98, the same 2 false releases, offline accuracy 86.7 % instead of 72.5 %
+            (docs/design.md, "A slow pull"). None disables (the paper's method). Needs a
+            calibration with hold efforts; without them it is off.
         training_relax_class: beyond the paper, train a sixth class ``relax`` on the frames
             of a pull's ramp-down (:data:`letgo.sim.training.RELAX`); the paper's five events
             have none (:meth:`paper`).
@@ -328,6 +339,8 @@ class ControllerConfig:
     covariance_regularization: float = 0.1
     release_lock_directions: tuple[str, ...] = ("front", "up", "down", "relax")
     release_lock_after_s: float | None = 0.15
+    ramp_event_window_s: float | None = 0.2
+    ramp_event_N: float = 0.1
     training_relax_class: bool = True
     impact_rate_N_per_s: float | None = 200.0
     impact_grip_gain: float = 1.5
@@ -373,6 +386,7 @@ class ControllerConfig:
             "release_lock_directions": (),
             "impact_rate_N_per_s": None,
             "squeeze_follows_tips": False,
+            "ramp_event_window_s": None,
         }
         return cls(**{**base, **changes})
 
@@ -402,8 +416,9 @@ class ControllerConfig:
 
     def for_model(self, model: GaussianDirectionClassifier) -> ControllerConfig:
         """This configuration with the feature pipeline ``model`` was trained with (its
-        feature set, its force estimator, and when the model records it, when it was
-        classified): a model's features mean nothing under another pipeline. Everything else
+        feature set, its force estimator, and when the model records them, when it was
+        classified and what opened its episodes): a model's features mean nothing under
+        another pipeline. Everything else
         is kept, the hand's force models (``force_model_path``) too."""
         names = tuple(model.feature_names)
         feature_set = next((k for k, v in FEATURE_SETS.items() if v == names), None)
@@ -415,6 +430,11 @@ class ControllerConfig:
         changes: dict[str, Any] = {"feature_set": feature_set, "classify_on": classify_on}
         # Models from before the learnt estimator were trained on Eq. 5's forces.
         changes["force_estimator"] = str(trained.get("force_estimator", "eq5"))
+        # A model's episodes, whose frames it was trained on: from before the ramp event,
+        # Eq. 6's alone.
+        changes["ramp_event_window_s"] = trained.get("ramp_event_window_s")
+        if "ramp_event_N" in trained:
+            changes["ramp_event_N"] = float(trained["ramp_event_N"])
         if classify_on == "events" and "release_min_event_frames" not in trained:
             changes["release_min_event_frames"] = 1
         if PULL_DIRECTION_KEY not in model.metadata:
@@ -450,7 +470,9 @@ class StepResult:
         tip_force_B_N: ``(3, 3)`` the same in the base frame (Alg. 1, line 2).
         load_force_B_N: ``(3,)`` ``sum_j ^B f_j``.
         load_change: ``Delta f_L`` of Eq. 6 (NaN while the window fills).
-        event: ``load_change > f_th`` (line 14).
+        event: ``load_change > f_th`` (line 14), or beyond the paper a slow load change
+            (``ControllerConfig.ramp_event_window_s``): the frames that open and extend an
+            episode.
         features: the Kalman state ``X``: ``(12,)`` for the ``angles`` feature set (layout
             :data:`letgo.core.features.FEATURE_NAMES`), ``(6,)`` for ``load``.
         posterior: ``(n_classes,)`` ``p(h | X)``, or None without a model.
@@ -533,6 +555,7 @@ class _Pipeline:
     pull_B_N: NDArray[np.float64] | None = None
     pull_cos: float = 1.0
     load_feature_window: TimeWindow | None = None  # newtons, for the "load" feature set
+    ramp: LoadRampDetector | None = None  # the slow load change (ControllerConfig.ramp_event_N)
     impact_until_t: float = -math.inf  # the grip reflex holds its raised forces until then
     # The fault hold's reference (feed-forward, feedback's rest) at the last configuration it
     # used; None: the calibrated one.
@@ -815,6 +838,11 @@ class HandoverController:
             hold_jacobians=self._hold_jacobians,
             rest_scaled_load=cal.force_scale @ cal.estimated_force_B_N,
             load_feature_window=TimeWindow(cfg.window_s, (3,)),
+            ramp=(
+                LoadRampDetector(cfg.ramp_event_window_s, cfg.ramp_event_N)
+                if cfg.ramp_event_window_s is not None and cal.scaled_to_newtons
+                else None
+            ),
         )
         self.fault = None
         self.validator.reset()
@@ -962,7 +990,7 @@ class HandoverController:
         load_features = cfg.feature_set == "load"
         gate = cfg.min_pull_N > 0.0 and cal.scaled_to_newtons
         reflex = cfg.impact_rate_N_per_s is not None and cal.scaled_to_newtons
-        if gate or reflex or load_features:
+        if gate or reflex or load_features or p.ramp is not None:
             p.load_N = cal.force_scale @ f_B  # load force in newtons (per-finger scaled)
         # The impact reflex's rate: p.last_t is still the previous frame's time here.
         if reflex and p.prev_load_N is not None and p.last_t is not None and t > p.last_t:
@@ -993,6 +1021,9 @@ class HandoverController:
         X = p.kalman.x  # a new array each step
 
         event = p.detector.is_event(change)  # line 14
+        if p.ramp is not None:  # beyond the paper: a slow change is a load change too
+            ramping = p.ramp.update(t, p.load_N)  # type: ignore[arg-type]
+            event = event or ramping
         new_episode, rule_in, rule_event = False, None, False  # what the release rule got
         if event:
             if t - p.last_event_t >= cfg.quiet_reset_s:  # a new episode: uniform priors

@@ -18,6 +18,8 @@ at rest whatever those are, so ``f_th`` keeps its meaning when the rate or windo
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -122,3 +124,52 @@ class LoadForceChangeDetector:
     def is_event(self, change: float) -> bool:
         """Algorithm 1, line 14 (NaN, a window not yet full, is never an event)."""
         return change > self.threshold
+
+
+DEFAULT_RAMP_WINDOW_S = 0.2
+DEFAULT_RAMP_THRESHOLD_N = 0.1
+
+
+class LoadRampDetector:
+    r"""Beyond the paper: a slow load change, which Eq. 6's 50 ms window misses.
+
+    The same half-window difference as Eq. 6, over a longer window of the load force in
+    newtons, against a threshold in newtons:
+
+    .. math::  \| \langle W^1 \rangle - \langle W^2 \rangle \| > f_{ramp}.
+
+    A load rising steadily at ``r`` N/s moves the half means by ``r * window_s / 2``: at the
+    default 0.2 s and 0.1 N, 1 N/s. Eq. 6 at 50 ms sees such a ramp as the halves' distance
+    of ``r * 0.03 s`` against the rest noise, and in simulation a 2.4 N pull rising over
+    0.6 s gave it three event frames, at the start; the episode then ended 0.3 s later, with
+    the pull still rising (docs/design.md, "A slow pull").
+
+    Args:
+        window_s: the window (s).
+        threshold_N: ``f_ramp``, the distance of the half means (N).
+    """
+
+    def __init__(
+        self,
+        window_s: float = DEFAULT_RAMP_WINDOW_S,
+        threshold_N: float = DEFAULT_RAMP_THRESHOLD_N,
+    ) -> None:
+        if not threshold_N > 0.0:
+            raise ValueError("the ramp threshold must be positive")
+        self.threshold_N = float(threshold_N)
+        self.window = TimeWindow(window_s, (3,))
+        self._half_span_s = 0.5 * self.window.duration_s
+
+    def reset(self) -> None:
+        self.window.clear()
+
+    def update(self, t_s: float, load_N: NDArray[np.float64]) -> bool:
+        """Push one load sample (newtons); whether the load is ramping. False until the
+        window spans half its length, and on a NaN."""
+        window = self.window
+        window.push(t_s, load_N)
+        if len(window) < 2 or window.span_s() < self._half_span_s:
+            return False
+        older, newer, h = window.half_sums()
+        d0, d1, d2 = ((older - newer) * (1.0 / h)).tolist()
+        return math.sqrt(d0 * d0 + d1 * d1 + d2 * d2) > self.threshold_N
