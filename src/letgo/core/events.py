@@ -171,5 +171,6 @@ class LoadRampDetector:
         if len(window) < 2 or window.span_s() < self._half_span_s:
             return False
         older, newer, h = window.half_sums()
-        d0, d1, d2 = ((older - newer) * (1.0 / h)).tolist()
-        return math.sqrt(d0 * d0 + d1 * d1 + d2 * d2) > self.threshold_N
+        (o0, o1, o2), (n0, n1, n2) = older.tolist(), newer.tolist()  # floats: see update above
+        d0, d1, d2 = o0 - n0, o1 - n1, o2 - n2
+        return math.sqrt(d0 * d0 + d1 * d1 + d2 * d2) > self.threshold_N * h
