@@ -26,6 +26,13 @@ def test_bench_sim_json(capsys: pytest.CaptureFixture[str]) -> None:
     # the simulation ran slower than real time; the speed is `letgo bench --sim`'s business.
     assert math.isfinite(result["sim_realtime_factor"]) and result["sim_realtime_factor"] > 0
     print(f"sim_realtime_factor {result['sim_realtime_factor']:.1f}")
+    # The core's step in the loop: every handover frame timed, the episodes classified.
+    assert result["core_steps"] > 2000 and 0.1 < result["core_classified_fraction"] < 0.9
+    assert (
+        0 < result["core_step_us_p50"] <= result["core_step_us_p99"] <= result["core_step_us_max"]
+    )
+    p50, p99 = result["core_step_us_p50"], result["core_step_us_p99"]
+    print(f"core step p50 {p50:.0f} us, p99 {p99:.0f} us")
 
 
 def test_simulate_writes_results_and_refuses_bad_files(tmp_path: Path) -> None:

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from typing import Any
@@ -495,6 +496,7 @@ def run_trial(
     on_frame: Callable[[StepResult], None] | None = None,
     frame_hook: Callable[[HandoverSim, float], None] | None = None,
     recorder: Sink | None = None,
+    step_latencies_ns: list[int] | None = None,
 ) -> TrialResult:
     """Simulate one handover with the core in the loop (see the module docstring).
 
@@ -503,7 +505,8 @@ def run_trial(
     phase times and the grasp's hold efforts as metadata, so the recording can be replayed
     through the core exactly as it ran. ``recorder`` is any :class:`letgo.io.sinks.Sink`: a
     :class:`~letgo.io.recording.RecordingWriter`, a live view, or a :class:`~letgo.io.sinks.Tee` of
-    both."""
+    both. ``step_latencies_ns``, if given, receives the wall time of each handover
+    ``HandoverController.step`` (``letgo bench --sim``)."""
     sim = HandoverSim(trial, seed, sim_config)
     cfg = sim.config
     arming = Arming(trial, controller_config)
@@ -602,7 +605,10 @@ def run_trial(
             continue
         last_frame_t = t
         arming.before_step(ctl, t)
+        t0_ns = time.perf_counter_ns()
         r = ctl.step(frame)
+        if step_latencies_ns is not None:
+            step_latencies_ns.append(time.perf_counter_ns() - t0_ns)
         if r.fault is not None and not raised:
             raised.append({"kind": r.fault.kind.name.lower(), "t_s": t})
         last_efforts, released_now = r.efforts_Nm, r.released
