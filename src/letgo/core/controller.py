@@ -38,6 +38,8 @@ from letgo.core.calibration import Calibration, CalibrationError, SensorRest
 from letgo.core.classifier import GaussianDirectionClassifier, RecursiveBayes
 from letgo.core.control import EffortController, effort_limits_vector, grasp_wrench
 from letgo.core.events import (
+    DEFAULT_RAMP_THRESHOLD_N,
+    DEFAULT_RAMP_WINDOW_S,
     DEFAULT_WINDOW_S,
     LoadForceChangeDetector,
     LoadRampDetector,
@@ -339,8 +341,8 @@ class ControllerConfig:
     covariance_regularization: float = 0.1
     release_lock_directions: tuple[str, ...] = ("front", "up", "down", "relax")
     release_lock_after_s: float | None = 0.15
-    ramp_event_window_s: float | None = 0.2
-    ramp_event_N: float = 0.1
+    ramp_event_window_s: float | None = DEFAULT_RAMP_WINDOW_S
+    ramp_event_N: float = DEFAULT_RAMP_THRESHOLD_N
     training_relax_class: bool = True
     impact_rate_N_per_s: float | None = 200.0
     impact_grip_gain: float = 1.5
@@ -418,8 +420,8 @@ class ControllerConfig:
         """This configuration with the feature pipeline ``model`` was trained with (its
         feature set, its force estimator, and when the model records them, when it was
         classified and what opened its episodes): a model's features mean nothing under
-        another pipeline. Everything else
-        is kept, the hand's force models (``force_model_path``) too."""
+        another pipeline. Everything else is kept, the hand's force models
+        (``force_model_path``) too."""
         names = tuple(model.feature_names)
         feature_set = next((k for k, v in FEATURE_SETS.items() if v == names), None)
         if feature_set is None:

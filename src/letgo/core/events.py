@@ -171,6 +171,7 @@ class LoadRampDetector:
         if len(window) < 2 or window.span_s() < self._half_span_s:
             return False
         older, newer, h = window.half_sums()
-        (o0, o1, o2), (n0, n1, n2) = older.tolist(), newer.tolist()  # floats: see update above
+        # On Python floats, as in LoadForceChangeDetector.update: |d| / h > f_ramp, unscaled.
+        (o0, o1, o2), (n0, n1, n2) = older.tolist(), newer.tolist()
         d0, d1, d2 = o0 - n0, o1 - n1, o2 - n2
         return math.sqrt(d0 * d0 + d1 * d1 + d2 * d2) > self.threshold_N * h

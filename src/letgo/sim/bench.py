@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 
 from letgo.core.controller import ControllerConfig
+from letgo.sim.campaign import trial_seeds
 from letgo.sim.handover import run_trial
 from letgo.sim.scenario import parse_scenario
 from letgo.sim.training import train_model, training_scenario
@@ -45,11 +46,11 @@ def bench_sim(seed: int = 0) -> dict[str, Any]:
     simulated = 0.6 + 0.5 + 5.0 + result.series["t"][-1] + 0.01
     model = train_model(training_scenario(seed=seed, trials_per_class=1))
     config = ControllerConfig().for_model(model)
-    pulls = parse_scenario({"seed": seed, "trials": _PULLS}).trials
+    pulls = parse_scenario({"seed": seed, "trials": _PULLS})
     latencies_ns: list[int] = []
     classified = 0
-    for i, pull in enumerate(pulls):
-        r = run_trial(pull, i, seed + i, model, config, step_latencies_ns=latencies_ns)
+    for i, (pull, s) in enumerate(zip(pulls.trials, trial_seeds(pulls), strict=True)):
+        r = run_trial(pull, i, s, model, config, step_latencies_ns=latencies_ns)
         classified += sum(r.series["classified"])
     us = np.array(latencies_ns) / 1e3
     return {
