@@ -15,7 +15,12 @@ from letgo.analysis.synthetic import synthetic_config, train_synthetic_model
 from letgo.core.calibration import Calibration
 from letgo.core.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
 from letgo.core.controller import ControllerConfig, HandoverController, release_rule
-from letgo.core.features import FEATURE_NAMES, FEATURE_SETS, LOAD_FEATURE_NAMES
+from letgo.core.features import (
+    FEATURE_NAMES,
+    FEATURE_SETS,
+    LOAD_FEATURE_NAMES,
+    LOAD_MOTION_FEATURE_NAMES,
+)
 from letgo.core.release import ReleaseRule
 from letgo.sim.training import pull_direction
 
@@ -51,7 +56,8 @@ def controller(model, tare, calib, **changes) -> HandoverController:
 def test_defaults_are_the_documented_choices_and_paper_restores_the_paper() -> None:
     cfg, paper = ControllerConfig(), ControllerConfig.paper()
     got = (cfg.force_estimator, cfg.feature_set, cfg.classify_on, cfg.release_min_event_frames)
-    assert got == ("learnt", "load", "episode", 0) and cfg.force_model_path is None
+    assert got == ("learnt", "load_motion", "episode", 0) and cfg.force_model_path is None
+    assert cfg.release_lock_off_target
     paper_got = (paper.force_estimator, paper.feature_set, paper.classify_on)
     assert paper_got == ("eq5", "angles", "events") and paper.release_min_event_frames == 1
     assert ControllerConfig.paper_like().force_estimator == "eq5"
@@ -70,10 +76,12 @@ def test_defaults_are_the_documented_choices_and_paper_restores_the_paper() -> N
 
 def test_load_features_are_the_base_frame_load_change_and_its_rate(trained) -> None:
     model, tare, calib = trained
-    assert model.feature_names == LOAD_FEATURE_NAMES
+    assert model.feature_names == LOAD_MOTION_FEATURE_NAMES
+    assert model.feature_names[:3] + model.feature_names[6:9] == LOAD_FEATURE_NAMES
     ctl = controller(model, tare, calib, t_th_s=10.0)  # never releases: forces stay visible
     cal = ctl.calibration
     assert cal is not None and cal.feature_noise_covs["load"].shape == (3, 3)
+    assert cal.feature_noise_covs["load_motion"].shape == (6, 6)
     # At rest the features are near zero; in a back pull the state's position part is the
     # window-mean change of the scaled load force sum_j s_j ^B f_j from rest.
     rest = [ctl.step(f) for f in grasp_frames(6.0 + DT, 1.0, np.random.default_rng(4))]
@@ -85,7 +93,9 @@ def test_load_features_are_the_base_frame_load_change_and_its_rate(trained) -> N
     )
     np.testing.assert_allclose(pull[-1].features[:3], expected, atol=0.05)
     assert np.abs(expected).max() > 0.5  # the pull is well above that tolerance
-    assert np.abs(pull[-1].features[3:]).max() < 0.5  # held: the rate has settled
+    assert np.abs(pull[-1].features[6:9]).max() < 0.5  # held: the rate has settled
+    # The synthetic hand does not move: its grasp centre stays where it was calibrated.
+    assert np.abs(pull[-1].features[[3, 4, 5, 9, 10, 11]]).max() < 0.05
 
 
 def test_back_pull_releases_others_do_not(trained) -> None:
@@ -213,7 +223,7 @@ def test_pooled_covariances_are_shared() -> None:
 
 def test_config_follows_the_model(trained) -> None:
     model, _, _ = trained
-    assert ControllerConfig.paper().for_model(model).feature_set == "load"
+    assert ControllerConfig.paper().for_model(model).feature_set == "load_motion"
     paper_model = GaussianDirectionClassifier(DEFAULT_CLASSES).fit(
         np.random.default_rng(1).normal(size=(60, 12)), [c for c in DEFAULT_CLASSES] * 12
     )
@@ -238,7 +248,7 @@ def test_config_follows_the_model(trained) -> None:
     }
     cfg = ControllerConfig(ramp_event_window_s=None).for_model(learnt)
     assert (cfg.ramp_event_window_s, cfg.ramp_event_N) == (0.3, 0.2)
-    assert set(FEATURE_SETS) == {"angles", "load"}
+    assert set(FEATURE_SETS) == {"angles", "load", "load_motion"}
     assert FEATURE_SETS["angles"] == FEATURE_NAMES
     with pytest.raises(ValueError, match="feature set"):
         HandoverController(model=paper_model)  # default load config, angle model

@@ -92,6 +92,9 @@ class Calibration:
             calibration in the base frame. ``ControllerConfig.max_contact_opposition_deg``.
         scaled_to_newtons: whether ``force_scale`` came from known hold efforts (Eq. 1), so
             that scaled estimates are in newtons.
+        grasp_centre_B_m: ``(3,)`` the mean of the three fingertip origins over the
+            calibration (base frame, m, from the joint angles): the rest of the
+            ``load_motion`` feature set's grasp motion. NaN in records from before it.
     """
 
     sensor_rest: SensorRest
@@ -109,6 +112,7 @@ class Calibration:
     scaled_to_newtons: bool = False
     feature_noise_covs: dict[str, NDArray[np.float64]] = field(default_factory=dict)
     contact_opposition_deg: float = math.nan
+    grasp_centre_B_m: NDArray[np.float64] = field(default_factory=lambda: np.full(3, math.nan))
 
     def to_dict(self) -> dict[str, Any]:
         out: dict[str, Any] = {"sensor_rest": self.sensor_rest.to_dict()}
@@ -129,6 +133,8 @@ class Calibration:
         out["scaled_to_newtons"] = self.scaled_to_newtons
         if math.isfinite(self.contact_opposition_deg):
             out["contact_opposition_deg"] = self.contact_opposition_deg
+        if np.isfinite(self.grasp_centre_B_m).all():
+            out["grasp_centre_B_m"] = np.asarray(self.grasp_centre_B_m).tolist()
         out["feature_noise_covs"] = {
             k: np.asarray(v).tolist() for k, v in self.feature_noise_covs.items()
         }
@@ -152,6 +158,9 @@ class Calibration:
                 n_frames=int(d["n_frames"]),
                 scaled_to_newtons=bool(d.get("scaled_to_newtons", False)),
                 contact_opposition_deg=float(d.get("contact_opposition_deg", math.nan)),
+                grasp_centre_B_m=np.asarray(
+                    d.get("grasp_centre_B_m", [math.nan] * 3), float
+                ).reshape(3),
                 feature_noise_covs={
                     str(k): np.asarray(v, float)
                     for k, v in dict(d.get("feature_noise_covs", {})).items()

@@ -195,14 +195,22 @@ class ControllerConfig:
             pinch that opposes"). Such a grasp holds, and is never handed over: regrasp. None
             disables; a calibration that did not measure it (NaN, an older record) passes.
         feature_set: which features the classifier sees (:data:`letgo.core.features.FEATURE_SETS`):
-            ``"load"`` (the default), beyond the paper, the base-frame load force in newtons
-            relative to rest and its rate, which does not depend on the object's shape (the
-            receiver's pull, with the learnt forces); ``"angles"``, the paper's (per-finger
-            force-direction deviations, Sect. 2.4). A model must have been trained with the
-            same set.
-        load_kalman_process_psd: ``q`` of the constant-velocity filter of the ``load`` set
-            (N^2/s^3).
-        load_feature_noise_floor_N: floor on the standard deviation of that filter's ``R``.
+            ``"load_motion"`` (the default), beyond the paper, the ``load`` set with the grasp
+            centre's displacement from its calibrated position (mm, from the joint angles)
+            and its rate; ``"load"``, the base-frame load force in newtons relative to rest
+            and its rate, which does not depend on the object's shape (the receiver's pull,
+            with the learnt forces); ``"angles"``, the paper's (per-finger force-direction
+            deviations, Sect. 2.4). A model must have been trained with the same set. Why the
+            motion: the effort law yields to a pull, so the fingertips move with the object,
+            and how they move does not depend on the force sensing, which misses most of a
+            heavy object's shear (a down pull read as backward). On exploration draw 70:
+            107 of 160 backward pulls released and 2 false releases with ``load``, 108 and 0
+            with ``load_motion`` (docs/design.md, "The grasp's motion").
+        load_kalman_process_psd: ``q`` of the constant-velocity filter of the ``load`` and
+            ``load_motion`` sets (N^2/s^3; mm^2/s^3 for the motion).
+        load_feature_noise_floor_N: floor on the standard deviation of that filter's ``R``
+            for the load.
+        grasp_motion_noise_floor_mm: the same floor for the grasp centre (``load_motion``).
         classify_on: when the posterior is updated (Eq. 7-8) and the release rule runs.
             ``"events"``: the paper's, only on frames whose load-force change exceeds ``f_th``
             (Algorithm 1, line 14). ``"episode"``, beyond the paper: on every frame of an
@@ -246,6 +254,15 @@ class ControllerConfig:
             fingers and the direction swung to ``back``; both were released. A lock at
             ``t_th`` let them through; at 0.15 s it held them, for 3 of 204 pulls and 2 of 60
             Sect. 3.3 sequences no longer released on the tuning protocol (docs/design.md).
+        release_lock_off_target: beyond the paper, a frame of ``release_lock_directions``
+            locks only while the measured pull would not pass the gates as ``h*``: weaker
+            than ``min_pull_N`` or farther than ``release_max_angle_deg`` from it. A
+            backward pull whose rise the classifier read as ``up`` or ``down`` for 0.15 s,
+            while the load already moved backward, was locked and never handed over, and in
+            sequences the final pull fell into the episode an earlier perturbation had
+            locked. On exploration draw 70 with ``load_motion``: 111 of 160 released instead
+            of 108, no false release either way. False: every such frame locks. Needs the
+            gates' pull (a calibration in newtons); without it every frame locks.
         ramp_event_window_s, ramp_event_N: beyond the paper, a slow load change is a
             load-force change too (:class:`letgo.core.events.LoadRampDetector`): the load in
             newtons whose half-window means over ``ramp_event_window_s`` lie more than
@@ -332,15 +349,17 @@ class ControllerConfig:
     release_max_angle_deg: float | None = 40.0
     release_needs_contact: bool = True
     max_contact_opposition_deg: float | None = 50.0
-    feature_set: str = "load"
+    feature_set: str = "load_motion"
     load_kalman_process_psd: float = 200.0
     load_feature_noise_floor_N: float = 0.005
+    grasp_motion_noise_floor_mm: float = 0.01
     classify_on: str = "episode"
     release_min_event_frames: int = 0
     covariance_pooling: float = 1.0
     covariance_regularization: float = 0.1
     release_lock_directions: tuple[str, ...] = ("front", "up", "down", "relax")
     release_lock_after_s: float | None = 0.15
+    release_lock_off_target: bool = True
     ramp_event_window_s: float | None = DEFAULT_RAMP_WINDOW_S
     ramp_event_N: float = DEFAULT_RAMP_THRESHOLD_N
     training_relax_class: bool = True
@@ -524,6 +543,7 @@ class StepResult:
     release_input: str | None = None
     release_event: bool = False
     new_episode: bool = False
+    release_lockable: bool = True
 
 
 def _inverse_scale(force_scale: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -549,6 +569,8 @@ class _Pipeline:
     posterior: NDArray[np.float64] | None = None
     direction: str | None = None
     hold_jacobians: tuple[NDArray[np.float64], ...] = field(default_factory=tuple)
+    # The rest of the load features: the scaled load (N), with load_motion also the grasp
+    # centre (mm).
     rest_scaled_load: NDArray[np.float64] = field(default_factory=lambda: np.zeros(3))
     load_N: NDArray[np.float64] | None = None  # load force in newtons, this frame
     prev_load_N: NDArray[np.float64] | None = None
@@ -754,12 +776,19 @@ class HandoverController:
             scale = np.linalg.norm(ref_B, axis=1) / np.linalg.norm(est_B, axis=1)
         # R of the "load" feature set: the window-mean scaled load at rest.
         lwin = TimeWindow(cfg.window_s, (3,))
-        loads = []
-        for ti, fi in zip(t, f_B, strict=True):
+        cwin = TimeWindow(cfg.window_s, (3,))
+        loads, centres = [], []
+        for ti, fi, (_, _, kin_i) in zip(t, f_B, forces, strict=True):
             lwin.push(float(ti), scale @ fi)
             loads.append(lwin.mean())
+            cwin.push(float(ti), 1000.0 * kin_i.base_p_tip_m.mean(axis=0))
+            centres.append(cwin.mean())
         R_load = np.cov(np.array(loads), rowvar=False) + np.eye(3) * (
             cfg.load_feature_noise_floor_N**2
+        )
+        centres_mm = np.array(centres)
+        R_motion = np.cov(np.hstack([np.array(loads), centres_mm]), rowvar=False) + np.diag(
+            [cfg.load_feature_noise_floor_N**2] * 3 + [cfg.grasp_motion_noise_floor_mm**2] * 3
         )
         self.calibration = Calibration(
             contact_opposition_deg=self._opposition_deg(frames, forces),
@@ -777,7 +806,8 @@ class HandoverController:
             duration_s=float(t[-1] - t[0]),
             n_frames=len(frames),
             scaled_to_newtons=hold_efforts_Nm is not None,
-            feature_noise_covs={"load": R_load},
+            feature_noise_covs={"load": R_load, "load_motion": R_motion},
+            grasp_centre_B_m=centres_mm.mean(axis=0) / 1000.0,
         )
         self._hold_jacobians = forces[-1][2].jacobians
         self._squeeze = FollowingSqueeze.from_reference(ref_B, kin0.base_p_tip_m)
@@ -823,6 +853,13 @@ class HandoverController:
         if self.calibration is None:
             raise NotCalibratedError("calibrate() before reset()")
         cfg, cal = self.config, self.calibration
+        if cfg.feature_set == "load_motion" and not (
+            np.isfinite(cal.grasp_centre_B_m).all() and "load_motion" in cal.feature_noise_covs
+        ):
+            raise CalibrationError(
+                "this calibration record predates the load_motion feature set (no grasp "
+                "centre): calibrate() again"
+            )
         self._p = _Pipeline(
             detector=LoadForceChangeDetector(
                 cal.load_change_cov_N2, cfg.load_change_threshold, cfg.window_s
@@ -838,8 +875,16 @@ class HandoverController:
             ),
             release=release_rule(self.config, None if self.model is None else self.model.classes),
             hold_jacobians=self._hold_jacobians,
-            rest_scaled_load=cal.force_scale @ cal.estimated_force_B_N,
-            load_feature_window=TimeWindow(cfg.window_s, (3,)),
+            rest_scaled_load=(
+                np.concatenate(
+                    [cal.force_scale @ cal.estimated_force_B_N, 1000.0 * cal.grasp_centre_B_m]
+                )
+                if cfg.feature_set == "load_motion"
+                else cal.force_scale @ cal.estimated_force_B_N
+            ),
+            load_feature_window=TimeWindow(
+                cfg.window_s, (6,) if cfg.feature_set == "load_motion" else (3,)
+            ),
             ramp=(
                 LoadRampDetector(cfg.ramp_event_window_s, cfg.ramp_event_N)
                 if cfg.ramp_event_window_s is not None and cal.scaled_to_newtons
@@ -854,7 +899,7 @@ class HandoverController:
         assert cal is not None
         if cfg.feature_set == "angles":
             return ConstantVelocityKalmanFilter(cal.feature_noise_cov_rad2, cfg.kalman_process_psd)
-        R = cal.feature_noise_covs.get("load")
+        R = cal.feature_noise_covs.get(cfg.feature_set)
         if R is None:  # a calibration record from before this feature set
             R = np.eye(3) * cfg.load_feature_noise_floor_N**2
         return ConstantVelocityKalmanFilter(R, cfg.load_kalman_process_psd)
@@ -989,7 +1034,7 @@ class HandoverController:
         load = f_B.sum(axis=0)
         change = p.detector.update(t, load)  # lines 4-5
 
-        load_features = cfg.feature_set == "load"
+        load_features = cfg.feature_set in ("load", "load_motion")
         gate = cfg.min_pull_N > 0.0 and cal.scaled_to_newtons
         reflex = cfg.impact_rate_N_per_s is not None and cal.scaled_to_newtons
         if gate or reflex or load_features or p.ramp is not None:
@@ -1004,7 +1049,11 @@ class HandoverController:
             p.kalman.predict(t - p.last_t)  # line 12
         if load_features:  # beyond the paper: ControllerConfig.feature_set
             assert p.load_feature_window is not None and p.load_N is not None
-            p.load_feature_window.push(t, p.load_N)
+            if cfg.feature_set == "load_motion":
+                centre_mm = 1000.0 * kin.base_p_tip_m.mean(axis=0)
+                p.load_feature_window.push(t, np.concatenate([p.load_N, centre_mm]))
+            else:
+                p.load_feature_window.push(t, p.load_N)
             p.kalman.update((p.load_feature_window.mean() - p.rest_scaled_load).tolist(), False)
         else:
             p.feature_window.push(t, f_E)  # line 3
@@ -1027,6 +1076,7 @@ class HandoverController:
             ramping = p.ramp.update(t, p.load_N)  # type: ignore[arg-type]
             event = event or ramping
         new_episode, rule_in, rule_event = False, None, False  # what the release rule got
+        lockable = True
         if event:
             if t - p.last_event_t >= cfg.quiet_reset_s:  # a new episode: uniform priors
                 if p.bayes is not None:
@@ -1086,8 +1136,18 @@ class HandoverController:
                 if held_back or not self.validator.defer_release:
                     rule_in = STRUCK if struck else RETURNING if held_back else p.direction
                     rule_event = event
+                    lockable = not (
+                        cfg.release_lock_off_target
+                        and gate
+                        and p.pull_N >= cfg.min_pull_N
+                        and p.pull_cos >= self._min_pull_cos
+                    )
                     p.release.update(  # lines 17-21
-                        t, rule_in, event, p.bayes.log_posterior if self._sequential else None
+                        t,
+                        rule_in,
+                        event,
+                        p.bayes.log_posterior if self._sequential else None,
+                        lockable,
                     )
         if p.release.released:
             efforts = -cfg.release_opening_scale * self.effort_controller.efforts(
@@ -1108,5 +1168,5 @@ class HandoverController:
         return StepResult(
             t, f_E, f_B, load, change, event, X, p.posterior, p.direction, efforts,
             p.release.released, p.release.release_time_s, None, p.pull_N, classify, p.pull_B_N,
-            p.pull_cos, touching, struck, rule_in, rule_event, new_episode,
+            p.pull_cos, touching, struck, rule_in, rule_event, new_episode, lockable,
         )  # fmt: skip

@@ -50,9 +50,19 @@ LOAD_FEATURE_NAMES: tuple[str, ...] = (
 (newtons, each finger's estimate scaled by ``Calibration.force_scale``) minus its calibrated
 resting value, and its rate (N/s)."""
 
+LOAD_MOTION_FEATURE_NAMES: tuple[str, ...] = (
+    "load_x", "load_y", "load_z", "grasp_x", "grasp_y", "grasp_z",
+    "dload_x", "dload_y", "dload_z", "dgrasp_x", "dgrasp_y", "dgrasp_z",
+)  # fmt: skip
+"""Layout of the 12-dimensional *load_motion* feature vector (beyond the paper, see
+:data:`FEATURE_SETS`): the ``load`` set's load force (N) and the grasp centre's displacement
+from its calibrated position (the mean of the three fingertip origins, base frame, mm), and
+their rates."""
+
 FEATURE_SETS: dict[str, tuple[str, ...]] = {
     "angles": FEATURE_NAMES,
     "load": LOAD_FEATURE_NAMES,
+    "load_motion": LOAD_MOTION_FEATURE_NAMES,
 }
 """The feature sets a controller can compute (``ControllerConfig.feature_set``).
 

@@ -43,14 +43,16 @@ STRUCK = "<struck>"
 at once (module docstring)."""
 
 
-def _locks(rule: ReleaseRule | SequentialReleaseRule, direction: str, dwell_s: float) -> bool:
+def _locks(
+    rule: ReleaseRule | SequentialReleaseRule, direction: str, dwell_s: float, lockable: bool = True
+) -> bool:
     """Whether ``direction``, the MAP class for ``dwell_s`` so far, locks the episode:
     :data:`STRUCK` at once, a ``lock_on`` direction after ``lock_after_s`` (default
     ``t_th_s``)."""
     if direction == STRUCK:
         return True
     after = rule.t_th_s if rule.lock_after_s is None else rule.lock_after_s
-    return direction in rule.lock_on and dwell_s >= after - _TIME_TOL_S
+    return lockable and direction in rule.lock_on and dwell_s >= after - _TIME_TOL_S
 
 
 @dataclass
@@ -101,6 +103,7 @@ class ReleaseRule:
         direction: str,
         event: bool = True,
         log_posterior: Sequence[float] | None = None,
+        lockable: bool = True,
     ) -> bool:
         """Lines 16-21 on a classified frame with MAP direction ``direction``; returns
         released.
@@ -120,7 +123,7 @@ class ReleaseRule:
         self.event_frames += event
         dwell = t_s - self.t_star_s
         held = dwell >= self.t_th_s - _TIME_TOL_S
-        if _locks(self, direction, dwell):
+        if _locks(self, direction, dwell, lockable):
             self.locked = True
         if (
             not self.locked
@@ -198,13 +201,14 @@ class SequentialReleaseRule:
         direction: str,
         event: bool = True,
         log_posterior: Sequence[float] | None = None,
+        lockable: bool = True,
     ) -> bool:
         """One classified frame: its gated MAP direction and the posterior's logarithm."""
         if self.released:
             return True
         if direction != self.direction or self.t_star_s is None:
             self.direction, self.t_star_s = direction, t_s
-        if _locks(self, direction, t_s - self.t_star_s):
+        if _locks(self, direction, t_s - self.t_star_s, lockable):
             self.locked = True
         if direction != self.target or log_posterior is None:
             self.evidence = 0.0
