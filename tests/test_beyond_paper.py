@@ -12,7 +12,7 @@ import pytest
 from conftest import grasp_frames, perturbation_frames
 from letgo.analysis.evaluation import DecisionSequence, first_consistent, release_time
 from letgo.analysis.synthetic import synthetic_config, train_synthetic_model
-from letgo.core.calibration import Calibration
+from letgo.core.calibration import Calibration, CalibrationError
 from letgo.core.classifier import DEFAULT_CLASSES, GaussianDirectionClassifier
 from letgo.core.controller import ControllerConfig, HandoverController, release_rule
 from letgo.core.features import (
@@ -255,16 +255,26 @@ def test_config_follows_the_model(trained) -> None:
 
 
 def test_load_features_hold_on_faults_and_roundtrip() -> None:
-    feature_set = "load"
     cfg = synthetic_config()
     model, tare, calib = train_synthetic_model(2, 3, cfg)
     ctl = HandoverController(model=model, config=cfg)
     ctl.tare(tare)
     cal = ctl.calibrate(calib)
     again = Calibration.from_dict(cal.to_dict())
-    np.testing.assert_allclose(
-        again.feature_noise_covs[feature_set], cal.feature_noise_covs[feature_set]
-    )
+    for feature_set in ("load", "load_motion"):
+        np.testing.assert_allclose(
+            again.feature_noise_covs[feature_set], cal.feature_noise_covs[feature_set]
+        )
+    np.testing.assert_allclose(again.grasp_centre_B_m, cal.grasp_centre_B_m)
+    assert np.isfinite(cal.grasp_centre_B_m).all()
+    # A record from before the grasp motion: refused by load_motion, clearly, not NaN features.
+    old = cal.to_dict()
+    old.pop("grasp_centre_B_m")
+    older = Calibration.from_dict(old)
+    assert np.isnan(older.grasp_centre_B_m).all()
+    with pytest.raises(CalibrationError, match="load_motion"):
+        ctl.load_calibration(older, calib[-1].joint_positions_rad)
+    ctl.load_calibration(cal, calib[-1].joint_positions_rad)
     frames = perturbation_frames(6.0 + DT, "back", np.random.default_rng(9))
     for f in frames[:10]:
         ctl.step(f)
@@ -383,6 +393,12 @@ def test_a_shorter_lock_dwell_locks_an_up_pull_held_for_less_than_t_th() -> None
     assert release_time(seq) is None
     # t_th: up never held long enough to lock
     assert release_time(seq, release_lock_after_s=None) == pytest.approx(0.45)
+    # The controller's release_lockable, replayed offline: up frames on which the measured
+    # pull already passed the gates as back do not lock (release_lock_off_target).
+    seq.release_lockable = np.array([d != "up" for _, d in short])
+    assert release_time(seq) == pytest.approx(0.45)
+    seq.release_lockable = np.ones(len(short), bool)
+    assert release_time(seq) is None
     for bad in (-0.1, math.nan):
         with pytest.raises(ValueError, match="lock_after_s"):
             ReleaseRule("back", 0.25, lock_on=("up",), lock_after_s=bad)

@@ -233,3 +233,24 @@ def test_a_slow_pull_is_classified_until_it_stops_rising() -> None:
         covered[name] = sum(frames) / len(frames)
         print(f"{name}: {covered[name]:.0%} of the rising frames classified")
     assert covered["ramp"] > 0.95 and covered["eq6"] < 0.6
+
+
+def test_the_grasp_moves_with_the_pull_whatever_the_force_sensing() -> None:
+    """The ``load_motion`` features' grasp motion (``ControllerConfig.feature_set``): the
+    effort law yields to a pull, so the grasp centre (from the joint angles) moves one way
+    under a back pull and another under a down pull on a heavy cube, whose down pull the
+    learnt forces read partly as backward (docs/design.md, "The grasp's motion")."""
+    moved = {}
+    for direction in ("back", "down"):
+        sc = scenario([trial("cube", pull(direction, 3.0, rise=0.5), mass=0.3)])
+        (seed,) = trial_seeds(sc)
+        r = run_trial(sc.trials[0], 0, seed, None, ControllerConfig())
+        top = [s.features[3:6] for s in r.steps if 1.5 <= s.timestamp_s <= 1.7]
+        moved[direction] = sum(top) / len(top)  # mm, base frame
+        print(direction, "grasp centre moved", moved[direction].round(2), "mm")
+    back, down = moved["back"], moved["down"]
+    # +z_B is back, +x_B down (docs/frames.md): a back pull moves the grasp back and up,
+    # a down pull down and forward (the fingers' arcs); 0.3 and 3.7 mm along those axes.
+    assert back[2] > 0.15 and back[0] < 0.0 and down[0] > 1.0 and down[2] < 0.0
+    cos = float(back @ down) / float((back @ back) ** 0.5 * (down @ down) ** 0.5)
+    assert cos < 0.0  # the two pulls move the grasp apart, not alike

@@ -509,9 +509,10 @@ class StepResult:
         struck: whether the grip reflex is active (an impact less than ``impact_hold_s``
             ago, ``ControllerConfig.impact_rate_N_per_s``); it locks the episode against a
             release (``letgo.core.release.STRUCK``).
-        release_input, release_event, new_episode: what this frame did to the release rule:
-            whether it started a new episode (``new_episode()``), and the direction and event
-            flag ``update()`` was called with (None: not called). The offline evaluation feeds
+        release_input, release_event, new_episode, release_lockable: what this frame did to
+            the release rule: whether it started a new episode (``new_episode()``), and the
+            direction, event flag and ``lockable`` ``update()`` was called with (None: not
+            called). The offline evaluation feeds
             exactly these to a rule from :func:`release_rule` (``letgo.analysis.evaluation``), so
             live and offline share every gate, lock and rule.
         release_time_s: timestamp of the release, or None.

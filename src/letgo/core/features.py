@@ -77,6 +77,15 @@ FEATURE_SETS: dict[str, tuple[str, ...]] = {
   simulated cylinder and octagonal prism as ``relax`` or not at all (docs/design.md), while
   the mean direction of the load change during a back or front pull's rise differed between
   the three objects by at most about 15 degrees.
+* ``load_motion`` — beyond the paper, the default: the ``load`` set with the grasp centre's
+  displacement from its calibrated position (the mean of the three fingertip origins from the
+  joint angles, base frame, mm), and its rate. Why: the fingers are effort-controlled, so they
+  yield to a pull and move with the object, and that motion does not depend on the force
+  sensing. The learnt forces miss most of a heavy object's shear, which made down pulls on
+  heavy objects read as backward; the fingertips move the other way in a down pull (about
+  ``(+5, +1, -3)`` mm for a 1.5 N one on a 0.26 kg cube, ``+x_B`` down) than in a back pull
+  (``(-3, 0, +2)`` mm for 2.7 N, ``+z_B`` back). The motion is the hand's compliance, not a
+  force: it is read together with the load, never instead of it.
 A third set, ``fingers`` (each finger's base-frame force change over its resting length, with
 training augmented by random contact rotations), was letgo's default on Eq. 5's forces until
 the learnt forces' ``load`` set handed over 2.4 times as many pulls at the same false releases

@@ -23,6 +23,10 @@ Choices (see ``docs/design.md``):
   direction must hold to lock, shorter than ``t_th`` by default in the controller
   (``ControllerConfig.release_lock_after_s``): two more up pulls that swung to ``back`` had
   been ``up`` for 0.18 and 0.24 s.
+* Beyond the paper, ``lockable``: the controller says per frame whether a ``lock_on``
+  direction may lock on it (``ControllerConfig.release_lock_off_target``: not while the
+  measured pull would pass its gates as ``target``). A backward pull whose rise the
+  classifier read as ``up`` for 0.15 s, while the load already moved backward, was locked.
 * Beyond the paper, :data:`STRUCK`: the controller passes it instead of the MAP direction
   while its grip reflex is active, and it locks the episode at once. A bump can leave the
   object settled in the fingers at an offset that a classifier can read as a weak pull; in
@@ -112,8 +116,10 @@ class ReleaseRule:
         those; with ``ControllerConfig.classify_on="episode"`` the frames in between are
         classified too). The release needs ``min_event_frames`` of them since ``t*``: a bump
         is over in a few frames and the grasp can settle at an offset that looks like a pull,
-        which a dwell on the frames after it would take for one. ``log_posterior`` is not
-        used (the signature of :class:`SequentialReleaseRule`)."""
+        which a dwell on the frames after it would take for one. ``lockable``: whether a
+        ``lock_on`` direction may lock on this frame (module docstring; :data:`STRUCK`
+        always locks). ``log_posterior`` is not used (the signature of
+        :class:`SequentialReleaseRule`)."""
         if self.released:
             return True
         if direction != self.direction or self.t_star_s is None:
@@ -203,7 +209,8 @@ class SequentialReleaseRule:
         log_posterior: Sequence[float] | None = None,
         lockable: bool = True,
     ) -> bool:
-        """One classified frame: its gated MAP direction and the posterior's logarithm."""
+        """One classified frame: its gated MAP direction, the posterior's logarithm and
+        whether a lock direction may lock on it (as :meth:`ReleaseRule.update`)."""
         if self.released:
             return True
         if direction != self.direction or self.t_star_s is None:
