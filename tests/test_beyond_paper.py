@@ -57,7 +57,6 @@ def test_defaults_are_the_documented_choices_and_paper_restores_the_paper() -> N
     cfg, paper = ControllerConfig(), ControllerConfig.paper()
     got = (cfg.force_estimator, cfg.feature_set, cfg.classify_on, cfg.release_min_event_frames)
     assert got == ("learnt", "load_motion", "episode", 0) and cfg.force_model_path is None
-    assert cfg.release_lock_off_target
     paper_got = (paper.force_estimator, paper.feature_set, paper.classify_on)
     assert paper_got == ("eq5", "angles", "events") and paper.release_min_event_frames == 1
     assert ControllerConfig.paper_like().force_estimator == "eq5"
@@ -393,12 +392,6 @@ def test_a_shorter_lock_dwell_locks_an_up_pull_held_for_less_than_t_th() -> None
     assert release_time(seq) is None
     # t_th: up never held long enough to lock
     assert release_time(seq, release_lock_after_s=None) == pytest.approx(0.45)
-    # The controller's release_lockable, replayed offline: up frames on which the measured
-    # pull already passed the gates as back do not lock (release_lock_off_target).
-    seq.release_lockable = np.array([d != "up" for _, d in short])
-    assert release_time(seq) == pytest.approx(0.45)
-    seq.release_lockable = np.ones(len(short), bool)
-    assert release_time(seq) is None
     for bad in (-0.1, math.nan):
         with pytest.raises(ValueError, match="lock_after_s"):
             ReleaseRule("back", 0.25, lock_on=("up",), lock_after_s=bad)

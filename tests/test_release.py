@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from letgo.core.release import STRUCK, ReleaseRule
+from letgo.core.release import ReleaseRule
 
 
 def test_fires_at_t_star_plus_t_th_and_not_one_frame_before() -> None:
@@ -60,19 +60,3 @@ def test_t_th_zero_is_a_single_estimate() -> None:
     assert ReleaseRule("back", 0.0).update(3.0, "back")
     with pytest.raises(ValueError):
         ReleaseRule("back", -0.1)
-
-
-def test_a_lock_direction_locks_only_on_lockable_frames() -> None:
-    """``lockable`` (``ControllerConfig.release_lock_off_target``): an ``up`` held past the
-    lock's dwell locks the episode only on frames the controller marks lockable; a pull
-    whose rise read ``up`` while its load moved backward is released after it."""
-    for lockable, released in ((True, False), (False, True)):
-        rule = ReleaseRule("back", 0.25, lock_on=("up",), lock_after_s=0.15)
-        for k in range(21):  # 0.2 s of up
-            rule.update(k * 0.01, "up", lockable=lockable)
-        assert rule.locked is lockable
-        got = [rule.update(0.21 + k * 0.01, "back") for k in range(30)]
-        assert any(got) is released
-    rule = ReleaseRule("back", 0.25, lock_on=("up",), lock_after_s=0.15)
-    rule.update(0.0, STRUCK, lockable=False)  # the grip reflex locks whatever the pull
-    assert rule.locked

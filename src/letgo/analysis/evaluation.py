@@ -73,8 +73,6 @@ class DecisionSequence:
     """Per frame, the event flag of that update (``StepResult.release_event``)."""
     new_episode: NDArray[np.bool_] | None = None
     """Per frame, whether the controller started a new episode (``StepResult.new_episode``)."""
-    release_lockable: NDArray[np.bool_] | None = None
-    """Per frame, whether that update could lock (``StepResult.release_lockable``); None: all."""
     armed_from_s: float = -math.inf
     """When the handover was armed (after an approach): the controller, restarted then with
     its handover configuration, fed the armed rule only the frames from then on."""
@@ -147,19 +145,16 @@ def release_time(seq: DecisionSequence, **changes: Any) -> float | None:
     config = replace(seq.config, **changes)
     rule = release_rule(config, seq.classes)
     sequential = isinstance(rule, SequentialReleaseRule)
-    lockable = (
-        np.ones(len(seq.t_s), dtype=bool) if seq.release_lockable is None else seq.release_lockable
-    )
-    for t, new, given, ev, lp, can_lock in zip(
+    for t, new, given, ev, lp in zip(
         seq.t_s, seq.new_episode, seq.release_input, seq.release_event, seq.log_posterior,
-        lockable, strict=True,
+        strict=True,
     ):  # fmt: skip
         if t < seq.armed_from_s - 1e-9:  # before the arming: the idle rule, not this one
             continue
         if new:
             rule.new_episode()
         if given is not None and rule.update(
-            float(t), given, bool(ev), lp.tolist() if sequential else None, bool(can_lock)
+            float(t), given, bool(ev), lp.tolist() if sequential else None
         ):
             return float(t)
     return None

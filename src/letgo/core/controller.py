@@ -254,15 +254,6 @@ class ControllerConfig:
             fingers and the direction swung to ``back``; both were released. A lock at
             ``t_th`` let them through; at 0.15 s it held them, for 3 of 204 pulls and 2 of 60
             Sect. 3.3 sequences no longer released on the tuning protocol (docs/design.md).
-        release_lock_off_target: beyond the paper, a frame of ``release_lock_directions``
-            locks only while the measured pull would not pass the gates as ``h*``: weaker
-            than ``min_pull_N`` or farther than ``release_max_angle_deg`` from it. A
-            backward pull whose rise the classifier read as ``up`` or ``down`` for 0.15 s,
-            while the load already moved backward, was locked and never handed over, and in
-            sequences the final pull fell into the episode an earlier perturbation had
-            locked. On exploration draw 70 with ``load_motion``: 111 of 160 released instead
-            of 108, no false release either way. False: every such frame locks. Needs the
-            gates' pull (a calibration in newtons); without it every frame locks.
         ramp_event_window_s, ramp_event_N: beyond the paper, a slow load change is a
             load-force change too (:class:`letgo.core.events.LoadRampDetector`): the load in
             newtons whose half-window means over ``ramp_event_window_s`` lie more than
@@ -359,7 +350,6 @@ class ControllerConfig:
     covariance_regularization: float = 0.1
     release_lock_directions: tuple[str, ...] = ("front", "up", "down", "relax")
     release_lock_after_s: float | None = 0.15
-    release_lock_off_target: bool = True
     ramp_event_window_s: float | None = DEFAULT_RAMP_WINDOW_S
     ramp_event_N: float = DEFAULT_RAMP_THRESHOLD_N
     training_relax_class: bool = True
@@ -509,10 +499,9 @@ class StepResult:
         struck: whether the grip reflex is active (an impact less than ``impact_hold_s``
             ago, ``ControllerConfig.impact_rate_N_per_s``); it locks the episode against a
             release (``letgo.core.release.STRUCK``).
-        release_input, release_event, new_episode, release_lockable: what this frame did to
-            the release rule: whether it started a new episode (``new_episode()``), and the
-            direction, event flag and ``lockable`` ``update()`` was called with (None: not
-            called). The offline evaluation feeds
+        release_input, release_event, new_episode: what this frame did to the release rule:
+            whether it started a new episode (``new_episode()``), and the direction and event
+            flag ``update()`` was called with (None: not called). The offline evaluation feeds
             exactly these to a rule from :func:`release_rule` (``letgo.analysis.evaluation``), so
             live and offline share every gate, lock and rule.
         release_time_s: timestamp of the release, or None.
@@ -544,7 +533,6 @@ class StepResult:
     release_input: str | None = None
     release_event: bool = False
     new_episode: bool = False
-    release_lockable: bool = True
 
 
 def _inverse_scale(force_scale: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -1077,7 +1065,6 @@ class HandoverController:
             ramping = p.ramp.update(t, p.load_N)  # type: ignore[arg-type]
             event = event or ramping
         new_episode, rule_in, rule_event = False, None, False  # what the release rule got
-        lockable = True
         if event:
             if t - p.last_event_t >= cfg.quiet_reset_s:  # a new episode: uniform priors
                 if p.bayes is not None:
@@ -1137,18 +1124,8 @@ class HandoverController:
                 if held_back or not self.validator.defer_release:
                     rule_in = STRUCK if struck else RETURNING if held_back else p.direction
                     rule_event = event
-                    lockable = not (
-                        cfg.release_lock_off_target
-                        and gate
-                        and p.pull_N >= cfg.min_pull_N
-                        and p.pull_cos >= self._min_pull_cos
-                    )
                     p.release.update(  # lines 17-21
-                        t,
-                        rule_in,
-                        event,
-                        p.bayes.log_posterior if self._sequential else None,
-                        lockable,
+                        t, rule_in, event, p.bayes.log_posterior if self._sequential else None
                     )
         if p.release.released:
             efforts = -cfg.release_opening_scale * self.effort_controller.efforts(
@@ -1169,5 +1146,5 @@ class HandoverController:
         return StepResult(
             t, f_E, f_B, load, change, event, X, p.posterior, p.direction, efforts,
             p.release.released, p.release.release_time_s, None, p.pull_N, classify, p.pull_B_N,
-            p.pull_cos, touching, struck, rule_in, rule_event, new_episode, lockable,
+            p.pull_cos, touching, struck, rule_in, rule_event, new_episode,
         )  # fmt: skip

@@ -23,10 +23,6 @@ Choices (see ``docs/design.md``):
   direction must hold to lock, shorter than ``t_th`` by default in the controller
   (``ControllerConfig.release_lock_after_s``): two more up pulls that swung to ``back`` had
   been ``up`` for 0.18 and 0.24 s.
-* Beyond the paper, ``lockable``: the controller says per frame whether a ``lock_on``
-  direction may lock on it (``ControllerConfig.release_lock_off_target``: not while the
-  measured pull would pass its gates as ``target``). A backward pull whose rise the
-  classifier read as ``up`` for 0.15 s, while the load already moved backward, was locked.
 * Beyond the paper, :data:`STRUCK`: the controller passes it instead of the MAP direction
   while its grip reflex is active, and it locks the episode at once. A bump can leave the
   object settled in the fingers at an offset that a classifier can read as a weak pull; in
@@ -47,16 +43,14 @@ STRUCK = "<struck>"
 at once (module docstring)."""
 
 
-def _locks(
-    rule: ReleaseRule | SequentialReleaseRule, direction: str, dwell_s: float, lockable: bool = True
-) -> bool:
+def _locks(rule: ReleaseRule | SequentialReleaseRule, direction: str, dwell_s: float) -> bool:
     """Whether ``direction``, the MAP class for ``dwell_s`` so far, locks the episode:
     :data:`STRUCK` at once, a ``lock_on`` direction after ``lock_after_s`` (default
     ``t_th_s``)."""
     if direction == STRUCK:
         return True
     after = rule.t_th_s if rule.lock_after_s is None else rule.lock_after_s
-    return lockable and direction in rule.lock_on and dwell_s >= after - _TIME_TOL_S
+    return direction in rule.lock_on and dwell_s >= after - _TIME_TOL_S
 
 
 @dataclass
@@ -107,7 +101,6 @@ class ReleaseRule:
         direction: str,
         event: bool = True,
         log_posterior: Sequence[float] | None = None,
-        lockable: bool = True,
     ) -> bool:
         """Lines 16-21 on a classified frame with MAP direction ``direction``; returns
         released.
@@ -116,10 +109,8 @@ class ReleaseRule:
         those; with ``ControllerConfig.classify_on="episode"`` the frames in between are
         classified too). The release needs ``min_event_frames`` of them since ``t*``: a bump
         is over in a few frames and the grasp can settle at an offset that looks like a pull,
-        which a dwell on the frames after it would take for one. ``lockable``: whether a
-        ``lock_on`` direction may lock on this frame (module docstring; :data:`STRUCK`
-        always locks). ``log_posterior`` is not used (the signature of
-        :class:`SequentialReleaseRule`)."""
+        which a dwell on the frames after it would take for one. ``log_posterior`` is not
+        used (the signature of :class:`SequentialReleaseRule`)."""
         if self.released:
             return True
         if direction != self.direction or self.t_star_s is None:
@@ -129,7 +120,7 @@ class ReleaseRule:
         self.event_frames += event
         dwell = t_s - self.t_star_s
         held = dwell >= self.t_th_s - _TIME_TOL_S
-        if _locks(self, direction, dwell, lockable):
+        if _locks(self, direction, dwell):
             self.locked = True
         if (
             not self.locked
@@ -207,15 +198,13 @@ class SequentialReleaseRule:
         direction: str,
         event: bool = True,
         log_posterior: Sequence[float] | None = None,
-        lockable: bool = True,
     ) -> bool:
-        """One classified frame: its gated MAP direction, the posterior's logarithm and
-        whether a lock direction may lock on it (as :meth:`ReleaseRule.update`)."""
+        """One classified frame: its gated MAP direction and the posterior's logarithm."""
         if self.released:
             return True
         if direction != self.direction or self.t_star_s is None:
             self.direction, self.t_star_s = direction, t_s
-        if _locks(self, direction, t_s - self.t_star_s, lockable):
+        if _locks(self, direction, t_s - self.t_star_s):
             self.locked = True
         if direction != self.target or log_posterior is None:
             self.evidence = 0.0

@@ -165,7 +165,6 @@ def decision_fields(r: StepResult) -> dict[str, Any]:
         "release_input": r.release_input,
         "release_event": r.release_event,
         "new_episode": r.new_episode,
-        "release_lockable": r.release_lockable,
     }
 
 
@@ -572,7 +571,7 @@ def run_trial(
         k: [] for k in ("t", "force_E_N", "true_force_N", "load_change", "event", "posterior",
                         "direction", "pull_N", "object_pos_m", "efforts_Nm", "classified",
                         "pull_cos", "in_contact", "struck", "release_input", "release_event",
-                        "new_episode", "release_lockable")
+                        "new_episode")
     }  # fmt: skip
     steps: list[StepResult] = []
     release_t: float | None = None

@@ -262,6 +262,5 @@ def decision_sequence(
         release_input=list(s["release_input"]),
         release_event=np.asarray(s["release_event"], dtype=bool),
         new_episode=np.asarray(s["new_episode"], dtype=bool),
-        release_lockable=np.asarray(s["release_lockable"], dtype=bool),
         armed_from_s=armed_from_s(trial),
     )
