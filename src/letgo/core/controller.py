@@ -842,7 +842,9 @@ class HandoverController:
         if self.calibration is None:
             raise NotCalibratedError("calibrate() before reset()")
         cfg, cal = self.config, self.calibration
-        if cfg.feature_set == "load_motion" and not (
+        motion = cfg.feature_set == "load_motion"
+        rest_load_N = cal.force_scale @ cal.estimated_force_B_N
+        if motion and not (
             np.isfinite(cal.grasp_centre_B_m).all() and "load_motion" in cal.feature_noise_covs
         ):
             raise CalibrationError(
@@ -865,15 +867,11 @@ class HandoverController:
             release=release_rule(self.config, None if self.model is None else self.model.classes),
             hold_jacobians=self._hold_jacobians,
             rest_scaled_load=(
-                np.concatenate(
-                    [cal.force_scale @ cal.estimated_force_B_N, 1000.0 * cal.grasp_centre_B_m]
-                )
-                if cfg.feature_set == "load_motion"
-                else cal.force_scale @ cal.estimated_force_B_N
+                np.concatenate([rest_load_N, 1000.0 * cal.grasp_centre_B_m])
+                if motion
+                else rest_load_N
             ),
-            load_feature_window=TimeWindow(
-                cfg.window_s, (6,) if cfg.feature_set == "load_motion" else (3,)
-            ),
+            load_feature_window=TimeWindow(cfg.window_s, (6,) if motion else (3,)),
             ramp=(
                 LoadRampDetector(cfg.ramp_event_window_s, cfg.ramp_event_N)
                 if cfg.ramp_event_window_s is not None and cal.scaled_to_newtons
