@@ -264,6 +264,12 @@ class ControllerConfig:
             of 98, the same 2 false releases, offline accuracy 86.7 % instead of 72.5 %
             (docs/design.md, "A slow pull"). None disables (the paper's method). Needs a
             calibration with hold efforts; without them it is off.
+        arm_rest_s: beyond the paper, :meth:`HandoverController.arm` measures the rest of the
+            ``load`` and ``load_motion`` features again over this long (s) where the handover
+            begins: a robot that carried the object there has turned its weight in the base
+            frame. 0.1 s: ten frames at 100 Hz (the load's noise is a few mN), and the
+            protocol's receivers take hold at least 0.5 s after the arm stops. None keeps the
+            calibration's rest (the paper's method).
         training_relax_class: beyond the paper, train a sixth class ``relax`` on the frames
             of a pull's ramp-down (:data:`letgo.sim.training.RELAX`); the paper's five events
             have none (:meth:`paper`).
@@ -352,6 +358,7 @@ class ControllerConfig:
     release_lock_after_s: float | None = 0.15
     ramp_event_window_s: float | None = DEFAULT_RAMP_WINDOW_S
     ramp_event_N: float = DEFAULT_RAMP_THRESHOLD_N
+    arm_rest_s: float | None = 0.1
     training_relax_class: bool = True
     impact_rate_N_per_s: float | None = 200.0
     impact_grip_gain: float = 1.5
@@ -398,6 +405,7 @@ class ControllerConfig:
             "impact_rate_N_per_s": None,
             "squeeze_follows_tips": False,
             "ramp_event_window_s": None,
+            "arm_rest_s": None,
         }
         return cls(**{**base, **changes})
 
@@ -469,6 +477,8 @@ class ControllerConfig:
             0.0 <= self.max_contact_opposition_deg <= 180.0
         ):
             raise ValueError("max_contact_opposition_deg must be None or within 0-180 degrees")
+        if self.arm_rest_s is not None and not self.arm_rest_s > 0.0:
+            raise ValueError("arm_rest_s must be positive or None")
 
 
 @dataclass(slots=True)  # not frozen: a frozen __init__ costs microseconds the loop lacks
@@ -545,6 +555,28 @@ def _inverse_scale(force_scale: NDArray[np.float64]) -> NDArray[np.float64]:
 
 
 @dataclass
+class _RestMeasure:
+    """The mean of the load features' samples over ``duration_s`` from the first one
+    (:meth:`HandoverController.arm`)."""
+
+    duration_s: float
+    t0_s: float | None = None
+    total: NDArray[np.float64] | None = None
+    n: int = 0
+
+    def add(self, t_s: float, sample: NDArray[np.float64]) -> NDArray[np.float64] | None:
+        """Add one sample; the mean once ``duration_s`` has passed since the first, else
+        None."""
+        if self.t0_s is None:
+            self.t0_s = t_s
+        self.total = sample.copy() if self.total is None else self.total + sample
+        self.n += 1
+        if t_s - self.t0_s < self.duration_s - 1e-9:
+            return None
+        return self.total / self.n
+
+
+@dataclass
 class _Pipeline:
     """Per-handover state, rebuilt by ``reset``."""
 
@@ -561,6 +593,7 @@ class _Pipeline:
     # The rest of the load features: the scaled load (N), with load_motion also the grasp
     # centre (mm).
     rest_scaled_load: NDArray[np.float64] = field(default_factory=lambda: np.zeros(3))
+    resting: _RestMeasure | None = None  # arm(): the rest being measured again at the pose
     load_N: NDArray[np.float64] | None = None  # load force in newtons, this frame
     prev_load_N: NDArray[np.float64] | None = None
     episode_load_N: NDArray[np.float64] | None = None  # load just before the episode began
@@ -891,13 +924,39 @@ class HandoverController:
             R = np.eye(3) * cfg.load_feature_noise_floor_N**2
         return ConstantVelocityKalmanFilter(R, cfg.load_kalman_process_psd)
 
-    def clear_fault(self) -> None:
-        """Re-arm after a fault: windows and filter restart (their data may be stale); the
-        posterior and the release clock restart too. Calibration is kept."""
-        released = self._p.release.released if self._p else False
-        release_time = self._p.release.release_time_s if self._p else None
+    def arm(self) -> None:
+        """A handover begins here, at the pose where the person takes the object:
+        :meth:`reset`, and beyond the paper, with the ``load`` and ``load_motion`` features,
+        their rest is measured again as the mean over the first ``ControllerConfig.
+        arm_rest_s`` of frames, during which nothing is classified and nothing released.
+
+        The calibration's rest is the load (and grasp centre) where the hand calibrated. A
+        robot that carries the object to the person turns the hand on the way, and with it
+        the object's weight in the base frame: a turn by ``phi`` moves a weight ``W`` by
+        ``2 W sin(phi / 2)``, 2.5 N for 0.3 kg turned by 50 degrees, more than a 2 N pull,
+        and the features would read that offset as a pull. The pull is what changes after
+        the arm stops. A receiver already pulling as the handover arms has part of the pull
+        taken into the rest: it then takes more pulling, never less. With ``arm_rest_s =
+        None``, or the paper's angle features, this is :meth:`reset`."""
         self.reset()
         assert self._p is not None
+        cfg = self.config
+        if cfg.arm_rest_s is not None and cfg.feature_set in ("load", "load_motion"):
+            self._p.resting = _RestMeasure(cfg.arm_rest_s)
+
+    def clear_fault(self) -> None:
+        """Re-arm after a fault: windows and filter restart (their data may be stale); the
+        posterior and the release clock restart too. Calibration is kept, and so is the rest
+        :meth:`arm` measured (one still being measured starts again)."""
+        released = self._p.release.released if self._p else False
+        release_time = self._p.release.release_time_s if self._p else None
+        before = self._p
+        self.reset()
+        assert self._p is not None
+        if before is not None and before.resting is not None:
+            self._p.resting = _RestMeasure(before.resting.duration_s)
+        elif before is not None:
+            self._p.rest_scaled_load = before.rest_scaled_load
         if released:  # a release is never undone by clearing a fault
             self._p.release.released = True
             self._p.release.release_time_s = release_time
@@ -1038,10 +1097,12 @@ class HandoverController:
             assert p.load_feature_window is not None and p.load_N is not None
             if cfg.feature_set == "load_motion":
                 centre_mm = 1000.0 * kin.base_p_tip_m.mean(axis=0)
-                p.load_feature_window.push(t, np.concatenate([p.load_N, centre_mm]))
+                sample = np.concatenate([p.load_N, centre_mm])
             else:
-                p.load_feature_window.push(t, p.load_N)
-            p.kalman.update((p.load_feature_window.mean() - p.rest_scaled_load).tolist(), False)
+                sample = p.load_N
+            p.load_feature_window.push(t, sample)
+            if p.resting is None:  # arm(): no features before the rest at this pose is known
+                p.kalman.update((p.load_feature_window.mean() - p.rest_scaled_load).tolist(), False)
         else:
             p.feature_window.push(t, f_E)  # line 3
             # Per-finger quantities on Python floats from here: for 3 fingers and 6 angles,
@@ -1062,6 +1123,12 @@ class HandoverController:
         if p.ramp is not None:  # beyond the paper: a slow change is a load change too
             ramping = p.ramp.update(t, p.load_N)  # type: ignore[arg-type]
             event = event or ramping
+        if p.resting is not None:  # arm(): the rest is the mean of a quiet spell: an event
+            # (the grasp still settling, or a pull already) starts the measure again.
+            if event:
+                p.resting = _RestMeasure(p.resting.duration_s)
+            elif (rest := p.resting.add(t, sample)) is not None:
+                p.rest_scaled_load, p.resting = rest, None
         new_episode, rule_in, rule_event = False, None, False  # what the release rule got
         if event:
             if t - p.last_event_t >= cfg.quiet_reset_s:  # a new episode: uniform priors
@@ -1072,9 +1139,10 @@ class HandoverController:
                 p.episode_load_N = p.prev_load_N if p.prev_load_N is not None else p.load_N
             p.last_event_t = t
         # Line 14, or beyond the paper every frame of an episode (ControllerConfig.classify_on).
-        classify = event or (
-            cfg.classify_on == "episode" and t - p.last_event_t < cfg.quiet_reset_s - 1e-9
-        )
+        classify = (
+            event
+            or (cfg.classify_on == "episode" and t - p.last_event_t < cfg.quiet_reset_s - 1e-9)
+        ) and p.resting is None  # no decision before the rest is known
         touching = True
         min_sq = cfg.min_contact_force_N**2
         for fx, fy, fz in f_E.tolist():

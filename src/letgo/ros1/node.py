@@ -382,7 +382,7 @@ class HandoverNode:
         self.ctl.config = dataclasses.replace(
             self._idle_config, release_direction=direction, t_th_s=t_th
         )
-        self.ctl.reset()  # a new handover: fresh windows, uniform priors, release clock
+        self.ctl.arm()  # a new handover here: fresh windows, priors, clock; the rest at this pose
         self._set_state(State.HANDOVER)
         self._rospy.loginfo("letgo: handover armed: %s after %.3f s", direction, t_th)
 

@@ -455,7 +455,8 @@ class Arming:
     """The handover armed only once the arm has stopped, as the ROS node arms a goal: until
     then the controller holds with ``t_th = inf`` (it never releases); at the first frame from
     :func:`armed_from_s` on it takes the handover's configuration and restarts
-    (``HandoverController.reset``: fresh windows and filter, uniform priors, release clock)."""
+    (``HandoverController.arm``: fresh windows and filter, uniform priors, release clock, and
+    the load features' rest measured again where the arm stopped)."""
 
     def __init__(self, trial: Trial, config: ControllerConfig | None) -> None:
         self.config = config or ControllerConfig()
@@ -469,7 +470,7 @@ class Arming:
     def before_step(self, ctl: HandoverController, t_s: float) -> None:
         if ctl.config is not self.config and t_s >= self.at_s - 1e-9:
             ctl.config = self.config
-            ctl.reset()
+            ctl.arm()
 
 
 def simulated_controller(
