@@ -51,3 +51,36 @@ def test_nothing_releases_before_the_stop_and_the_pull_after_it_is_handed_over()
     assert early.release_time is None or early.release_time >= 0.9
     r = run_trial(sc.trials[0], 0, 4, model, ControllerConfig().for_model(model))
     assert not r.dropped and r.taken and r.release_time > 2.0
+
+
+def test_the_handover_takes_its_rest_where_the_arm_stopped() -> None:
+    """A 30 degree turn moves a 0.2 kg cube's weight by ``2 W sin(15 deg)``, 1.0 N, in the
+    base frame. Against the calibration's rest the features read that offset; from where
+    the arm stopped (HandoverController.arm) they do not, and the backward pull after it is
+    handed over."""
+    from letgo.core.classifier import GaussianDirectionClassifier
+    from letgo.core.controller import ControllerConfig
+    from letgo.sim.handover import run_trial
+
+    mass_kg, turn_deg = 0.2, 30.0
+    approach = {"duration": 1.0, "displacement": [0.2, 0.0, 0.0], "turn_deg": [0, turn_deg, 0]}
+    pull = {"kind": "pull", "direction": "back", "magnitude": 3.0, "onset": 2.2,
+            "duration": 1.5, "rise": 0.4}  # fmt: skip
+    sc = parse_scenario({"seed": 7, "trials": [{
+        "label": "approach", "object": {"shape": "cube", "mass": mass_kg},
+        "approach": approach, "perturbations": [pull]}]})  # fmt: skip
+    model = GaussianDirectionClassifier.load(RESULTS_MODEL)
+    offsets = {}
+    for rest in (0.1, None):
+        cfg = ControllerConfig(arm_rest_s=rest).for_model(model)
+        steps: list = []
+        r = run_trial(sc.trials[0], 0, 7, model, cfg, on_frame=steps.append)
+        before = [s for s in steps if 1.6 <= s.timestamp_s < 2.2]
+        offsets[rest] = max(float(np.linalg.norm(s.features[:3])) for s in before)
+        if rest is not None:
+            assert not r.dropped and r.taken and r.release_time > 2.2
+            armed = [s for s in steps if 1.0 <= s.timestamp_s < 1.1]
+            assert not any(s.classified for s in armed)  # nothing decided before the rest
+    turned_N = 2 * mass_kg * 9.81 * math.sin(math.radians(turn_deg) / 2)
+    assert offsets[None] == pytest.approx(turned_N, rel=0.3)
+    assert offsets[0.1] < 0.2 * offsets[None]

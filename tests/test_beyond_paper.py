@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from conftest import grasp_frames, perturbation_frames
+from conftest import GRASP_FORCE_E, grasp_frames, perturbation_frames
 from letgo.analysis.evaluation import DecisionSequence, first_consistent, release_time
 from letgo.analysis.synthetic import synthetic_config, train_synthetic_model
 from letgo.core.calibration import Calibration, CalibrationError
@@ -66,6 +66,9 @@ def test_defaults_are_the_documented_choices_and_paper_restores_the_paper() -> N
         and ControllerConfig.paper_like().ramp_event_window_s is None
     )
     assert paper.covariance_pooling == 0.0
+    assert cfg.arm_rest_s == 0.1 and paper.arm_rest_s is None
+    with pytest.raises(ValueError, match="arm_rest_s"):
+        ControllerConfig(arm_rest_s=0.0)
     assert ControllerConfig.paper(t_th_s=0.15).t_th_s == 0.15
     with pytest.raises(ValueError, match="feature_set"):
         ControllerConfig(feature_set="colour")
@@ -520,3 +523,53 @@ def test_the_papers_method_as_the_paper_states_it_beside_the_paper_like_baseline
     ctl.tare(tare)
     ctl.calibrate(calib)
     assert (ctl._p.bayes.forgetting, ctl._p.bayes.floor) == (1.0, 0.0)
+
+
+def test_arm_measures_the_rest_again_from_a_quiet_spell(trained) -> None:
+    """A weight turned since calibration (a steady offset of the fingertip forces) is no
+    pull once the handover is armed there: HandoverController.arm()."""
+    from letgo.analysis.synthetic import PUSH_E, make_frame
+
+    model, tare, calib = trained
+    rng = np.random.default_rng(5)
+    t0 = calib[-1].timestamp_s + DT
+    offset = GRASP_FORCE_E + 0.8 * PUSH_E["back"]  # the grasp's forces, turned
+
+    def run(arm: bool, **changes) -> list:
+        ctl = controller(model, tare, calib, t_th_s=10.0, **changes)
+        ctl.arm() if arm else ctl.reset()
+        out = [ctl.step(make_frame(t0 + k * DT, offset, rng=rng)) for k in range(60)]
+        return ctl, out
+
+    _, calibrated = run(arm=False)
+    ctl, armed = run(arm=True)
+    load_N = [np.linalg.norm(s.features[:3]) for s in (calibrated[-1], armed[-1])]
+    assert load_N[0] > 0.3 and load_N[1] < 0.05 * load_N[0]  # the offset read, then not
+    assert not any(s.classified for s in armed[:10])  # nothing decided before the rest
+    # A fault cleared keeps the rest arm() measured.
+    ctl.clear_fault()
+    later = [ctl.step(make_frame(t0 + (60 + k) * DT, offset, rng=rng)) for k in range(10)]
+    assert np.linalg.norm(later[-1].features[:3]) < 0.05 * load_N[0]
+    # Without arm_rest_s (the paper's way) arm() is reset().
+    _, kept = run(arm=True, arm_rest_s=None)
+    assert np.linalg.norm(kept[-1].features[:3]) == pytest.approx(load_N[0], rel=0.2)
+
+
+def test_arm_waits_for_the_load_to_settle_before_it_takes_the_rest(trained) -> None:
+    """An event while the rest is measured (the grasp still settling, or a pull already)
+    starts the measure again: nothing is classified meanwhile, and the rest is where the
+    load settled, not where it was when the handover armed."""
+    from letgo.analysis.synthetic import PUSH_E, make_frame
+
+    model, tare, calib = trained
+    rng = np.random.default_rng(6)
+    t0 = calib[-1].timestamp_s + DT
+    ctl = controller(model, tare, calib, t_th_s=10.0)
+    ctl.arm()
+    settling = perturbation_frames(t0, "back", rng, rise_s=0.4, hold_s=0.0)
+    out = [ctl.step(f) for f in settling]
+    assert any(s.event for s in out) and not any(s.classified for s in out)
+    settled = GRASP_FORCE_E + PUSH_E["back"]
+    t1 = settling[-1].timestamp_s + DT
+    out = [ctl.step(make_frame(t1 + k * DT, settled, rng=rng)) for k in range(40)]
+    assert np.linalg.norm(out[-1].features[:3]) < 0.05

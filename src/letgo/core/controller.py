@@ -1093,6 +1093,7 @@ class HandoverController:
         struck = t < p.impact_until_t
         if p.last_t is not None:
             p.kalman.predict(t - p.last_t)  # line 12
+        sample = None  # this frame's load features before their rest (load feature sets)
         if load_features:  # beyond the paper: ControllerConfig.feature_set
             assert p.load_feature_window is not None and p.load_N is not None
             if cfg.feature_set == "load_motion":
@@ -1125,6 +1126,7 @@ class HandoverController:
             event = event or ramping
         if p.resting is not None:  # arm(): the rest is the mean of a quiet spell: an event
             # (the grasp still settling, or a pull already) starts the measure again.
+            assert sample is not None  # arm() measures a rest only for load features
             if event:
                 p.resting = _RestMeasure(p.resting.duration_s)
             elif (rest := p.resting.add(t, sample)) is not None:
