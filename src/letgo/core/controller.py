@@ -265,9 +265,10 @@ class ControllerConfig:
             (docs/design.md, "A slow pull"). None disables (the paper's method). Needs a
             calibration with hold efforts; without them it is off.
         arm_rest_s: beyond the paper, :meth:`HandoverController.arm` measures the rest of the
-            ``load`` and ``load_motion`` features again over this long (s) where the handover
-            begins: a robot that carried the object there has turned its weight in the base
-            frame. 0.1 s: ten frames at 100 Hz (the load's noise is a few mN), and the
+            ``load`` and ``load_motion`` features again, over the first this long (s) without
+            a load-force change, where the handover begins: a robot that carried the object
+            there has turned its weight in the base frame (docs/design.md, "The rest where the
+            handover begins"). 0.1 s: ten frames at 100 Hz (the load's noise is a few mN), and the
             protocol's receivers take hold at least 0.5 s after the arm stops. None keeps the
             calibration's rest (the paper's method).
         training_relax_class: beyond the paper, train a sixth class ``relax`` on the frames
@@ -928,7 +929,9 @@ class HandoverController:
         """A handover begins here, at the pose where the person takes the object:
         :meth:`reset`, and beyond the paper, with the ``load`` and ``load_motion`` features,
         their rest is measured again as the mean over the first ``ControllerConfig.
-        arm_rest_s`` of frames, during which nothing is classified and nothing released.
+        arm_rest_s`` of frames without a load-force change (an event, Eq. 6 or a slow
+        change, starts the measure again: the grasp still settles after the arm stops), and
+        until then nothing is classified and nothing released.
 
         The calibration's rest is the load (and grasp centre) where the hand calibrated. A
         robot that carries the object to the person turns the hand on the way, and with it
