@@ -535,7 +535,7 @@ def test_arm_measures_the_rest_again_from_a_quiet_spell(trained) -> None:
     t0 = calib[-1].timestamp_s + DT
     offset = GRASP_FORCE_E + 0.8 * PUSH_E["back"]  # the grasp's forces, turned
 
-    def run(arm: bool, **changes) -> list:
+    def run(arm: bool, **changes) -> tuple[HandoverController, list]:
         ctl = controller(model, tare, calib, t_th_s=10.0, **changes)
         ctl.arm() if arm else ctl.reset()
         out = [ctl.step(make_frame(t0 + k * DT, offset, rng=rng)) for k in range(60)]

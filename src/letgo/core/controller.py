@@ -49,6 +49,7 @@ from letgo.core.events import (
 from letgo.core.faults import Fault, FaultKind, FingerScreen, FrameValidator
 from letgo.core.features import (
     FEATURE_SETS,
+    LOAD_FEATURE_SETS,
     ConstantVelocityKalmanFilter,
     _angle_deviation,
     angle_deviation,
@@ -944,7 +945,7 @@ class HandoverController:
         self.reset()
         assert self._p is not None
         cfg = self.config
-        if cfg.arm_rest_s is not None and cfg.feature_set in ("load", "load_motion"):
+        if cfg.arm_rest_s is not None and cfg.feature_set in LOAD_FEATURE_SETS:
             self._p.resting = _RestMeasure(cfg.arm_rest_s)
 
     def clear_fault(self) -> None:
@@ -1083,7 +1084,7 @@ class HandoverController:
         load = f_B.sum(axis=0)
         change = p.detector.update(t, load)  # lines 4-5
 
-        load_features = cfg.feature_set in ("load", "load_motion")
+        load_features = cfg.feature_set in LOAD_FEATURE_SETS
         gate = cfg.min_pull_N > 0.0 and cal.scaled_to_newtons
         reflex = cfg.impact_rate_N_per_s is not None and cal.scaled_to_newtons
         if gate or reflex or load_features or p.ramp is not None:

@@ -92,6 +92,10 @@ the learnt forces' ``load`` set handed over 2.4 times as many pulls at the same 
 (fresh seed 103); it was removed (docs/design.md).
 """
 
+LOAD_FEATURE_SETS: tuple[str, ...] = ("load", "load_motion")
+"""The feature sets read from the load in newtons, against a rest load (and grasp centre)
+that :meth:`letgo.core.controller.HandoverController.arm` can measure again."""
+
 
 def wrap_angle(a: NDArray[np.float64] | float) -> NDArray[np.float64]:
     """Wrap to ``[-pi, pi)``."""
