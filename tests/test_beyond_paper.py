@@ -573,3 +573,86 @@ def test_arm_waits_for_the_load_to_settle_before_it_takes_the_rest(trained) -> N
     t1 = settling[-1].timestamp_s + DT
     out = [ctl.step(make_frame(t1 + k * DT, settled, rng=rng)) for k in range(40)]
     assert np.linalg.norm(out[-1].features[:3]) < 0.05
+
+
+def _with_zeros(frame, finger: int, electrodes: list[int], high: bool = False):
+    """``frame`` with ``electrodes`` of ``finger`` at 0 counts (and its first at 4095)."""
+    el = frame.electrodes_counts.copy()
+    el[finger, electrodes] = 0.0
+    if high:
+        el[finger, 0] = 4095.0
+    return type(frame)(frame.timestamp_s, frame.pdc_counts, el, frame.joint_positions_rad)
+
+
+def test_an_overload_is_held_through_and_counts_towards_no_release(trained) -> None:
+    """``max_overload_s``: electrodes driven to 0 counts for a while (a hard press, as bumps
+    give the simulated thumb) raise no fault; the controller holds as on any frame, and the
+    frames count towards no release: a back pull whose dwell they fall into releases only
+    ``t_th`` after the last of them."""
+    model, tare, calib = trained
+    frames = perturbation_frames(6.0 + DT, "back", np.random.default_rng(31))
+    ref = controller(model, tare, calib)
+    clean = [ref.step(f) for f in frames]
+    k_rel = next(k for k, r in enumerate(clean) if r.released)
+    ctl = controller(model, tare, calib)
+    hit = range(k_rel - 3, k_rel + 1)  # the last frames of the dwell, the release's own too
+    results = []
+    for k, f in enumerate(frames):
+        results.append(ctl.step(_with_zeros(f, 0, [7, 9]) if k in hit else f))
+        assert ctl.validator.overloaded == (k in hit)
+    assert all(r.fault is None for r in results)
+    assert all(results[k].release_input == "<returning>" for k in hit if results[k].classified)
+    first = next(k for k, r in enumerate(results) if r.released)
+    t_last = frames[hit[-1]].timestamp_s
+    assert results[first].timestamp_s - t_last > 0.25 - 1e-9
+    # The efforts on an overloaded frame are Eq. 2's, as on any frame: the hand holds.
+    assert all(np.abs(results[k].efforts_Nm).sum() > 0 for k in hit)
+
+
+def test_an_electrode_stuck_at_the_rail_or_a_wider_saturation_is_a_fault(trained) -> None:
+    """An overload lasts at most ``max_overload_s``: an electrode that stays at 0 latches
+    ``SATURATED`` on the first frame beyond 0.5 s. Too many electrodes of a finger at 0, one
+    at 4095, or a PDC at a rail latch at once; so does any rail with the paper's method or in
+    the calibration's frames."""
+    from letgo.core.calibration import CalibrationError
+    from letgo.core.faults import FaultKind
+
+    model, tare, calib = trained
+    frames = perturbation_frames(6.0 + DT, "back", np.random.default_rng(31))
+    ctl = controller(model, tare, calib)
+    results = [ctl.step(_with_zeros(f, 1, [4])) for f in frames]
+    faulted = [k for k, r in enumerate(results) if r.fault is not None]
+    assert faulted and results[faulted[0]].fault.kind is FaultKind.SATURATED
+    span = results[faulted[0]].timestamp_s - results[0].timestamp_s
+    assert 0.5 < span <= 0.5 + 1.5 * DT and "500 ms" in results[faulted[0]].fault.message
+    assert not any(r.released for r in results)
+    for bad in (
+        _with_zeros(frames[8], 0, list(range(7))),  # 7 of 19: not a press
+        _with_zeros(frames[8], 0, [7], high=True),  # a channel at the top rail
+    ):
+        ctl = controller(model, tare, calib)
+        for f in frames[:8]:
+            ctl.step(f)
+        assert ctl.step(bad).fault.kind is FaultKind.SATURATED
+    ctl = controller(model, tare, calib)
+    for f in frames[:8]:
+        ctl.step(f)
+    pdc = frames[8].pdc_counts.copy()
+    pdc[2] = 0.0
+    f8 = _with_zeros(frames[8], 0, [7])
+    f8 = type(f8)(f8.timestamp_s, pdc, f8.electrodes_counts, f8.joint_positions_rad)
+    assert ctl.step(f8).fault.kind is FaultKind.SATURATED
+    paper = controller(model, tare, calib, max_overload_s=None)
+    for f in frames[:8]:
+        paper.step(f)
+    assert paper.step(_with_zeros(frames[8], 0, [7])).fault.kind is FaultKind.SATURATED
+    assert ControllerConfig.paper().max_overload_s is None
+    assert ControllerConfig().max_overload_s == 0.5
+    with pytest.raises(ValueError, match="max_overload_s"):
+        ControllerConfig(max_overload_s=0.0)
+    fresh = HandoverController(model=model, config=synthetic_config())
+    fresh.tare(tare)
+    bad_calib = list(calib)
+    bad_calib[100] = _with_zeros(calib[100], 0, [7])
+    with pytest.raises(CalibrationError, match="0 or 4095"):
+        fresh.calibrate(bad_calib)

@@ -289,6 +289,19 @@ class ControllerConfig:
             simulation the protocol's pulls changed the load by at most about 150 N/s between
             frames, its 3-10 N, 20 ms bumps by 130-800 N/s. None disables. Needs a
             calibration with hold efforts; without them it is off.
+        max_overload_s: beyond the paper, electrodes driven to 0 counts by a hard press are
+            an *overload* for up to this long (s), not a fault
+            (:class:`letgo.core.faults.FrameValidator`): the controller holds as on any
+            frame, and the frame counts towards no release (its clipped channels under-read
+            the press), so a release clock running restarts. At most 6 electrodes of a finger
+            at 0, none at 4095 and every PDC inside the rails; longer, it is a ``SATURATED``
+            fault (latched). In simulation the protocol's bumps (and an insisting receiver
+            letting go) drove 1-4 thumb electrodes to 0 in 109 of seed 117's 1,900 trials;
+            the fault then held 11 must-release trials of seed 118 for good, and its hold
+            lacks the grip reflex. A real Shadow hand's BioTACs read electrodes as low as 18
+            counts in contact. 0.5 s: on seed 117's 109 trials live, a 0.1 s limit still
+            latched 17 of them, 0.2 s none (docs/design.md, "An electrode at the rail").
+            None: any rail is a fault at once (the paper's method).
         impact_grip_gain, impact_hold_s: see ``impact_rate_N_per_s``. The raise is steep and
             short (2.5 times the squeeze, back to it within 0.15 s): the protocol's drops are
             down bumps beyond the grasp's friction, lost within 20 ms, and a longer fade kept
@@ -365,6 +378,7 @@ class ControllerConfig:
     impact_rate_N_per_s: float | None = 200.0
     impact_grip_gain: float = 1.5
     impact_hold_s: float = 0.15
+    max_overload_s: float | None = 0.5
     release_rule: str = "t_th"
     sequential_alpha: float = 1e-3
     sequential_dependence_frames: float = 5.0
@@ -408,6 +422,7 @@ class ControllerConfig:
             "squeeze_follows_tips": False,
             "ramp_event_window_s": None,
             "arm_rest_s": None,
+            "max_overload_s": None,
         }
         return cls(**{**base, **changes})
 
@@ -481,6 +496,8 @@ class ControllerConfig:
             raise ValueError("max_contact_opposition_deg must be None or within 0-180 degrees")
         if self.arm_rest_s is not None and not self.arm_rest_s > 0.0:
             raise ValueError("arm_rest_s must be positive or None")
+        if self.max_overload_s is not None and not self.max_overload_s > 0.0:
+            raise ValueError("max_overload_s must be positive or None")
 
 
 @dataclass(slots=True)  # not frozen: a frozen __init__ costs microseconds the loop lacks
@@ -668,7 +685,7 @@ class HandoverController:
             self.config.force_gain,
             effort_limits_vector(self.config.effort_limits_Nm),
         )
-        self.validator = self._validator(self.config.frozen_after_s)
+        self.validator = self._validator(self.config.frozen_after_s, self.config.max_overload_s)
         self.sensor_rest: SensorRest | None = None
         self.calibration: Calibration | None = None
         self.fault: Fault | None = None
@@ -679,19 +696,21 @@ class HandoverController:
         self._screen = FingerScreen()  # the healthy fingers of a fault hold
         self._hold_bad_joints: list[int] = []  # the joints the latched fault names
 
-    def _validator(self, frozen_after_s: float) -> FrameValidator:
+    def _validator(
+        self, frozen_after_s: float, max_overload_s: float | None = None
+    ) -> FrameValidator:
         c = self.config
         return FrameValidator(
             c.max_gap_s, frozen_after_s, self.kinematics.joint_ranges_rad,
             c.joint_range_margin_rad, c.max_joint_speed_rad_per_s, c.joint_jump_allowance_rad,
-            c.max_grasp_deviation_rad, c.max_joint_age_s, c.max_joint_step_rad,
+            c.max_grasp_deviation_rad, c.max_joint_age_s, c.max_joint_step_rad, max_overload_s,
         )  # fmt: skip
 
     # -- rest and calibration ----------------------------------------------------------------
     def _checked(self, frames: Sequence[SensorFrame], min_s: float, what: str) -> None:
         if len(frames) < 2:
             raise CalibrationError(f"{what} needs frames, got {len(frames)}")
-        validator = self._validator(math.inf)  # no grasp to compare with yet
+        validator = self._validator(math.inf)  # no grasp to compare with yet, no overload
         for fr in frames:
             fault = validator.check(fr)
             if fault is not None:
@@ -1186,6 +1205,7 @@ class HandoverController:
                     or (cfg.release_needs_contact and not touching)
                     or not cfg.grasp_opposes(cal.contact_opposition_deg)
                     or self.validator.suspect  # a fault not confirmed yet (frozen, stale)
+                    or self.validator.overloaded  # a channel at the rail under-reads
                 )
                 held_back = struck or weak
                 # A frame whose joint readings cannot be judged yet (a joint state that did not

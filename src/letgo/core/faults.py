@@ -64,7 +64,9 @@ class FrameValidator:
     """Stateful per-frame checks.
 
     * NaN or inf anywhere (timestamp, channels, joints);
-    * a BioTAC channel at the ADC rails (0 or 4095 counts): saturated or disconnected;
+    * a BioTAC channel at the ADC rails (0 or 4095 counts): saturated or disconnected; with
+      ``max_overload_s`` set, electrodes at 0 on a finger whose PDC and other channels read
+      are an *overload* for up to that long (:attr:`overloaded`), not a fault;
     * a finger whose 20 channels are bit-identical for ``frozen_after_s`` (a live BioTAC always
       shows a count or two of noise; a frozen driver repeats the last frame);
     * a timestamp that does not increase;
@@ -89,6 +91,11 @@ class FrameValidator:
         joint_range_margin_rad, max_joint_speed_rad_per_s, joint_jump_allowance_rad,
         max_grasp_deviation_rad, max_joint_age_s, max_joint_step_rad: the joint thresholds
             above (the values and their reasons: :class:`letgo.core.controller.ControllerConfig`).
+        max_overload_s: how long electrodes may sit at 0 counts as an overload (a press hard
+            enough to drive them to the rail) before it is a ``SATURATED`` fault; None: at
+            once. An overload has at most ``max_overload_electrodes`` electrodes of a finger
+            at 0, none at 4095, and every PDC strictly inside the rails: a disconnected or
+            dead BioTAC puts many channels at a rail, and a stuck electrode stays there.
     """
 
     def __init__(
@@ -102,6 +109,8 @@ class FrameValidator:
         max_grasp_deviation_rad: float = 0.5,
         max_joint_age_s: float = 0.05,
         max_joint_step_rad: float = 0.03,
+        max_overload_s: float | None = None,
+        max_overload_electrodes: int = 6,
     ) -> None:
         self.max_gap_s = max_gap_s
         self.frozen_after_s = frozen_after_s
@@ -115,6 +124,8 @@ class FrameValidator:
         self.max_grasp_deviation_rad = max_grasp_deviation_rad
         self.max_joint_age_s = max_joint_age_s
         self.max_joint_step_rad = max_joint_step_rad
+        self.max_overload_s = max_overload_s
+        self.max_overload_electrodes = max_overload_electrodes
         self.grasp_joints_rad = None
         self.reset()
 
@@ -148,6 +159,11 @@ class FrameValidator:
         controller lets no such frame count towards a release, so that nothing releases
         while a fault is still being confirmed."""
         self._joint_suspect = False
+        self.overloaded = False
+        """Whether the last accepted frame had electrodes at 0 counts that are an overload
+        (``max_overload_s``), not a fault: its forces under-read the press, so the
+        controller lets it count towards no release (docs/faults.md)."""
+        self._overload_since: float | None = None
         self.defer_release = False
         """Whether the last accepted frame's joint readings cannot be judged yet, so that no
         release may complete on it (the controller does not update its release rule on such a
@@ -192,7 +208,11 @@ class FrameValidator:
             and math.isfinite(t)
             and math.isfinite(_add(q))
         ):
-            return self._classify_bad(frame)
+            fault = self._overload(frame)
+            if fault is not None:
+                return fault
+        elif self.overloaded:
+            self.overloaded, self._overload_since = False, None
         e0, e1, e2 = _add(el, 1).tolist()
         sums = [e0 + p0, e1 + p1, e2 + p2]  # per finger, for the frozen-channel screen below
         if self._last_t is not None:
@@ -246,6 +266,36 @@ class FrameValidator:
         self._last_el = el
         self._last_pdc = pdc
         self._last_q = self._q
+        return None
+
+    def _overload(self, frame: SensorFrame) -> Fault | None:
+        """On a frame that failed the fast check: None if it is an overload within
+        ``max_overload_s`` (:attr:`overloaded` set; the other checks still run), else its
+        fault."""
+        t = frame.timestamp_s
+        el, pdc = frame.electrodes_counts, frame.pdc_counts
+        if self.max_overload_s is None or not (
+            math.isfinite(t)
+            and math.isfinite(_add(frame.joint_positions_rad))
+            and np.isfinite(el).all()
+            and (el >= 0.0).all()  # the rail at 0, nothing below it
+            and (el < ADC_MAX_COUNTS).all()
+            and ((pdc > 0.0) & (pdc < ADC_MAX_COUNTS)).all()
+            and int((el == 0.0).sum(axis=1).max()) <= self.max_overload_electrodes
+        ):
+            self.overloaded, self._overload_since = False, None
+            return self._classify_bad(frame)
+        if self._overload_since is None:
+            self._overload_since = t
+        elif not t - self._overload_since <= self.max_overload_s:
+            names = [FINGERS[j] for j in np.flatnonzero((el == 0.0).any(axis=1))]
+            return Fault(
+                FaultKind.SATURATED,
+                f"BioTAC electrodes at 0 counts on {names} for more than "
+                f"{self.max_overload_s * 1e3:.0f} ms",
+                t,
+            )
+        self.overloaded = True
         return None
 
     def joints_plausible(
