@@ -117,6 +117,33 @@ def test_a_fault_during_a_back_pull_holds_and_is_recorded(
     assert r.to_json(with_series=False)["faults"] == r.faults
 
 
+def test_a_dead_electrode_holds_the_pull_and_is_a_fault_after_half_a_second(
+    model: GaussianDirectionClassifier,
+) -> None:
+    """``electrode_zero``: the thumb's E10 reads 0 through the pull's rise and dwell. For 0.5 s
+    it is an overload (``ControllerConfig.max_overload_s``): no fault, and its frames count
+    towards no release; then ``saturated``, latched. A shorter one delays the release past
+    its end, without a fault."""
+    from letgo.sim.fault_injection import ZERO_ELECTRODE
+
+    inj = FaultInjector([Fault(kind="electrode_zero", onset=0.0, duration=1, finger="MF")])
+    f = make_frame(0.0, GRASP_FORCE_E, rng=np.random.default_rng(0))
+    out = inj.apply(0.0, f)
+    assert out.electrodes_counts[2, ZERO_ELECTRODE] == 0.0
+    changed = out.electrodes_counts != f.electrodes_counts
+    assert changed.sum() == 1 and (out.pdc_counts == f.pdc_counts).all()
+    long = {"kind": "electrode_zero", "finger": "TH", "onset": ONSET_S, "duration": 1.0}
+    (trial,) = parse_scenario(scenario(long)).trials
+    r = run_trial(trial, 0, 5, model)
+    assert not r.released and not r.dropped
+    (got,) = r.faults
+    assert got["kind"] == "saturated" and ONSET_S + 0.49 <= got["t_s"] <= ONSET_S + 0.53
+    short = {**long, "duration": 0.3}
+    (trial,) = parse_scenario(scenario(short)).trials
+    r = run_trial(trial, 0, 5, model)
+    assert r.faults == [] and r.released and r.release_time >= ONSET_S + 0.3 + 0.25 - 0.011
+
+
 def test_the_same_pull_without_a_fault_releases(model: GaussianDirectionClassifier) -> None:
     """The comparison that makes the test above mean something: the pull is a real one."""
     (trial,) = parse_scenario(scenario()).trials

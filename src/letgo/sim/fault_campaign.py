@@ -34,7 +34,13 @@ from letgo.sim.handover import run_trial
 from letgo.sim.protocol import GRASP_FORCE_RANGE_N, perturbation
 from letgo.sim.scenario import SHAPES, Trial
 
-KINDS = ("nan", "frozen", "saturated", "dropout", "clock_jump", "joints_stale", "joint_offset")
+KINDS = (
+    "nan", "frozen", "saturated", "dropout", "clock_jump", "joints_stale", "joint_offset",
+    "electrode_zero",
+)  # fmt: skip
+"""The fault kinds, in the order their parameters are drawn. ``electrode_zero`` came last
+and draws from a stream of its own (:func:`campaign_trials`), so that earlier seeds still
+give the same trials and faults for the other kinds."""
 CONTEXTS = ("joint_grasp", "twist", "bump", "back")
 """What the receiver does while the fault comes: the protocol's perturbations of these labels."""
 PERTURBATION_ONSET_S = 0.5
@@ -60,7 +66,7 @@ def _fault(rng: np.random.Generator, kind: str, onset: float) -> dict[str, Any]:
     f: dict[str, Any] = {"kind": kind, "onset": onset}
     if kind != "clock_jump":  # a clock jump lasts: the clock does not jump back
         f["duration"] = float(rng.uniform(0.2, 1.0))
-    if kind in ("nan", "frozen", "saturated"):
+    if kind in ("nan", "frozen", "saturated", "electrode_zero"):
         f["finger"] = str(rng.choice(FINGERS))
     sign = float(rng.choice([-1.0, 1.0]))
     if kind == "clock_jump":
@@ -95,9 +101,11 @@ def campaign_trials(
                 clean = Trial.model_validate(trial)
                 out.append(CampaignTrial(base, context, None, clean, trial_seed))
                 out.append(CampaignTrial(base, context, None, clean, trial_seed, False))
+                own = np.random.default_rng([seed, base])  # the later kinds' stream
                 for kind in KINDS:
                     for dt in FAULT_ONSETS_S:
-                        fault = _fault(rng, kind, PERTURBATION_ONSET_S + dt)
+                        r = own if kind == "electrode_zero" else rng
+                        fault = _fault(r, kind, PERTURBATION_ONSET_S + dt)
                         t = Trial.model_validate({**trial, "faults": [fault]})
                         out.append(CampaignTrial(base, context, kind, t, trial_seed))
                 base += 1

@@ -7,6 +7,9 @@ receiver go on as they would, and the core has to notice from the frames alone.
 * ``nan``: the finger's electrodes and PDC read NaN;
 * ``frozen``: the finger's 20 channels repeat their last values from before the onset;
 * ``saturated``: the finger's electrodes read 4095;
+* ``electrode_zero``: one electrode of the finger, E10 (:data:`ZERO_ELECTRODE`), reads 0: a
+  dead electrode, or a press held at the rail, which the core takes for an overload until
+  ``ControllerConfig.max_overload_s`` and for a fault after it;
 * ``dropout``: no frames at all (the hand's last efforts stay applied, as on a real hand
   whose driver stops streaming, until the driver's watchdog latches ``SENSOR_LOST`` after
   ``SimConfig.sensor_timeout_s`` and commands the fault hold, as the ROS node does:
@@ -26,6 +29,10 @@ import numpy as np
 
 from letgo.core.frames import ADC_MAX_COUNTS, FINGERS, JOINT_NAMES, SensorFrame
 from letgo.sim.scenario import Fault
+
+ZERO_ELECTRODE = 9
+"""The electrode an ``electrode_zero`` fault puts at 0 (E10, index 9): a pad electrode that the
+simulated thumb's bumps drove to the rail."""
 
 
 class FaultInjector:
@@ -55,13 +62,15 @@ class FaultInjector:
 
 def _apply(f: Fault, frame: SensorFrame, held: SensorFrame | None) -> SensorFrame:
     el, pdc = frame.electrodes_counts, frame.pdc_counts
-    if f.kind in ("nan", "frozen", "saturated"):
+    if f.kind in ("nan", "frozen", "saturated", "electrode_zero"):
         j = FINGERS.index(f.finger)  # type: ignore[arg-type]
         el, pdc = el.copy(), pdc.copy()
         if f.kind == "nan":
             el[j], pdc[j] = math.nan, math.nan
         elif f.kind == "saturated":
             el[j] = ADC_MAX_COUNTS
+        elif f.kind == "electrode_zero":
+            el[j, ZERO_ELECTRODE] = 0.0
         else:
             assert held is not None
             el[j], pdc[j] = held.electrodes_counts[j], held.pdc_counts[j]

@@ -147,7 +147,7 @@ class Perturbation(_Strict):
         return self.onset + self.duration
 
 
-SENSOR_FAULTS = ("nan", "frozen", "saturated")
+SENSOR_FAULTS = ("nan", "frozen", "saturated", "electrode_zero")
 """Fault kinds of one finger's BioTAC (they need ``finger``)."""
 
 VALUE_FAULTS = {"clock_jump": (-60.0, 60.0, "s"), "joint_offset": (-10.0, 10.0, "rad")}
@@ -161,7 +161,8 @@ class Fault(_Strict):
     duration`` if a duration is given, the end of the trial otherwise)."""
 
     kind: Literal[
-        "nan", "frozen", "saturated", "dropout", "clock_jump", "joints_stale", "joint_offset"
+        "nan", "frozen", "saturated", "electrode_zero", "dropout", "clock_jump", "joints_stale",
+        "joint_offset",
     ]
     onset: Annotated[float, Field(ge=0.0, le=120.0)]
     duration: Annotated[float, Field(gt=0.0, le=60.0)] | None = None
