@@ -161,7 +161,13 @@ class Fault(_Strict):
     duration`` if a duration is given, the end of the trial otherwise)."""
 
     kind: Literal[
-        "nan", "frozen", "saturated", "electrode_zero", "dropout", "clock_jump", "joints_stale",
+        "nan",
+        "frozen",
+        "saturated",
+        "electrode_zero",
+        "dropout",
+        "clock_jump",
+        "joints_stale",
         "joint_offset",
     ]
     onset: Annotated[float, Field(ge=0.0, le=120.0)]
