@@ -96,6 +96,9 @@ class FrameValidator:
             once. An overload has at most ``max_overload_electrodes`` electrodes of a finger
             at 0, none at 4095, and every PDC strictly inside the rails: a disconnected or
             dead BioTAC puts many channels at a rail, and a stuck electrode stays there.
+            The time runs from the overload's first frame; a frame without one ends it. An
+            electrode that flickers on and off the rail therefore never latches, but none of
+            its frames at 0 counts towards a release.
     """
 
     def __init__(
