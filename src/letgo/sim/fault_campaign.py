@@ -32,7 +32,7 @@ from letgo.core.frames import FINGERS, JOINT_NAMES
 from letgo.execution import Executor, Progress, map_trials
 from letgo.sim.handover import run_trial
 from letgo.sim.protocol import GRASP_FORCE_RANGE_N, perturbation
-from letgo.sim.scenario import SHAPES, Trial
+from letgo.sim.scenario import SENSOR_FAULTS, SHAPES, Trial
 
 KINDS = (
     "nan", "frozen", "saturated", "dropout", "clock_jump", "joints_stale", "joint_offset",
@@ -66,7 +66,7 @@ def _fault(rng: np.random.Generator, kind: str, onset: float) -> dict[str, Any]:
     f: dict[str, Any] = {"kind": kind, "onset": onset}
     if kind != "clock_jump":  # a clock jump lasts: the clock does not jump back
         f["duration"] = float(rng.uniform(0.2, 1.0))
-    if kind in ("nan", "frozen", "saturated", "electrode_zero"):
+    if kind in SENSOR_FAULTS:
         f["finger"] = str(rng.choice(FINGERS))
     sign = float(rng.choice([-1.0, 1.0]))
     if kind == "clock_jump":

@@ -28,7 +28,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from letgo.core.frames import ADC_MAX_COUNTS, FINGERS, JOINT_NAMES, SensorFrame
-from letgo.sim.scenario import Fault
+from letgo.sim.scenario import SENSOR_FAULTS, Fault
 
 ZERO_ELECTRODE = 9
 """The electrode an ``electrode_zero`` fault puts at 0 (E10, index 9): a pad electrode that the
@@ -62,7 +62,7 @@ class FaultInjector:
 
 def _apply(f: Fault, frame: SensorFrame, held: SensorFrame | None) -> SensorFrame:
     el, pdc = frame.electrodes_counts, frame.pdc_counts
-    if f.kind in ("nan", "frozen", "saturated", "electrode_zero"):
+    if f.kind in SENSOR_FAULTS:
         j = FINGERS.index(f.finger)  # type: ignore[arg-type]
         el, pdc = el.copy(), pdc.copy()
         if f.kind == "nan":
