@@ -19,7 +19,7 @@ from letgo.core.features import (
     FEATURE_NAMES,
     FEATURE_SETS,
     LOAD_FEATURE_NAMES,
-    LOAD_MOTION_FEATURE_NAMES,
+    LOAD_GRASP_FEATURE_NAMES,
 )
 from letgo.core.release import ReleaseRule
 from letgo.sim.training import pull_direction
@@ -56,7 +56,7 @@ def controller(model, tare, calib, **changes) -> HandoverController:
 def test_defaults_are_the_documented_choices_and_paper_restores_the_paper() -> None:
     cfg, paper = ControllerConfig(), ControllerConfig.paper()
     got = (cfg.force_estimator, cfg.feature_set, cfg.classify_on, cfg.release_min_event_frames)
-    assert got == ("learnt", "load_motion", "episode", 0) and cfg.force_model_path is None
+    assert got == ("learnt", "load_grasp", "episode", 0) and cfg.force_model_path is None
     paper_got = (paper.force_estimator, paper.feature_set, paper.classify_on)
     assert paper_got == ("eq5", "angles", "events") and paper.release_min_event_frames == 1
     assert ControllerConfig.paper_like().force_estimator == "eq5"
@@ -78,12 +78,12 @@ def test_defaults_are_the_documented_choices_and_paper_restores_the_paper() -> N
 
 def test_load_features_are_the_base_frame_load_change_and_its_rate(trained) -> None:
     model, tare, calib = trained
-    assert model.feature_names == LOAD_MOTION_FEATURE_NAMES
+    assert model.feature_names == LOAD_GRASP_FEATURE_NAMES
     assert model.feature_names[:3] + model.feature_names[6:9] == LOAD_FEATURE_NAMES
     ctl = controller(model, tare, calib, t_th_s=10.0)  # never releases: forces stay visible
     cal = ctl.calibration
     assert cal is not None and cal.feature_noise_covs["load"].shape == (3, 3)
-    assert cal.feature_noise_covs["load_motion"].shape == (6, 6)
+    assert cal.feature_noise_covs["load_grasp"].shape == (6, 6)
     # At rest the features are near zero; in a back pull the state's position part is the
     # window-mean change of the scaled load force sum_j s_j ^B f_j from rest.
     rest = [ctl.step(f) for f in grasp_frames(6.0 + DT, 1.0, np.random.default_rng(4))]
@@ -96,8 +96,10 @@ def test_load_features_are_the_base_frame_load_change_and_its_rate(trained) -> N
     np.testing.assert_allclose(pull[-1].features[:3], expected, atol=0.05)
     assert np.abs(expected).max() > 0.5  # the pull is well above that tolerance
     assert np.abs(pull[-1].features[6:9]).max() < 0.5  # held: the rate has settled
-    # The synthetic hand does not move: its grasp centre stays where it was calibrated.
-    assert np.abs(pull[-1].features[[3, 4, 5, 9, 10, 11]]).max() < 0.05
+    # The synthetic hand does not move: its grasp centre stays where it was calibrated. The
+    # classifier sees the centre's displacement, not its rate (9 of the filter's 12 numbers).
+    assert pull[-1].features.shape == (9,)
+    assert np.abs(pull[-1].features[3:6]).max() < 0.05
 
 
 def test_back_pull_releases_others_do_not(trained) -> None:
@@ -225,7 +227,7 @@ def test_pooled_covariances_are_shared() -> None:
 
 def test_config_follows_the_model(trained) -> None:
     model, _, _ = trained
-    assert ControllerConfig.paper().for_model(model).feature_set == "load_motion"
+    assert ControllerConfig.paper().for_model(model).feature_set == "load_grasp"
     paper_model = GaussianDirectionClassifier(DEFAULT_CLASSES).fit(
         np.random.default_rng(1).normal(size=(60, 12)), [c for c in DEFAULT_CLASSES] * 12
     )
@@ -250,7 +252,7 @@ def test_config_follows_the_model(trained) -> None:
     }
     cfg = ControllerConfig(ramp_event_window_s=None).for_model(learnt)
     assert (cfg.ramp_event_window_s, cfg.ramp_event_N) == (0.3, 0.2)
-    assert set(FEATURE_SETS) == {"angles", "load", "load_motion"}
+    assert set(FEATURE_SETS) == {"angles", "load", "load_grasp"}
     assert FEATURE_SETS["angles"] == FEATURE_NAMES
     with pytest.raises(ValueError, match="feature set"):
         HandoverController(model=paper_model)  # default load config, angle model
@@ -263,18 +265,26 @@ def test_load_features_hold_on_faults_and_roundtrip() -> None:
     ctl.tare(tare)
     cal = ctl.calibrate(calib)
     again = Calibration.from_dict(cal.to_dict())
-    for feature_set in ("load", "load_motion"):
+    for feature_set in ("load", "load_grasp"):
         np.testing.assert_allclose(
             again.feature_noise_covs[feature_set], cal.feature_noise_covs[feature_set]
         )
     np.testing.assert_allclose(again.grasp_centre_B_m, cal.grasp_centre_B_m)
     assert np.isfinite(cal.grasp_centre_B_m).all()
-    # A record from before the grasp motion: refused by load_motion, clearly, not NaN features.
+    # A record from when load_grasp was load_motion (with the centre's rate): the same
+    # load-and-centre noise under the old name, read as load_grasp's.
+    renamed = cal.to_dict()
+    renamed["feature_noise_covs"]["load_motion"] = renamed["feature_noise_covs"].pop("load_grasp")
+    np.testing.assert_allclose(
+        Calibration.from_dict(renamed).feature_noise_covs["load_grasp"],
+        cal.feature_noise_covs["load_grasp"],
+    )
+    # A record from before the grasp motion: refused by load_grasp, clearly, not NaN features.
     old = cal.to_dict()
     old.pop("grasp_centre_B_m")
     older = Calibration.from_dict(old)
     assert np.isnan(older.grasp_centre_B_m).all()
-    with pytest.raises(CalibrationError, match="load_motion"):
+    with pytest.raises(CalibrationError, match="load_grasp"):
         ctl.load_calibration(older, calib[-1].joint_positions_rad)
     ctl.load_calibration(cal, calib[-1].joint_positions_rad)
     frames = perturbation_frames(6.0 + DT, "back", np.random.default_rng(9))

@@ -236,7 +236,7 @@ def test_a_slow_pull_is_classified_until_it_stops_rising() -> None:
 
 
 def test_the_grasp_moves_with_the_pull_whatever_the_force_sensing() -> None:
-    """The ``load_motion`` features' grasp motion (``ControllerConfig.feature_set``): the
+    """The ``load_grasp`` features' grasp motion (``ControllerConfig.feature_set``): the
     effort law yields to a pull, so the grasp centre (from the joint angles) moves one way
     under a back pull and another under a down pull on a heavy cube, whose down pull the
     learnt forces read partly as backward (docs/design.md, "The grasp's motion")."""

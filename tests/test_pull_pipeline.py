@@ -25,7 +25,7 @@ def test_train_then_hand_over_a_cylinder_and_hold_a_push(tmp_path: Path) -> None
     assert main([*args, "--out", str(model_path)]) == 0
     model = GaussianDirectionClassifier.load(model_path)
     config = _config(build_parser().parse_args([*args, "--out", "x"])).for_model(model)
-    assert config.feature_set == "load_motion" and config.force_estimator == "learnt"
+    assert config.feature_set == "load_grasp" and config.force_estimator == "learnt"
     assert config.force_model_path is None  # the simulator gives its own sensors' models
     assert "relax" in config.locked_directions()  # the end of a push locks its episode
     # At 2.5 N (grasp_force): the grip's 2 N floor leaves this cylinder's 4 N pull held.

@@ -94,7 +94,7 @@ class Calibration:
             that scaled estimates are in newtons.
         grasp_centre_B_m: ``(3,)`` the mean of the three fingertip origins over the
             calibration (base frame, m, from the joint angles): the rest of the
-            ``load_motion`` feature set's grasp motion. NaN in records from before it.
+            ``load_grasp`` feature set's grasp motion. NaN in records from before it.
     """
 
     sensor_rest: SensorRest
@@ -162,7 +162,9 @@ class Calibration:
                     d.get("grasp_centre_B_m", [math.nan] * 3), float
                 ).reshape(3),
                 feature_noise_covs={
-                    str(k): np.asarray(v, float)
+                    # "load_motion": the same load-and-centre noise, keyed by the feature set
+                    # that load_grasp replaced (records from before it).
+                    ("load_grasp" if k == "load_motion" else str(k)): np.asarray(v, float)
                     for k, v in dict(d.get("feature_noise_covs", {})).items()
                 },
             )

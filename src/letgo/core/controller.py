@@ -196,9 +196,9 @@ class ControllerConfig:
             pinch that opposes"). Such a grasp holds, and is never handed over: regrasp. None
             disables; a calibration that did not measure it (NaN, an older record) passes.
         feature_set: which features the classifier sees (:data:`letgo.core.features.FEATURE_SETS`):
-            ``"load_motion"`` (the default), beyond the paper, the ``load`` set with the grasp
-            centre's displacement from its calibrated position (mm, from the joint angles)
-            and its rate; ``"load"``, the base-frame load force in newtons relative to rest
+            ``"load_grasp"`` (the default), beyond the paper, the ``load`` set with the grasp
+            centre's displacement from its calibrated position (mm, from the joint angles),
+            without its rate; ``"load"``, the base-frame load force in newtons relative to rest
             and its rate, which does not depend on the object's shape (the receiver's pull,
             with the learnt forces); ``"angles"``, the paper's (per-finger force-direction
             deviations, Sect. 2.4). A model must have been trained with the same set. Why the
@@ -206,12 +206,14 @@ class ControllerConfig:
             and how they move does not depend on the force sensing, which misses most of a
             heavy object's shear (a down pull read as backward). On exploration draw 70:
             107 of 160 backward pulls released and 2 false releases with ``load``, 108 and 0
-            with ``load_motion`` (docs/design.md, "The grasp's motion").
+            with the motion and its rate (then ``load_motion``; docs/design.md, "The grasp's
+            motion"). Without the rate, on exploration draw 120: 216 of 280 against 203,
+            the same 2 false releases ("The grasp's motion, without its rate").
         load_kalman_process_psd: ``q`` of the constant-velocity filter of the ``load`` and
-            ``load_motion`` sets (N^2/s^3; mm^2/s^3 for the motion).
+            ``load_grasp`` sets (N^2/s^3; mm^2/s^3 for the motion).
         load_feature_noise_floor_N: floor on the standard deviation of that filter's ``R``
             for the load.
-        grasp_motion_noise_floor_mm: the same floor for the grasp centre (``load_motion``).
+        grasp_motion_noise_floor_mm: the same floor for the grasp centre (``load_grasp``).
         classify_on: when the posterior is updated (Eq. 7-8) and the release rule runs.
             ``"events"``: the paper's, only on frames whose load-force change exceeds ``f_th``
             (Algorithm 1, line 14). ``"episode"``, beyond the paper: on every frame of an
@@ -266,7 +268,7 @@ class ControllerConfig:
             (docs/design.md, "A slow pull"). None disables (the paper's method). Needs a
             calibration with hold efforts; without them it is off.
         arm_rest_s: beyond the paper, :meth:`HandoverController.arm` measures the rest of the
-            ``load`` and ``load_motion`` features again, over the first this long (s) without
+            ``load`` and ``load_grasp`` features again, over the first this long (s) without
             a load-force change, where the handover begins: a robot that carried the object
             there has turned its weight in the base frame (docs/design.md, "The rest where the
             handover begins"). 0.1 s: ten frames at 100 Hz (the load's noise is a few mN), and the
@@ -361,7 +363,7 @@ class ControllerConfig:
     release_max_angle_deg: float | None = 40.0
     release_needs_contact: bool = True
     max_contact_opposition_deg: float | None = 50.0
-    feature_set: str = "load_motion"
+    feature_set: str = "load_grasp"
     load_kalman_process_psd: float = 200.0
     load_feature_noise_floor_N: float = 0.005
     grasp_motion_noise_floor_mm: float = 0.01
@@ -514,7 +516,8 @@ class StepResult:
             (``ControllerConfig.ramp_event_window_s``): the frames that open and extend an
             episode.
         features: the Kalman state ``X``: ``(12,)`` for the ``angles`` feature set (layout
-            :data:`letgo.core.features.FEATURE_NAMES`), ``(6,)`` for ``load``.
+            :data:`letgo.core.features.FEATURE_NAMES`), ``(6,)`` for ``load``, ``(9,)`` for
+            ``load_grasp`` (the filter's first 9 of 12 numbers).
         posterior: ``(n_classes,)`` ``p(h | X)``, or None without a model.
         direction: the MAP class of the current episode, or None.
         efforts_Nm: ``(15,)`` joint efforts to command.
@@ -609,7 +612,7 @@ class _Pipeline:
     posterior: NDArray[np.float64] | None = None
     direction: str | None = None
     hold_jacobians: tuple[NDArray[np.float64], ...] = field(default_factory=tuple)
-    # The rest of the load features: the scaled load (N), with load_motion also the grasp
+    # The rest of the load features: the scaled load (N), with load_grasp also the grasp
     # centre (mm).
     rest_scaled_load: NDArray[np.float64] = field(default_factory=lambda: np.zeros(3))
     resting: _RestMeasure | None = None  # arm(): the rest being measured again at the pose
@@ -670,6 +673,7 @@ class HandoverController:
                     f"{model.classes}"
                 )
         self._sequential = self.config.release_rule == "sequential" and self.model is not None
+        self._n_features = len(FEATURE_SETS[self.config.feature_set])
         self._pull_dir: NDArray[np.float64] | None = None
         self._min_pull_cos = -math.inf
         if self.config.release_max_angle_deg is not None:
@@ -849,7 +853,7 @@ class HandoverController:
             duration_s=float(t[-1] - t[0]),
             n_frames=len(frames),
             scaled_to_newtons=hold_efforts_Nm is not None,
-            feature_noise_covs={"load": R_load, "load_motion": R_motion},
+            feature_noise_covs={"load": R_load, "load_grasp": R_motion},
             grasp_centre_B_m=centres_mm.mean(axis=0) / 1000.0,
         )
         self._hold_jacobians = forces[-1][2].jacobians
@@ -896,13 +900,13 @@ class HandoverController:
         if self.calibration is None:
             raise NotCalibratedError("calibrate() before reset()")
         cfg, cal = self.config, self.calibration
-        motion = cfg.feature_set == "load_motion"
+        motion = cfg.feature_set == "load_grasp"
         rest_load_N = cal.force_scale @ cal.estimated_force_B_N
         if motion and not (
-            np.isfinite(cal.grasp_centre_B_m).all() and "load_motion" in cal.feature_noise_covs
+            np.isfinite(cal.grasp_centre_B_m).all() and "load_grasp" in cal.feature_noise_covs
         ):
             raise CalibrationError(
-                "this calibration record predates the load_motion feature set (no grasp "
+                "this calibration record predates the load_grasp feature set (no grasp "
                 "centre): calibrate() again"
             )
         self._p = _Pipeline(
@@ -947,7 +951,7 @@ class HandoverController:
 
     def arm(self) -> None:
         """A handover begins here, at the pose where the person takes the object:
-        :meth:`reset`, and beyond the paper, with the ``load`` and ``load_motion`` features,
+        :meth:`reset`, and beyond the paper, with the ``load`` and ``load_grasp`` features,
         their rest is measured again as the mean over the first ``ControllerConfig.
         arm_rest_s`` of frames without a load-force change (an event, Eq. 6 or a slow
         change, starts the measure again: the grasp still settles after the arm stops), and
@@ -1119,7 +1123,7 @@ class HandoverController:
         sample = None  # this frame's load features before their rest (load feature sets)
         if load_features:  # beyond the paper: ControllerConfig.feature_set
             assert p.load_feature_window is not None and p.load_N is not None
-            if cfg.feature_set == "load_motion":
+            if cfg.feature_set == "load_grasp":
                 centre_mm = 1000.0 * kin.base_p_tip_m.mean(axis=0)
                 sample = np.concatenate([p.load_N, centre_mm])
             else:
@@ -1141,7 +1145,9 @@ class HandoverController:
                 theta = _angle_deviation(mean_E, cal.rest_angles_rad.tolist())  # lines 6-11
                 p.kalman.update(theta)  # line 13
         p.last_t = t
-        X = p.kalman.x  # a new array each step
+        # A new array each step; with load_grasp the Kalman state's first 9 of 12 (the grasp
+        # centre's rate is filtered but not classified, letgo.core.features.FEATURE_SETS).
+        X = p.kalman.x[: self._n_features]
 
         event = p.detector.is_event(change)  # line 14
         if p.ramp is not None:  # beyond the paper: a slow change is a load change too

@@ -50,19 +50,20 @@ LOAD_FEATURE_NAMES: tuple[str, ...] = (
 (newtons, each finger's estimate scaled by ``Calibration.force_scale``) minus its calibrated
 resting value, and its rate (N/s)."""
 
-LOAD_MOTION_FEATURE_NAMES: tuple[str, ...] = (
+LOAD_GRASP_FEATURE_NAMES: tuple[str, ...] = (
     "load_x", "load_y", "load_z", "grasp_x", "grasp_y", "grasp_z",
-    "dload_x", "dload_y", "dload_z", "dgrasp_x", "dgrasp_y", "dgrasp_z",
+    "dload_x", "dload_y", "dload_z",
 )  # fmt: skip
-"""Layout of the 12-dimensional *load_motion* feature vector (beyond the paper, see
-:data:`FEATURE_SETS`): the ``load`` set's load force (N) and the grasp centre's displacement
-from its calibrated position (the mean of the three fingertip origins, base frame, mm), and
-their rates."""
+"""Layout of the 9-dimensional *load_grasp* feature vector (beyond the paper, see
+:data:`FEATURE_SETS`): the ``load`` set's load force (N) and its rate (N/s), and the grasp
+centre's displacement from its calibrated position (the mean of the three fingertip origins,
+base frame, mm). The Kalman filter tracks load and centre together, 12 numbers (the six, then
+their rates); the classifier sees the first nine, not the centre's rate."""
 
 FEATURE_SETS: dict[str, tuple[str, ...]] = {
     "angles": FEATURE_NAMES,
     "load": LOAD_FEATURE_NAMES,
-    "load_motion": LOAD_MOTION_FEATURE_NAMES,
+    "load_grasp": LOAD_GRASP_FEATURE_NAMES,
 }
 """The feature sets a controller can compute (``ControllerConfig.feature_set``).
 
@@ -77,22 +78,28 @@ FEATURE_SETS: dict[str, tuple[str, ...]] = {
   simulated cylinder and octagonal prism as ``relax`` or not at all (docs/design.md), while
   the mean direction of the load change during a back or front pull's rise differed between
   the three objects by at most about 15 degrees.
-* ``load_motion`` — beyond the paper, the default: the ``load`` set with the grasp centre's
+* ``load_grasp`` — beyond the paper, the default: the ``load`` set with the grasp centre's
   displacement from its calibrated position (the mean of the three fingertip origins from the
-  joint angles, base frame, mm), and its rate. Why: the fingers are effort-controlled, so they
-  yield to a pull and move with the object, and that motion does not depend on the force
-  sensing. The learnt forces miss most of a heavy object's shear, which made down pulls on
-  heavy objects read as backward; the fingertips move the other way in a down pull (about
-  ``(+5, +1, -3)`` mm for a 1.5 N one on a 0.26 kg cube, ``+x_B`` down) than in a back pull
-  (``(-3, 0, +2)`` mm for 2.7 N, ``+z_B`` back). The motion is the hand's compliance, not a
-  force: it is read together with the load, never instead of it.
+  joint angles, base frame, mm), without its rate. Why the displacement: the fingers are
+  effort-controlled, so they yield to a pull and move with the object, and that motion does
+  not depend on the force sensing. The learnt forces miss most of a heavy object's shear,
+  which made down pulls on heavy objects read as backward; the fingertips move the other way
+  in a down pull (about ``(+5, +1, -3)`` mm for a 1.5 N one on a 0.26 kg cube, ``+x_B`` down)
+  than in a back pull (``(-3, 0, +2)`` mm for 2.7 N, ``+z_B`` back). The motion is the hand's
+  compliance, not a force: it is read together with the load, never instead of it. Why not
+  its rate: how fast the fingers give way depends on the grasp far more than where they go
+  (a sphere's fingers moved at 10 mm/s under a back pull that moves the cube's at 1), so on
+  objects other than the cube the rate read backward pulls as ``up``; without it, 216 of 280
+  backward pulls released instead of 203 on exploration draw 120, with the same false
+  releases (docs/design.md, "The grasp's motion, without its rate"). The 12-dimensional set
+  with the rate, ``load_motion``, was removed for it.
 A third set, ``fingers`` (each finger's base-frame force change over its resting length, with
 training augmented by random contact rotations), was letgo's default on Eq. 5's forces until
 the learnt forces' ``load`` set handed over 2.4 times as many pulls at the same false releases
 (fresh seed 103); it was removed (docs/design.md).
 """
 
-LOAD_FEATURE_SETS: tuple[str, ...] = ("load", "load_motion")
+LOAD_FEATURE_SETS: tuple[str, ...] = ("load", "load_grasp")
 """The feature sets read from the load in newtons, against a rest load (and grasp centre)
 that :meth:`letgo.core.controller.HandoverController.arm` can measure again."""
 
