@@ -207,8 +207,8 @@ class ControllerConfig:
             heavy object's shear (a down pull read as backward). On exploration draw 70:
             107 of 160 backward pulls released and 2 false releases with ``load``, 108 and 0
             with the motion and its rate (then ``load_motion``; docs/design.md, "The grasp's
-            motion"). Without the rate, on exploration draw 120: 216 of 280 against 203,
-            the same 2 false releases ("The grasp's motion, without its rate").
+            motion"). Without the rate, retrained, on exploration draw 120: 219 of 280 against
+            203, 1 false release against 2 ("The grasp's motion, without its rate").
         load_kalman_process_psd: ``q`` of the constant-velocity filter of the ``load`` and
             ``load_grasp`` sets (N^2/s^3; mm^2/s^3 for the motion).
         load_feature_noise_floor_N: floor on the standard deviation of that filter's ``R``

@@ -89,10 +89,12 @@ FEATURE_SETS: dict[str, tuple[str, ...]] = {
   compliance, not a force: it is read together with the load, never instead of it. Why not
   its rate: how fast the fingers give way depends on the grasp far more than where they go
   (a sphere's fingers moved at 10 mm/s under a back pull that moves the cube's at 1), so on
-  objects other than the cube the rate read backward pulls as ``up``; without it, 216 of 280
-  backward pulls released instead of 203 on exploration draw 120, with the same false
-  releases (docs/design.md, "The grasp's motion, without its rate"). The 12-dimensional set
-  with the rate, ``load_motion``, was removed for it.
+  objects other than the cube the rate read backward pulls as ``up``; without it, retrained,
+  219 of 280 backward pulls released instead of 203 on exploration draw 120, with 1 false
+  release instead of 2, and on fresh seed 121 77.9 % of the must-release trials were handed
+  over instead of 75.4 %, with 1 false release of 1,500 instead of 4 (docs/design.md, "The
+  grasp's motion, without its rate"). The 12-dimensional set with the rate, ``load_motion``,
+  was removed for it.
 A third set, ``fingers`` (each finger's base-frame force change over its resting length, with
 training augmented by random contact rotations), was letgo's default on Eq. 5's forces until
 the learnt forces' ``load`` set handed over 2.4 times as many pulls at the same false releases
