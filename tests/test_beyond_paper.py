@@ -666,3 +666,62 @@ def test_an_electrode_stuck_at_the_rail_or_a_wider_saturation_is_a_fault(trained
     bad_calib[100] = _with_zeros(calib[100], 0, [7])
     with pytest.raises(CalibrationError, match="0 or 4095"):
         fresh.calibrate(bad_calib)
+
+
+def test_a_relax_lock_is_lifted_by_a_pull_from_the_rest_only(trained) -> None:
+    """``release_unlock_from_rest``: a backward pull whose first frames read ``relax`` (the
+    lock of a push's end) releases once its load has moved from the rest the trained way; the
+    same pull measured as going back only *to* the rest, a lock by another direction, or the
+    switch emptied keeps the lock. The rule names what locked it (``locked_by``)."""
+    import copy
+
+    model, tare, calib = trained
+    hold = np.full(15, 0.05)  # any hold efforts: the estimates get scaled to newtons
+
+    def controller_for(m, **changes) -> HandoverController:
+        ctl = HandoverController(model=m, config=ControllerConfig(min_pull_N=0.01, **changes))
+        ctl.tare(tare)
+        ctl.calibrate(calib, hold_efforts_Nm=hold)
+        return ctl
+
+    def frames() -> list:
+        return perturbation_frames(6.0 + DT, "back", np.random.default_rng(12), 0.4, 0.6)
+
+    probe_ctl = controller_for(model, t_th_s=10.0, release_max_angle_deg=None)
+    probe = [probe_ctl.step(f) for f in frames()]
+    end_load_N = np.array(probe_ctl._p.load_N)  # the load where the pull ends (newtons)
+    u = np.asarray(pull_direction([r.pull_B_N / r.pull_N for r in probe if r.pull_N > 0.01]))
+    m = copy.deepcopy(model)
+    m.metadata["pull_direction_B"] = u.tolist()
+
+    start = [r.new_episode for r in probe].index(True)  # the pull's episode begins
+    assert not any(r.new_episode for r in probe[start + 1 :])
+
+    def run(locked_by: str, to_rest: bool = False, **changes) -> list:
+        ctl = controller_for(m, **changes)
+        if to_rest:  # the rest lies where the pull ends: its load only returns to the rest
+            ctl._p.rest_scaled_load[:3] = end_load_N
+        out = []
+        for k, f in enumerate(frames()):
+            if k == start + 1:  # the pull's first frames were identified as a lock direction
+                ctl._p.release.locked, ctl._p.release.locked_by = True, locked_by
+            out.append(ctl.step(f))
+        return out
+
+    lifted = run("relax")
+    assert any(r.released for r in lifted)
+    assert any(r.new_episode for r in lifted[start + 1 :])  # the lift restarts the rule
+    assert not any(r.released for r in run("front"))
+    assert not any(r.released for r in run("relax", release_unlock_from_rest=()))
+    assert not any(r.released for r in run("relax", to_rest=True))
+    assert ControllerConfig.paper().release_unlock_from_rest == ()
+    with pytest.raises(ValueError, match="grip reflex"):
+        ControllerConfig(release_unlock_from_rest=("<struck>",))
+    rule = ReleaseRule("back", 0.25, lock_on=("up", "relax"), lock_after_s=0.1)
+    for k in range(12):
+        rule.update(k * DT, "up")
+    for k in range(12):
+        rule.update(0.12 + k * DT, "relax")
+    assert rule.locked and rule.locked_by == "relax"  # the latest lock names it
+    rule.new_episode()
+    assert not rule.locked and rule.locked_by is None

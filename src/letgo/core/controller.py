@@ -257,6 +257,15 @@ class ControllerConfig:
             fingers and the direction swung to ``back``; both were released. A lock at
             ``t_th`` let them through; at 0.15 s it held them, for 3 of 204 pulls and 2 of 60
             Sect. 3.3 sequences no longer released on the tuning protocol (docs/design.md).
+        release_unlock_from_rest: beyond the paper, the lock directions whose lock a
+            backward pull measured from the rest lifts. A frame that passes ``back`` through
+            every gate, in an episode last locked by one of these, restarts the release rule
+            (``new_episode``, with the posterior kept) when the load has also moved from the
+            rest (:meth:`HandoverController.arm`'s, else the calibration's) by ``min_pull_N``
+            within ``release_max_angle_deg`` of the pull direction. ``relax`` locks the end
+            of a push, whose load goes back *to* the rest; a backward pull's first frames read
+            ``relax`` too, but its load goes back *beyond* the rest. Needs the load features;
+            empty disables (docs/design.md, "A pull that begins as a relax").
         ramp_event_window_s, ramp_event_N: beyond the paper, a slow load change is a
             load-force change too (:class:`letgo.core.events.LoadRampDetector`): the load in
             newtons whose half-window means over ``ramp_event_window_s`` lie more than
@@ -373,6 +382,7 @@ class ControllerConfig:
     covariance_regularization: float = 0.1
     release_lock_directions: tuple[str, ...] = ("front", "up", "down", "relax")
     release_lock_after_s: float | None = 0.15
+    release_unlock_from_rest: tuple[str, ...] = ("relax",)
     ramp_event_window_s: float | None = DEFAULT_RAMP_WINDOW_S
     ramp_event_N: float = DEFAULT_RAMP_THRESHOLD_N
     arm_rest_s: float | None = 0.1
@@ -420,6 +430,7 @@ class ControllerConfig:
             "release_needs_contact": False,
             "max_contact_opposition_deg": None,
             "release_lock_directions": (),
+            "release_unlock_from_rest": (),
             "impact_rate_N_per_s": None,
             "squeeze_follows_tips": False,
             "ramp_event_window_s": None,
@@ -500,6 +511,8 @@ class ControllerConfig:
             raise ValueError("arm_rest_s must be positive or None")
         if self.max_overload_s is not None and not self.max_overload_s > 0.0:
             raise ValueError("max_overload_s must be positive or None")
+        if STRUCK in self.release_unlock_from_rest:
+            raise ValueError("the grip reflex's lock is never lifted (release_unlock_from_rest)")
 
 
 @dataclass(slots=True)  # not frozen: a frozen __init__ costs microseconds the loop lacks
@@ -1016,6 +1029,19 @@ class HandoverController:
             self._hold_bad_joints = sorted(JOINT_NAMES.index(n) for n in fault.joints)
             self._screen.start(self.validator.last_channels)
 
+    def _pulled_from_rest(self) -> bool:
+        """Whether the load (newtons) has moved from the rest of the load features by at least
+        ``min_pull_N``, within ``release_max_angle_deg`` of the model's pull direction
+        (``ControllerConfig.release_unlock_from_rest``). False without load features."""
+        p, cfg = self._p, self.config
+        if cfg.feature_set not in LOAD_FEATURE_SETS or p.load_N is None:
+            return False
+        d = p.load_N - p.rest_scaled_load[:3]
+        size = math.sqrt(float(d @ d))
+        if not size >= cfg.min_pull_N or size == 0.0:  # "not >=": a NaN never lifts a lock
+            return False
+        return self._pull_dir is None or float(d @ self._pull_dir) >= self._min_pull_cos * size
+
     def _grip_reference(
         self, kin: FingertipKinematics
     ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -1221,6 +1247,14 @@ class HandoverController:
                 # in: they only restart or lock.)
                 if held_back or not self.validator.defer_release:
                     rule_in = STRUCK if struck else RETURNING if held_back else p.direction
+                    if (
+                        rule_in == cfg.release_direction
+                        and p.release.locked
+                        and p.release.locked_by in cfg.release_unlock_from_rest
+                        and self._pulled_from_rest()
+                    ):  # a pull that began as a relax: the lock was the pull's own start
+                        p.release.new_episode()
+                        new_episode = True
                     rule_event = event
                     p.release.update(  # lines 17-21
                         t, rule_in, event, p.bayes.log_posterior if self._sequential else None

@@ -28,6 +28,10 @@ Choices (see ``docs/design.md``):
   object settled in the fingers at an offset that a classifier can read as a weak pull; in
   simulation, with a candidate classifier that favoured weak pulls, one such offset was
   released 0.25 s after the reflex ended.
+* Beyond the paper, :attr:`ReleaseRule.locked_by` says what locked an episode, so that the
+  controller can lift a lock that a later reading contradicts
+  (``ControllerConfig.release_unlock_from_rest``): it calls :meth:`ReleaseRule.new_episode`,
+  which the offline evaluation replays from the recorded ``new_episode`` flag.
 """
 
 from __future__ import annotations
@@ -51,6 +55,13 @@ def _locks(rule: ReleaseRule | SequentialReleaseRule, direction: str, dwell_s: f
         return True
     after = rule.t_th_s if rule.lock_after_s is None else rule.lock_after_s
     return direction in rule.lock_on and dwell_s >= after - _TIME_TOL_S
+
+
+def _lock(rule: ReleaseRule | SequentialReleaseRule, direction: str, dwell_s: float) -> None:
+    """Lock ``rule``'s episode if ``direction`` locks it (:func:`_locks`); ``locked_by`` is
+    the latest direction that did."""
+    if _locks(rule, direction, dwell_s):
+        rule.locked, rule.locked_by = True, direction
 
 
 @dataclass
@@ -94,6 +105,7 @@ class ReleaseRule:
         self.t_star_s: float | None = None
         self.event_frames = 0
         self.locked = False
+        self.locked_by: str | None = None  # the direction that locked the episode
 
     def update(
         self,
@@ -120,8 +132,7 @@ class ReleaseRule:
         self.event_frames += event
         dwell = t_s - self.t_star_s
         held = dwell >= self.t_th_s - _TIME_TOL_S
-        if _locks(self, direction, dwell):
-            self.locked = True
+        _lock(self, direction, dwell)
         if (
             not self.locked
             and direction == self.target
@@ -191,6 +202,7 @@ class SequentialReleaseRule:
         self.direction: str | None = None
         self.t_star_s: float | None = None
         self.locked = False
+        self.locked_by: str | None = None  # the direction that locked the episode
 
     def update(
         self,
@@ -204,8 +216,7 @@ class SequentialReleaseRule:
             return True
         if direction != self.direction or self.t_star_s is None:
             self.direction, self.t_star_s = direction, t_s
-        if _locks(self, direction, t_s - self.t_star_s):
-            self.locked = True
+        _lock(self, direction, t_s - self.t_star_s)
         if direction != self.target or log_posterior is None:
             self.evidence = 0.0
             return False
