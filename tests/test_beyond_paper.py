@@ -689,7 +689,7 @@ def test_a_relax_lock_is_lifted_by_a_pull_from_the_rest_only(trained) -> None:
 
     probe_ctl = controller_for(model, t_th_s=10.0, release_max_angle_deg=None)
     probe = [probe_ctl.step(f) for f in frames()]
-    end_load_N = np.array(probe_ctl._p.load_N)  # the load where the pull ends (newtons)
+    end_load_N = np.array(probe_ctl._p.gate_load_N)  # where the pull's load ends (newtons)
     u = np.asarray(pull_direction([r.pull_B_N / r.pull_N for r in probe if r.pull_N > 0.01]))
     m = copy.deepcopy(model)
     m.metadata["pull_direction_B"] = u.tolist()
@@ -725,3 +725,49 @@ def test_a_relax_lock_is_lifted_by_a_pull_from_the_rest_only(trained) -> None:
     assert rule.locked and rule.locked_by == "relax"  # the latest lock names it
     rule.new_episode()
     assert not rule.locked and rule.locked_by is None
+
+
+def test_the_pull_gate_reads_the_filtered_load_not_one_frame(trained) -> None:
+    """``release_max_angle_deg`` with the load features: the angle gate reads the Kalman-
+    filtered load, so a pull whose single frames' load flickers across the gate (never clear
+    of it for ``t_th``) is released; the gate's load is the filter's state plus the rest."""
+    import copy
+
+    from letgo.analysis.synthetic import GRASP_FORCE_E as GRASP_E
+    from letgo.analysis.synthetic import PUSH_E, make_frame
+
+    model, tare, calib = trained
+    hold = np.full(15, 0.05)  # any hold efforts: the estimates get scaled to newtons
+    rng = np.random.default_rng(12)
+    frames = [
+        make_frame(6.0 + DT + k * DT, GRASP_E + 0.7 * PUSH_E["back"] * min(1.0, k * DT / 0.4),
+                   rng=rng, noise_counts=4.0)
+        for k in range(120)
+    ]  # fmt: skip
+
+    def run(m, **changes) -> tuple[HandoverController, list, list]:
+        ctl = HandoverController(model=m, config=ControllerConfig(min_pull_N=0.01, **changes))
+        ctl.tare(tare)
+        ctl.calibrate(calib, hold_efforts_Nm=hold)
+        out, raw = [], []
+        for f in frames:
+            out.append(ctl.step(f))
+            raw.append(np.array(ctl._p.load_N))  # the frame's own load (newtons)
+            np.testing.assert_allclose(
+                ctl._p.gate_load_N, ctl._p.kalman.x[:3] + ctl._p.rest_scaled_load[:3]
+            )
+        return ctl, out, raw
+
+    _, probe, raw = run(model, t_th_s=10.0, release_max_angle_deg=None)
+    u = np.asarray(pull_direction([r.pull_B_N / r.pull_N for r in probe if r.pull_N > 0.01]))
+    m = copy.deepcopy(model)
+    m.metadata["pull_direction_B"] = u.tolist()
+    start = [r.new_episode for r in probe].index(True)
+    # One frame's load against the frame before the episode, as the gate read it before:
+    # beyond 15 degrees often enough that no 0.25 s run of frames is ever clear of it.
+    d = np.array(raw[start:]) - raw[start - 1]
+    beyond = np.degrees(np.arccos(np.clip(d @ u / np.linalg.norm(d, axis=1), -1, 1))) > 15.0
+    clear = max(len(run_) for run_ in "".join("x" if b else "." for b in beyond).split("x"))
+    assert beyond.sum() > 20 and clear < round(0.25 / DT)
+    _, gated, _ = run(m, release_max_angle_deg=15.0)
+    assert any(r.released for r in gated)

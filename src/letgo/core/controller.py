@@ -240,8 +240,13 @@ class ControllerConfig:
             small random forces of a joint grasp were classified ``back`` for longer than
             ``t_th`` in 11 % of simulated holds; a receiver who means it pulls harder. The
             change is measured from the frame before the episode's first event, so the slow
-            offsets a grasp takes after earlier perturbations do not count. Needs a
-            calibration with hold efforts (estimates in newtons); without them it is off.
+            offsets a grasp takes after earlier perturbations do not count. With the load
+            feature sets the gate reads the Kalman-filtered load (the features' load plus
+            its rest), not one frame's: on the frame's, a pull whose load moved 0.7 N read
+            ``back`` throughout while its angle flickered across ``release_max_angle_deg``
+            from frame to frame and restarted ``t_th`` (docs/design.md, "The pull gate on
+            the filtered load"). Needs a calibration with hold efforts (estimates in
+            newtons); without them it is off.
         release_lock_directions: beyond the paper, once one of these directions has been the
             MAP class for ``t_th``, the episode is no handover and cannot release until a new
             episode begins (:class:`letgo.core.release.ReleaseRule` ``lock_on``): the pulls that
@@ -631,7 +636,9 @@ class _Pipeline:
     resting: _RestMeasure | None = None  # arm(): the rest being measured again at the pose
     load_N: NDArray[np.float64] | None = None  # load force in newtons, this frame
     prev_load_N: NDArray[np.float64] | None = None
-    episode_load_N: NDArray[np.float64] | None = None  # load just before the episode began
+    episode_load_N: NDArray[np.float64] | None = None  # gate load just before the episode
+    gate_load_N: NDArray[np.float64] | None = None  # the load the pull gates read (N)
+    prev_gate_load_N: NDArray[np.float64] | None = None
     pull_N: float = 0.0
     pull_B_N: NDArray[np.float64] | None = None
     pull_cos: float = 1.0
@@ -1036,7 +1043,7 @@ class HandoverController:
         p, cfg = self._p, self.config
         if cfg.feature_set not in LOAD_FEATURE_SETS or p.load_N is None:
             return False
-        d = p.load_N - p.rest_scaled_load[:3]
+        d = p.gate_load_N - p.rest_scaled_load[:3]  # type: ignore[operator]
         size = math.sqrt(float(d @ d))
         if not size >= cfg.min_pull_N or size == 0.0:  # "not >=": a NaN never lifts a lock
             return False
@@ -1174,6 +1181,10 @@ class HandoverController:
         # A new array each step; with load_grasp the Kalman state's first 9 of 12 (the grasp
         # centre's rate is filtered but not classified, letgo.core.features.FEATURE_SETS).
         X = p.kalman.x[: self._n_features]
+        # The load the pull gates read: with the load features, the filtered one (its first
+        # three states are the window-mean load minus its rest), which does not flicker
+        # across the angle gate as one frame's does; else the frame's.
+        p.gate_load_N = p.kalman.x[:3] + p.rest_scaled_load[:3] if load_features else p.load_N
 
         event = p.detector.is_event(change)  # line 14
         if p.ramp is not None:  # beyond the paper: a slow change is a load change too
@@ -1193,7 +1204,9 @@ class HandoverController:
                     p.bayes.reset()
                 p.release.new_episode()
                 new_episode = True
-                p.episode_load_N = p.prev_load_N if p.prev_load_N is not None else p.load_N
+                p.episode_load_N = (
+                    p.prev_gate_load_N if p.prev_gate_load_N is not None else p.gate_load_N
+                )
             p.last_event_t = t
         # Line 14, or beyond the paper every frame of an episode (ControllerConfig.classify_on).
         classify = (
@@ -1208,8 +1221,8 @@ class HandoverController:
                 break
         if classify:
             if gate:  # the pull on every classified frame: the evaluation and training read it
-                base = p.episode_load_N if p.episode_load_N is not None else p.load_N
-                d = p.load_N - base  # type: ignore[operator]
+                base = p.episode_load_N if p.episode_load_N is not None else p.gate_load_N
+                d = p.gate_load_N - base  # type: ignore[operator]
                 p.pull_B_N = d
                 p.pull_N = math.sqrt(float(d @ d))
                 if self._pull_dir is not None and p.pull_N > 0.0:
@@ -1275,6 +1288,7 @@ class HandoverController:
             )
         p.hold_jacobians = jacobians
         p.prev_load_N = p.load_N
+        p.prev_gate_load_N = p.gate_load_N
         return StepResult(
             t, f_E, f_B, load, change, event, X, p.posterior, p.direction, efforts,
             p.release.released, p.release.release_time_s, None, p.pull_N, classify, p.pull_B_N,
