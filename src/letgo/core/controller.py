@@ -1041,9 +1041,9 @@ class HandoverController:
         ``min_pull_N``, within ``release_max_angle_deg`` of the model's pull direction
         (``ControllerConfig.release_unlock_from_rest``). False without load features."""
         p, cfg = self._p, self.config
-        if cfg.feature_set not in LOAD_FEATURE_SETS or p.load_N is None:
+        if cfg.feature_set not in LOAD_FEATURE_SETS or p.gate_load_N is None:
             return False
-        d = p.gate_load_N - p.rest_scaled_load[:3]  # type: ignore[operator]
+        d = p.gate_load_N - p.rest_scaled_load[:3]
         size = math.sqrt(float(d @ d))
         if not size >= cfg.min_pull_N or size == 0.0:  # "not >=": a NaN never lifts a lock
             return False
@@ -1181,10 +1181,10 @@ class HandoverController:
         # A new array each step; with load_grasp the Kalman state's first 9 of 12 (the grasp
         # centre's rate is filtered but not classified, letgo.core.features.FEATURE_SETS).
         X = p.kalman.x[: self._n_features]
-        # The load the pull gates read: with the load features, the filtered one (its first
-        # three states are the window-mean load minus its rest), which does not flicker
-        # across the angle gate as one frame's does; else the frame's.
-        p.gate_load_N = p.kalman.x[:3] + p.rest_scaled_load[:3] if load_features else p.load_N
+        # The load the pull gates read: with the load features, the filtered one (X's first
+        # three are the window-mean load minus its rest), which does not flicker across the
+        # angle gate as one frame's does; else the frame's.
+        p.gate_load_N = X[:3] + p.rest_scaled_load[:3] if load_features else p.load_N
 
         event = p.detector.is_event(change)  # line 14
         if p.ramp is not None:  # beyond the paper: a slow change is a load change too
