@@ -771,3 +771,58 @@ def test_the_pull_gate_reads_the_filtered_load_not_one_frame(trained) -> None:
     assert beyond.sum() > 20 and clear < round(0.25 / DT)
     _, gated, _ = run(m, release_max_angle_deg=15.0)
     assert any(r.released for r in gated)
+
+
+def test_an_episode_open_while_the_rest_is_measured_takes_its_base_from_the_frames(
+    trained,
+) -> None:
+    """While :meth:`~HandoverController.arm` measures the rest the filter is not updated, so
+    the pull gates read the frame's load: an episode that opens then, as the grasp settles
+    at a turned weight, and is still classified once the rest is known, measures its pull
+    from the load where it began, not from the calibration's rest (the turned weight, read
+    as a pull)."""
+    from letgo.analysis.synthetic import PUSH_E, make_frame
+
+    model, tare, calib = trained
+    rng = np.random.default_rng(7)
+    hold = np.full(15, 0.05)  # any hold efforts: the estimates get scaled to newtons
+    # A rest over 0.2 s: the load-change detector, which needs 0.1 s of frames after arm(),
+    # can fire while it is measured (at the default 0.1 s it cannot yet), and an episode
+    # (0.3 s without an event ends one) can outlast it.
+    config = ControllerConfig(min_pull_N=0.01, t_th_s=10.0, arm_rest_s=0.2)
+    ctl = HandoverController(model=model, config=config)
+    ctl.tare(tare)
+    ctl.calibrate(calib, hold_efforts_Nm=hold)
+    ctl.arm()
+    calibration_rest_N = ctl._p.rest_scaled_load[:3].copy()
+    turned = GRASP_FORCE_E + 0.8 * PUSH_E["back"]  # the weight turned by the approach
+    settled = turned + 0.3 * PUSH_E["up"]  # where the grasp settles
+    out, frame_load_N, base_N, opened = [], [], None, None
+    t = calib[-1].timestamp_s + DT
+
+    def step(force) -> None:
+        nonlocal t, base_N, opened
+        resting = ctl._p.resting is not None
+        out.append(ctl.step(make_frame(t, force, rng=rng, noise_counts=0.5)))
+        frame_load_N.append(np.array(ctl._p.load_N))
+        t += DT
+        if resting:
+            np.testing.assert_array_equal(ctl._p.gate_load_N, ctl._p.load_N)
+            if out[-1].new_episode:
+                base_N, opened = np.array(ctl._p.episode_load_N), len(out) - 1
+
+    for k in range(40):  # the grasp settles while the rest is measured
+        step(turned + (settled - turned) * k / 40)
+    while ctl._p.resting is not None and len(out) < 200:
+        step(settled)
+    for _ in range(10):  # the episode's frames go on being classified once the rest is known
+        step(settled)
+    assert base_N is not None and opened is not None and ctl._p.resting is None
+    episode = out[opened:]
+    assert not any(s.new_episode for s in episode[1:])  # the episode outlasted the rest
+    # The turned weight is far from the calibration's rest; the base is the frame before.
+    turn_N = float(np.linalg.norm(frame_load_N[opened - 1] - calibration_rest_N))
+    assert turn_N > 0.3
+    np.testing.assert_allclose(base_N, frame_load_N[opened - 1])
+    pulls = [s.pull_N for s in episode if s.classified]
+    assert pulls and max(pulls) < 0.5 * turn_N

@@ -1183,8 +1183,10 @@ class HandoverController:
         X = p.kalman.x[: self._n_features]
         # The load the pull gates read: with the load features, the filtered one (X's first
         # three are the window-mean load minus its rest), which does not flicker across the
-        # angle gate as one frame's does; else the frame's.
-        p.gate_load_N = X[:3] + p.rest_scaled_load[:3] if load_features else p.load_N
+        # angle gate as one frame's does; else, and while arm() measures the rest (the
+        # filter is not updated, and the rest is the calibration's), the frame's.
+        filtered = load_features and p.resting is None
+        p.gate_load_N = X[:3] + p.rest_scaled_load[:3] if filtered else p.load_N
 
         event = p.detector.is_event(change)  # line 14
         if p.ramp is not None:  # beyond the paper: a slow change is a load change too
