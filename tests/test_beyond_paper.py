@@ -53,6 +53,34 @@ def controller(model, tare, calib, **changes) -> HandoverController:
     return ctl
 
 
+def scaled_controller(model, tare, calib, **changes) -> HandoverController:
+    """letgo's default (``min_pull_N`` 0.01 N unless changed) calibrated with hold efforts,
+    so that its estimates are scaled to newtons (the gates, the lift, the reflex)."""
+    config = ControllerConfig(**{"min_pull_N": 0.01, **changes})
+    ctl = HandoverController(model=model, config=config)
+    ctl.tare(tare)
+    ctl.calibrate(calib, hold_efforts_Nm=np.full(15, 0.05))  # any hold efforts
+    return ctl
+
+
+def probed_back_pull(model, tare, calib):
+    """A synthetic backward pull (6 s on, 0.4 s rise, 0.6 s hold) run once without release:
+    its frames (a function: a fresh copy each call), the steps, where its gate load ends
+    (newtons), ``model`` with the pull direction it measured, and its episode's first step."""
+    import copy
+
+    def frames() -> list:
+        return perturbation_frames(6.0 + DT, "back", np.random.default_rng(12), 0.4, 0.6)
+
+    probe_ctl = scaled_controller(model, tare, calib, t_th_s=10.0, release_max_angle_deg=None)
+    probe = [probe_ctl.step(f) for f in frames()]
+    end_load_N = np.array(probe_ctl._p.gate_load_N)
+    u = np.asarray(pull_direction([r.pull_B_N / r.pull_N for r in probe if r.pull_N > 0.01]))
+    m = copy.deepcopy(model)
+    m.metadata["pull_direction_B"] = u.tolist()
+    return frames, probe, end_load_N, m, [r.new_episode for r in probe].index(True)
+
+
 def test_defaults_are_the_documented_choices_and_paper_restores_the_paper() -> None:
     cfg, paper = ControllerConfig(), ControllerConfig.paper()
     got = (cfg.force_estimator, cfg.feature_set, cfg.classify_on, cfg.release_min_event_frames)
@@ -673,28 +701,12 @@ def test_a_relax_lock_is_lifted_by_a_pull_from_the_rest_only(trained) -> None:
     lock of a push's end) releases once its load has moved from the rest the trained way; the
     same pull measured as going back only *to* the rest, a lock by another direction, or the
     switch emptied keeps the lock. The rule names what locked it (``locked_by``)."""
-    import copy
-
     model, tare, calib = trained
-    hold = np.full(15, 0.05)  # any hold efforts: the estimates get scaled to newtons
+    frames, probe, end_load_N, m, start = probed_back_pull(model, tare, calib)
 
     def controller_for(m, **changes) -> HandoverController:
-        ctl = HandoverController(model=m, config=ControllerConfig(min_pull_N=0.01, **changes))
-        ctl.tare(tare)
-        ctl.calibrate(calib, hold_efforts_Nm=hold)
-        return ctl
+        return scaled_controller(m, tare, calib, **changes)
 
-    def frames() -> list:
-        return perturbation_frames(6.0 + DT, "back", np.random.default_rng(12), 0.4, 0.6)
-
-    probe_ctl = controller_for(model, t_th_s=10.0, release_max_angle_deg=None)
-    probe = [probe_ctl.step(f) for f in frames()]
-    end_load_N = np.array(probe_ctl._p.gate_load_N)  # where the pull's load ends (newtons)
-    u = np.asarray(pull_direction([r.pull_B_N / r.pull_N for r in probe if r.pull_N > 0.01]))
-    m = copy.deepcopy(model)
-    m.metadata["pull_direction_B"] = u.tolist()
-
-    start = [r.new_episode for r in probe].index(True)  # the pull's episode begins
     assert not any(r.new_episode for r in probe[start + 1 :])
 
     def run(locked_by: str, to_rest: bool = False, **changes) -> list:
@@ -727,6 +739,70 @@ def test_a_relax_lock_is_lifted_by_a_pull_from_the_rest_only(trained) -> None:
     assert not rule.locked and rule.locked_by is None
 
 
+def test_a_struck_lock_is_lifted_by_a_pull_from_where_the_object_settled(trained) -> None:
+    """``impact_unlock_settle_s``: the grip reflex's lock (``STRUCK``) is lifted by a backward
+    pull measured from where the struck object settled, not by one that only goes back to it,
+    nor before the object has settled; and the controller takes that load
+    ``impact_unlock_settle_s`` after its reflex has ended, once per reflex."""
+    from letgo.analysis.synthetic import PUSH_E, make_frame
+    from letgo.core.release import STRUCK
+
+    model, tare, calib = trained
+    frames, probe, end_load_N, m, start = probed_back_pull(model, tare, calib)
+    assert not any(r.struck for r in probe)  # the pull itself is no impact
+
+    def controller_for(m, **changes) -> HandoverController:
+        return scaled_controller(m, tare, calib, **changes)
+
+    def run(settled: str | None) -> list:
+        # 0.3 N: the filtered load overshoots the end of the 2.6 N ramp by a little.
+        ctl = controller_for(m, min_pull_N=0.3)
+        out = []
+        for k, f in enumerate(frames()):
+            if k == start + 1:  # a bump's reflex locked the episode the pull falls in
+                ctl._p.release.locked, ctl._p.release.locked_by = True, STRUCK
+                ctl._p.impact_base_N = {
+                    "at rest": ctl._p.rest_scaled_load[:3].copy(),  # settled where it rested
+                    "where the pull ends": end_load_N,  # the pull only goes back to it
+                    None: None,  # not settled yet
+                }[settled]
+            out.append(ctl.step(f))
+        return out
+
+    lifted = run("at rest")
+    assert any(r.released for r in lifted)
+    assert any(r.new_episode for r in lifted[start + 1 :])
+    assert not any(r.released for r in run("where the pull ends"))
+    assert not any(r.released for r in run(None))
+
+    # The controller's own base: a one-frame jump of the load is an impact.
+    rng = np.random.default_rng(3)
+    t0 = calib[-1].timestamp_s + DT
+    bump = [1.0 if 20 <= k < 22 else 0.0 for k in range(80)]
+    stream = [
+        make_frame(t0 + k * DT, GRASP_FORCE_E + b * 2.0 * PUSH_E["up"], rng=rng, noise_counts=0.5)
+        for k, b in enumerate(bump)
+    ]
+    for settle_s in (0.1, None):
+        ctl = controller_for(m, t_th_s=10.0, impact_unlock_settle_s=settle_s)
+        bases, struck = [], []
+        for f in stream:
+            struck.append(ctl.step(f).struck)
+            bases.append(None if ctl._p.impact_base_N is None else ctl._p.impact_base_N.copy())
+        assert any(struck)
+        if settle_s is None:
+            assert all(b is None for b in bases)
+            continue
+        hit = struck.index(True)  # the impact's frame: the reflex ends impact_hold_s later
+        taken = stream[hit].timestamp_s + ControllerConfig().impact_hold_s + settle_s
+        first = next(k for k, b in enumerate(bases) if b is not None)
+        assert stream[first - 1].timestamp_s < taken - 1e-9 <= stream[first].timestamp_s
+        assert all(np.array_equal(b, bases[first]) for b in bases[first:])  # taken once
+    with pytest.raises(ValueError, match="impact_unlock_settle_s"):
+        ControllerConfig(impact_unlock_settle_s=-0.1)
+    assert ControllerConfig.paper().impact_unlock_settle_s is None
+
+
 def test_the_pull_gate_reads_the_filtered_load_not_one_frame(trained) -> None:
     """``release_max_angle_deg`` with the load features: the angle gate reads the Kalman-
     filtered load, so a pull whose single frames' load flickers across the gate (never clear
@@ -746,7 +822,10 @@ def test_the_pull_gate_reads_the_filtered_load_not_one_frame(trained) -> None:
     ]  # fmt: skip
 
     def run(m, **changes) -> tuple[HandoverController, list, list]:
-        ctl = HandoverController(model=m, config=ControllerConfig(min_pull_N=0.01, **changes))
+        # The stream's 4-count noise moves one frame's load by up to a newton, which the grip
+        # reflex (0.8 N between frames) would take for impacts: off, it is not what is tested.
+        config = ControllerConfig(min_pull_N=0.01, impact_rate_N_per_s=None, **changes)
+        ctl = HandoverController(model=m, config=config)
         ctl.tare(tare)
         ctl.calibrate(calib, hold_efforts_Nm=hold)
         out, raw = [], []

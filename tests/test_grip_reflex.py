@@ -36,6 +36,9 @@ def test_a_bump_raises_the_squeeze_for_the_hold_time_and_a_pull_does_not() -> No
     _, on = _efforts(bump, impact_grip_gain=0.5, impact_hold_s=0.3)  # the default rate: 200 N/s
     struck = _efforts.struck  # type: ignore[attr-defined]
     assert struck.any() and not struck[t < 0.5].any() and not struck[t > 1.0].any()
+    # One reflex, never triggered again by its own squeeze: a single run of at most the hold.
+    starts, ends = np.flatnonzero(np.diff(np.r_[0, struck.astype(int), 0])).reshape(-1, 2).T
+    assert len(starts) == 1 and t[ends[0] - 1] - t[starts[0]] <= 0.3 + 1e-9
     before = t < 0.5
     np.testing.assert_array_equal(on[before], off[before])  # identical until the bump
     ratio = on / off
@@ -51,7 +54,7 @@ def test_a_bump_raises_the_squeeze_for_the_hold_time_and_a_pull_does_not() -> No
     _, on = _efforts(pull)
     np.testing.assert_array_equal(on, off)  # never triggered: bit-identical efforts
     assert not _efforts.struck.any()  # type: ignore[attr-defined]
-    assert ControllerConfig().impact_rate_N_per_s == 200.0
+    assert ControllerConfig().impact_rate_N_per_s == 80.0
     assert ControllerConfig.paper().impact_rate_N_per_s is None
 
 

@@ -299,12 +299,25 @@ class ControllerConfig:
             an episode, into which a later pull fell), and the episode is locked against a
             release until a new one begins (the changing squeeze moves the forces like a
             pull, and a bump can leave the object settled at an offset that reads as one; a
-            struck object is no handover; ``letgo.core.release.STRUCK``). A person squeezes
-            harder when a held object is knocked (grip-load coupling); the paper's
-            controller only restores the resting forces. In
-            simulation the protocol's pulls changed the load by at most about 150 N/s between
-            frames, its 3-10 N, 20 ms bumps by 130-800 N/s. None disables. Needs a
-            calibration with hold efforts; without them it is off.
+            struck object is no handover; ``letgo.core.release.STRUCK``), or until a pull
+            from where the object settled lifts it (``impact_unlock_settle_s``). A person
+            squeezes harder when a held object is knocked (grip-load coupling); the paper's
+            controller only restores the resting forces. While the reflex is active it is
+            not triggered again: its own squeeze moves the learnt load by up to several
+            newtons within a few frames, which extended a 20 ms bump's reflex to 0.6 s. 80
+            N/s (0.8 N between frames at 100 Hz): at 200 N/s, bumps that moved the load 0.5 N
+            in one frame left a cube shifted at an offset that read as a backward pull, and
+            it was released (6 false releases of fresh seed 124); measured on exploration
+            draws 122 and 123 (docs/design.md, "A bump that shifts the object"). None
+            disables. Needs a calibration with hold efforts; without them it is off.
+        impact_unlock_settle_s: beyond the paper, the grip reflex's lock is lifted by a
+            frame that passes ``h*`` through every gate while the load has moved
+            ``min_pull_N`` within ``release_max_angle_deg`` of the pull direction from where
+            the struck object settled: the gate's load this long (s) after the reflex ended.
+            A bump's aftermath goes back to that load; a receiver's pull after the bump goes
+            beyond it, and was locked out while the bump's episode went on (its load still
+            settling). None: the lock holds until a new episode (the paper's method has no
+            reflex).
         max_overload_s: beyond the paper, electrodes driven to 0 counts by a hard press are
             an *overload* for up to this long (s), not a fault
             (:class:`letgo.core.faults.FrameValidator`): the controller holds as on any
@@ -392,9 +405,10 @@ class ControllerConfig:
     ramp_event_N: float = DEFAULT_RAMP_THRESHOLD_N
     arm_rest_s: float | None = 0.1
     training_relax_class: bool = True
-    impact_rate_N_per_s: float | None = 200.0
+    impact_rate_N_per_s: float | None = 80.0
     impact_grip_gain: float = 1.5
     impact_hold_s: float = 0.15
+    impact_unlock_settle_s: float | None = 0.1
     max_overload_s: float | None = 0.5
     release_rule: str = "t_th"
     sequential_alpha: float = 1e-3
@@ -437,6 +451,7 @@ class ControllerConfig:
             "release_lock_directions": (),
             "release_unlock_from_rest": (),
             "impact_rate_N_per_s": None,
+            "impact_unlock_settle_s": None,
             "squeeze_follows_tips": False,
             "ramp_event_window_s": None,
             "arm_rest_s": None,
@@ -517,7 +532,12 @@ class ControllerConfig:
         if self.max_overload_s is not None and not self.max_overload_s > 0.0:
             raise ValueError("max_overload_s must be positive or None")
         if STRUCK in self.release_unlock_from_rest:
-            raise ValueError("the grip reflex's lock is never lifted (release_unlock_from_rest)")
+            raise ValueError(
+                "the grip reflex's lock is lifted only from where the struck object settled "
+                "(impact_unlock_settle_s), never from the rest (release_unlock_from_rest)"
+            )
+        if self.impact_unlock_settle_s is not None and not self.impact_unlock_settle_s >= 0.0:
+            raise ValueError("impact_unlock_settle_s must be non-negative or None")
 
 
 @dataclass(slots=True)  # not frozen: a frozen __init__ costs microseconds the loop lacks
@@ -645,6 +665,7 @@ class _Pipeline:
     load_feature_window: TimeWindow | None = None  # newtons, for the "load" feature set
     ramp: LoadRampDetector | None = None  # the slow load change (ControllerConfig.ramp_event_N)
     impact_until_t: float = -math.inf  # the grip reflex holds its raised forces until then
+    impact_base_N: NDArray[np.float64] | None = None  # the gate load where a struck object settled
     # The fault hold's reference (feed-forward, feedback's rest) at the last configuration it
     # used; None: the calibrated one.
     hold_reference: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None
@@ -1036,14 +1057,29 @@ class HandoverController:
             self._hold_bad_joints = sorted(JOINT_NAMES.index(n) for n in fault.joints)
             self._screen.start(self.validator.last_channels)
 
-    def _pulled_from_rest(self) -> bool:
-        """Whether the load (newtons) has moved from the rest of the load features by at least
-        ``min_pull_N``, within ``release_max_angle_deg`` of the model's pull direction
-        (``ControllerConfig.release_unlock_from_rest``). False without load features."""
+    def _unlocks(self) -> bool:
+        """Whether a frame that passed ``h*`` through every gate lifts the episode's lock:
+        one by a ``release_unlock_from_rest`` direction once the load has moved from the
+        rest, the grip reflex's (``STRUCK``) once it has moved from where the struck object
+        settled (``ControllerConfig.impact_unlock_settle_s``). A pull goes beyond where the
+        load rested; the end of a push, or the object settling after a bump, goes back to
+        it."""
+        p, cfg = self._p, self.config
+        by = p.release.locked_by
+        if by in cfg.release_unlock_from_rest:
+            return self._pulled_from(p.rest_scaled_load[:3])
+        if by == STRUCK and p.impact_base_N is not None:
+            return self._pulled_from(p.impact_base_N)
+        return False
+
+    def _pulled_from(self, base_N: NDArray[np.float64]) -> bool:
+        """Whether the gate's load (newtons) has moved from ``base_N`` by at least
+        ``min_pull_N``, within ``release_max_angle_deg`` of the model's pull direction.
+        False without load features."""
         p, cfg = self._p, self.config
         if cfg.feature_set not in LOAD_FEATURE_SETS or p.gate_load_N is None:
             return False
-        d = p.gate_load_N - p.rest_scaled_load[:3]
+        d = p.gate_load_N - base_N
         size = math.sqrt(float(d @ d))
         if not size >= cfg.min_pull_N or size == 0.0:  # "not >=": a NaN never lifts a lock
             return False
@@ -1146,10 +1182,17 @@ class HandoverController:
         if gate or reflex or load_features or p.ramp is not None:
             p.load_N = cal.force_scale @ f_B  # load force in newtons (per-finger scaled)
         # The impact reflex's rate: p.last_t is still the previous frame's time here.
-        if reflex and p.prev_load_N is not None and p.last_t is not None and t > p.last_t:
+        if (
+            reflex
+            and p.prev_load_N is not None
+            and p.last_t is not None
+            and t > p.last_t
+            and t >= p.impact_until_t  # the reflex's own squeeze is no impact
+        ):
             d = p.load_N - p.prev_load_N  # type: ignore[operator]
             if math.sqrt(float(d @ d)) > cfg.impact_rate_N_per_s * (t - p.last_t):  # struck
                 p.impact_until_t = t + cfg.impact_hold_s
+                p.impact_base_N = None
         struck = t < p.impact_until_t
         if p.last_t is not None:
             p.kalman.predict(t - p.last_t)  # line 12
@@ -1187,6 +1230,13 @@ class HandoverController:
         # filter is not updated, and the rest is the calibration's), the frame's.
         filtered = load_features and p.resting is None
         p.gate_load_N = X[:3] + p.rest_scaled_load[:3] if filtered else p.load_N
+        if (
+            cfg.impact_unlock_settle_s is not None
+            and p.impact_base_N is None
+            and math.isfinite(p.impact_until_t)
+            and t >= p.impact_until_t + cfg.impact_unlock_settle_s
+        ):  # where the struck object settled, once the reflex is over
+            p.impact_base_N = np.array(p.gate_load_N)
 
         event = p.detector.is_event(change)  # line 14
         if p.ramp is not None:  # beyond the paper: a slow change is a load change too
@@ -1263,11 +1313,8 @@ class HandoverController:
                 if held_back or not self.validator.defer_release:
                     rule_in = STRUCK if struck else RETURNING if held_back else p.direction
                     if (
-                        rule_in == cfg.release_direction
-                        and p.release.locked
-                        and p.release.locked_by in cfg.release_unlock_from_rest
-                        and self._pulled_from_rest()
-                    ):  # a pull that began as a relax: the lock was the pull's own start
+                        rule_in == cfg.release_direction and p.release.locked and self._unlocks()
+                    ):  # a pull that began as a relax, or came after a bump had settled
                         p.release.new_episode()
                         new_episode = True
                     rule_event = event
