@@ -123,7 +123,9 @@ def test_a_dead_electrode_holds_the_pull_and_is_a_fault_after_half_a_second(
     """``electrode_zero``: the thumb's E10 reads 0 through the pull's rise and dwell. For 0.5 s
     it is an overload (``ControllerConfig.max_overload_s``): no fault, and its frames count
     towards no release; then ``saturated``, latched. A shorter one delays the release past
-    its end, without a fault."""
+    its end, without a fault; its steps onto and off the rail are no impact for the grip
+    reflex (``ControllerConfig.impact_rate_N_per_s``), though they step the thumb's learnt
+    force faster than the reflex's rate."""
     from letgo.sim.fault_injection import ZERO_ELECTRODE
 
     inj = FaultInjector([Fault(kind="electrode_zero", onset=0.0, duration=1, finger="MF")])
@@ -142,6 +144,7 @@ def test_a_dead_electrode_holds_the_pull_and_is_a_fault_after_half_a_second(
     (trial,) = parse_scenario(scenario(short)).trials
     r = run_trial(trial, 0, 5, model)
     assert r.faults == [] and r.released and r.release_time >= ONSET_S + 0.3 + 0.25 - 0.011
+    assert not any(r.series["struck"])
 
 
 def test_the_same_pull_without_a_fault_releases(model: GaussianDirectionClassifier) -> None:

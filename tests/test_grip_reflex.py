@@ -33,7 +33,7 @@ def test_a_bump_raises_the_squeeze_for_the_hold_time_and_a_pull_does_not() -> No
                    "duration": 0.02, "rise": 0.0})  # fmt: skip
     t, off = _efforts(bump, impact_rate_N_per_s=None)
     assert not _efforts.struck.any()  # type: ignore[attr-defined]
-    _, on = _efforts(bump, impact_grip_gain=0.5, impact_hold_s=0.3)  # the default rate: 200 N/s
+    _, on = _efforts(bump, impact_grip_gain=0.5, impact_hold_s=0.3)  # the default rate: 80 N/s
     struck = _efforts.struck  # type: ignore[attr-defined]
     assert struck.any() and not struck[t < 0.5].any() and not struck[t > 1.0].any()
     # One reflex, never triggered again by its own squeeze: a single run of at most the hold.

@@ -304,7 +304,10 @@ class ControllerConfig:
             squeezes harder when a held object is knocked (grip-load coupling); the paper's
             controller only restores the resting forces. While the reflex is active it is
             not triggered again: its own squeeze moves the learnt load by up to several
-            newtons within a few frames, which extended a 20 ms bump's reflex to 0.6 s. 80
+            newtons within a few frames, which extended a 20 ms bump's reflex to 0.6 s. A
+            finger whose count of electrodes at 0 changed between the frames is left out of
+            the rate: its force steps with the clipped channel (an overload's start and end,
+            ``max_overload_s``), not with the object. 80
             N/s (0.8 N between frames at 100 Hz): at 200 N/s, bumps that moved the load 0.5 N
             in one frame left a cube shifted at an offset that read as a backward pull, and
             it was released (6 false releases of fresh seed 124); measured on exploration
@@ -655,7 +658,6 @@ class _Pipeline:
     rest_scaled_load: NDArray[np.float64] = field(default_factory=lambda: np.zeros(3))
     resting: _RestMeasure | None = None  # arm(): the rest being measured again at the pose
     load_N: NDArray[np.float64] | None = None  # load force in newtons, this frame
-    prev_load_N: NDArray[np.float64] | None = None
     episode_load_N: NDArray[np.float64] | None = None  # gate load just before the episode
     gate_load_N: NDArray[np.float64] | None = None  # the load the pull gates read (N)
     prev_gate_load_N: NDArray[np.float64] | None = None
@@ -666,6 +668,8 @@ class _Pipeline:
     ramp: LoadRampDetector | None = None  # the slow load change (ControllerConfig.ramp_event_N)
     impact_until_t: float = -math.inf  # the grip reflex holds its raised forces until then
     impact_base_N: NDArray[np.float64] | None = None  # the gate load where a struck object settled
+    prev_tips_N: NDArray[np.float64] | None = None  # (3, 3) the last frame's forces (newtons)
+    prev_railed: NDArray[np.int64] | None = None  # its electrodes at 0 counts, per finger
     # The fault hold's reference (feed-forward, feedback's rest) at the last configuration it
     # used; None: the calibrated one.
     hold_reference: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None
@@ -1182,17 +1186,22 @@ class HandoverController:
         if gate or reflex or load_features or p.ramp is not None:
             p.load_N = cal.force_scale @ f_B  # load force in newtons (per-finger scaled)
         # The impact reflex's rate: p.last_t is still the previous frame's time here.
-        if (
-            reflex
-            and p.prev_load_N is not None
-            and p.last_t is not None
-            and t > p.last_t
-            and t >= p.impact_until_t  # the reflex's own squeeze is no impact
-        ):
-            d = p.load_N - p.prev_load_N  # type: ignore[operator]
-            if math.sqrt(float(d @ d)) > cfg.impact_rate_N_per_s * (t - p.last_t):  # struck
-                p.impact_until_t = t + cfg.impact_hold_s
-                p.impact_base_N = None
+        if reflex:
+            tips_N = cal.force_scale[:, None] * f_B  # per finger, newtons
+            railed = (frame.electrodes_counts == 0.0).sum(axis=1)  # electrodes at 0, per finger
+            if (
+                p.prev_tips_N is not None
+                and p.last_t is not None
+                and t > p.last_t
+                and t >= p.impact_until_t  # the reflex's own squeeze is no impact
+            ):
+                # A finger whose electrodes step onto or off the rail steps its force with
+                # them (a clipped channel under-reads): the rate is the other fingers'.
+                d = (tips_N - p.prev_tips_N)[railed == p.prev_railed].sum(axis=0)
+                if math.sqrt(float(d @ d)) > cfg.impact_rate_N_per_s * (t - p.last_t):
+                    p.impact_until_t = t + cfg.impact_hold_s  # struck
+                    p.impact_base_N = None
+            p.prev_tips_N, p.prev_railed = tips_N, railed
         struck = t < p.impact_until_t
         if p.last_t is not None:
             p.kalman.predict(t - p.last_t)  # line 12
@@ -1336,7 +1345,6 @@ class HandoverController:
                 jacobians, f_ref, f_B, m_ref, cal.force_scale, cal.hold_residual_Nm
             )
         p.hold_jacobians = jacobians
-        p.prev_load_N = p.load_N
         p.prev_gate_load_N = p.gate_load_N
         return StepResult(
             t, f_E, f_B, load, change, event, X, p.posterior, p.direction, efforts,
