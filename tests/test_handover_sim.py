@@ -127,16 +127,16 @@ def test_nothing_but_a_backward_pull_releases(model) -> None:
         assert not r.dropped
 
 
-KNOWN_DROPS = {("cylinder", "impulse down"), ("octagonal_prism", "impulse down")}
-"""A 10 N, 20 ms bump knocks objects out of the fingers within 20 ms, faster than any reaction
-at 100 Hz, so what holds is the margin the squeeze already has. These 60 g objects get the
-grip's least squeeze, 2 N (``letgo.core.grip.FrictionGrip``); at the former fixed 2.5 N the
-cylinder and the octagonal prism held the down bump. The cube dropped it too while the loop
-ran on Eq. 5's forces (the grip reflex's raised squeeze pushed it out); on the learnt forces,
-the default since, it holds. The 2 N floor was chosen on exploration draw 70,
-where 2.5 N handed over fewer (15 of 94 against 22) with no fewer drops (docs/design.md, the
-squeeze from the weight): this is its cost. Over these four bumps at squeezes of 2.5, 2.0 and
-1.7 N on the three objects, 14 of 36 dropped without the reflex and 8 with it."""
+KNOWN_DROPS: set[tuple[str, str]] = set()
+"""None now. A 10 N, 20 ms bump knocks objects out of the fingers within 20 ms, faster than any
+reaction at 100 Hz, so what holds is the margin the squeeze already has and the grip reflex's
+first frames. These 60 g objects get the grip's least squeeze, 2 N
+(``letgo.core.grip.FrictionGrip``). With the reflex at 200 N/s the cylinder and the octagonal
+prism dropped the down bump (at the former fixed 2.5 N squeeze they held it); with the reflex
+at 80 N/s, not retriggered by its own squeeze (docs/design.md, "A bump that shifts the
+object"), both hold. The 2 N floor was chosen on exploration draw 70, where 2.5 N handed over
+fewer (15 of 94 against 22) with no fewer drops (docs/design.md, the squeeze from the
+weight)."""
 
 
 @pytest.mark.parametrize("shape", ["cube", "cylinder", "octagonal_prism"])
