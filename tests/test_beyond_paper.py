@@ -332,16 +332,13 @@ def test_release_needs_the_load_to_move_the_trained_way(trained) -> None:
     import copy
 
     model, tare, calib = trained
-    hold = np.full(15, 0.05)  # any hold efforts: the estimates get scaled to newtons
 
     def run(direction: np.ndarray | None, **changes) -> list:
         m = copy.deepcopy(model)
         m.metadata.pop("pull_direction_B", None)
         if direction is not None:
             m.metadata["pull_direction_B"] = direction.tolist()
-        ctl = HandoverController(model=m, config=ControllerConfig(min_pull_N=0.01, **changes))
-        ctl.tare(tare)
-        ctl.calibrate(calib, hold_efforts_Nm=hold)
+        ctl = scaled_controller(m, tare, calib, **changes)
         assert ctl.calibration is not None and ctl.calibration.scaled_to_newtons
         frames = perturbation_frames(6.0 + DT, "back", np.random.default_rng(12), 0.4, 0.6)
         return [ctl.step(f) for f in frames]
@@ -703,14 +700,10 @@ def test_a_relax_lock_is_lifted_by_a_pull_from_the_rest_only(trained) -> None:
     switch emptied keeps the lock. The rule names what locked it (``locked_by``)."""
     model, tare, calib = trained
     frames, probe, end_load_N, m, start = probed_back_pull(model, tare, calib)
-
-    def controller_for(m, **changes) -> HandoverController:
-        return scaled_controller(m, tare, calib, **changes)
-
     assert not any(r.new_episode for r in probe[start + 1 :])
 
     def run(locked_by: str, to_rest: bool = False, **changes) -> list:
-        ctl = controller_for(m, **changes)
+        ctl = scaled_controller(m, tare, calib, **changes)
         if to_rest:  # the rest lies where the pull ends: its load only returns to the rest
             ctl._p.rest_scaled_load[:3] = end_load_N
         out = []
@@ -751,12 +744,9 @@ def test_a_struck_lock_is_lifted_by_a_pull_from_where_the_object_settled(trained
     frames, probe, end_load_N, m, start = probed_back_pull(model, tare, calib)
     assert not any(r.struck for r in probe)  # the pull itself is no impact
 
-    def controller_for(m, **changes) -> HandoverController:
-        return scaled_controller(m, tare, calib, **changes)
-
     def run(settled: str | None) -> list:
         # 0.3 N: the filtered load overshoots the end of the 2.6 N ramp by a little.
-        ctl = controller_for(m, min_pull_N=0.3)
+        ctl = scaled_controller(m, tare, calib, min_pull_N=0.3)
         out = []
         for k, f in enumerate(frames()):
             if k == start + 1:  # a bump's reflex locked the episode the pull falls in
@@ -784,7 +774,7 @@ def test_a_struck_lock_is_lifted_by_a_pull_from_where_the_object_settled(trained
         for k, b in enumerate(bump)
     ]
     for settle_s in (0.1, None):
-        ctl = controller_for(m, t_th_s=10.0, impact_unlock_settle_s=settle_s)
+        ctl = scaled_controller(m, tare, calib, t_th_s=10.0, impact_unlock_settle_s=settle_s)
         bases, struck = [], []
         for f in stream:
             struck.append(ctl.step(f).struck)
@@ -813,7 +803,6 @@ def test_the_pull_gate_reads_the_filtered_load_not_one_frame(trained) -> None:
     from letgo.analysis.synthetic import PUSH_E, make_frame
 
     model, tare, calib = trained
-    hold = np.full(15, 0.05)  # any hold efforts: the estimates get scaled to newtons
     rng = np.random.default_rng(12)
     frames = [
         make_frame(6.0 + DT + k * DT, GRASP_E + 0.7 * PUSH_E["back"] * min(1.0, k * DT / 0.4),
@@ -824,10 +813,7 @@ def test_the_pull_gate_reads_the_filtered_load_not_one_frame(trained) -> None:
     def run(m, **changes) -> tuple[HandoverController, list, list]:
         # The stream's 4-count noise moves one frame's load by up to a newton, which the grip
         # reflex (0.8 N between frames) would take for impacts: off, it is not what is tested.
-        config = ControllerConfig(min_pull_N=0.01, impact_rate_N_per_s=None, **changes)
-        ctl = HandoverController(model=m, config=config)
-        ctl.tare(tare)
-        ctl.calibrate(calib, hold_efforts_Nm=hold)
+        ctl = scaled_controller(m, tare, calib, impact_rate_N_per_s=None, **changes)
         out, raw = [], []
         for f in frames:
             out.append(ctl.step(f))
@@ -864,14 +850,10 @@ def test_an_episode_open_while_the_rest_is_measured_takes_its_base_from_the_fram
 
     model, tare, calib = trained
     rng = np.random.default_rng(7)
-    hold = np.full(15, 0.05)  # any hold efforts: the estimates get scaled to newtons
     # A rest over 0.2 s: the load-change detector, which needs 0.1 s of frames after arm(),
     # can fire while it is measured (at the default 0.1 s it cannot yet), and an episode
     # (0.3 s without an event ends one) can outlast it.
-    config = ControllerConfig(min_pull_N=0.01, t_th_s=10.0, arm_rest_s=0.2)
-    ctl = HandoverController(model=model, config=config)
-    ctl.tare(tare)
-    ctl.calibrate(calib, hold_efforts_Nm=hold)
+    ctl = scaled_controller(model, tare, calib, t_th_s=10.0, arm_rest_s=0.2)
     ctl.arm()
     calibration_rest_N = ctl._p.rest_scaled_load[:3].copy()
     turned = GRASP_FORCE_E + 0.8 * PUSH_E["back"]  # the weight turned by the approach
