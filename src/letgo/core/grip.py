@@ -25,6 +25,12 @@ with at least 2 N held 227 trials at calibration against 166 at the protocol's f
 1.7-2.3 N, and on the 156 trials both held it dropped 18 against 26 and handed over 22 of 89
 against 15. A margin of 1.0 held fewer (179); a least squeeze of 1.5 N dropped more light
 objects, 2.5 N handed fewer over.
+
+The least squeeze was raised to 3 N in stop 33, measured again on exploration draws 122 and
+123 with today's controller (``docs/design.md``, "The squeeze from the weight"): on draw 122,
+offline, 235 of 280 backward pulls released against 229 at 2 N, 2 false releases against 3,
+9 drops against 11; 4 N released 232, and a margin of 2.5 with 3 N only 188, with 6 false
+releases: a heavy object squeezed that hard reads its pulls worse.
 """
 
 from __future__ import annotations
@@ -56,7 +62,7 @@ class FrictionGrip:
 
     friction_coefficient: float = 0.5
     margin: float = 1.5
-    min_squeeze_N: float = 2.0
+    min_squeeze_N: float = 3.0
     n_contacts: int = 3
 
     def __post_init__(self) -> None:
