@@ -695,9 +695,10 @@ def test_an_electrode_stuck_at_the_rail_or_a_wider_saturation_is_a_fault(trained
 
 def test_a_relax_lock_is_lifted_by_a_pull_from_the_rest_only(trained) -> None:
     """``release_unlock_from_rest``: a backward pull whose first frames read ``relax`` (the
-    lock of a push's end) releases once its load has moved from the rest the trained way; the
-    same pull measured as going back only *to* the rest, a lock by another direction, or the
-    switch emptied keeps the lock. The rule names what locked it (``locked_by``)."""
+    lock of a push's end) releases once its load has moved from the rest the trained way, while
+    it still rises (``release_unlock_min_rate_N_per_s``); the same pull measured as going back
+    only *to* the rest, a lock by another direction, or the switch emptied keeps the lock.
+    The rule names what locked it (``locked_by``)."""
     model, tare, calib = trained
     frames, probe, end_load_N, m, start = probed_back_pull(model, tare, calib)
     assert not any(r.new_episode for r in probe[start + 1 :])
@@ -719,7 +720,13 @@ def test_a_relax_lock_is_lifted_by_a_pull_from_the_rest_only(trained) -> None:
     assert not any(r.released for r in run("front"))
     assert not any(r.released for r in run("relax", release_unlock_from_rest=()))
     assert not any(r.released for r in run("relax", to_rest=True))
+    # The lift needs the load still moving towards the pull: at a rate no pull reaches, none.
+    assert not any(r.released for r in run("relax", release_unlock_min_rate_N_per_s=1e3))
+    assert any(r.released for r in run("relax", release_unlock_min_rate_N_per_s=None))
     assert ControllerConfig.paper().release_unlock_from_rest == ()
+    assert ControllerConfig.paper().release_unlock_min_rate_N_per_s is None
+    with pytest.raises(ValueError, match="release_unlock_min_rate_N_per_s"):
+        ControllerConfig(release_unlock_min_rate_N_per_s=-1.0)
     with pytest.raises(ValueError, match="grip reflex"):
         ControllerConfig(release_unlock_from_rest=("<struck>",))
     rule = ReleaseRule("back", 0.25, lock_on=("up", "relax"), lock_after_s=0.1)

@@ -271,6 +271,14 @@ class ControllerConfig:
             of a push, whose load goes back *to* the rest; a backward pull's first frames read
             ``relax`` too, but its load goes back *beyond* the rest. Needs the load features;
             empty disables (docs/design.md, "A pull that begins as a relax").
+        release_unlock_min_rate_N_per_s: beyond the paper, the lift from the rest
+            (``release_unlock_from_rest``) also needs the filtered load to be moving towards
+            the pull: its Kalman rate (the load features' ``dL``, N/s) along the model's pull
+            direction at least this. A pull is still rising when it crosses the rest; an
+            object that settles a little beyond its rest after a push has stopped. 3 N/s: on
+            seed 125 a 0.41 kg cube settled 0.5 N beyond its rest after a front push and was
+            released; with the rate it is held, and exploration draws 122 and 123 lost no
+            pull (docs/design.md, "A pull that begins as a relax"). None: no rate needed.
         ramp_event_window_s, ramp_event_N: beyond the paper, a slow load change is a
             load-force change too (:class:`letgo.core.events.LoadRampDetector`): the load in
             newtons whose half-window means over ``ramp_event_window_s`` lie more than
@@ -404,6 +412,7 @@ class ControllerConfig:
     release_lock_directions: tuple[str, ...] = ("front", "up", "down", "relax")
     release_lock_after_s: float | None = 0.15
     release_unlock_from_rest: tuple[str, ...] = ("relax",)
+    release_unlock_min_rate_N_per_s: float | None = 3.0
     ramp_event_window_s: float | None = DEFAULT_RAMP_WINDOW_S
     ramp_event_N: float = DEFAULT_RAMP_THRESHOLD_N
     arm_rest_s: float | None = 0.1
@@ -453,6 +462,7 @@ class ControllerConfig:
             "max_contact_opposition_deg": None,
             "release_lock_directions": (),
             "release_unlock_from_rest": (),
+            "release_unlock_min_rate_N_per_s": None,
             "impact_rate_N_per_s": None,
             "impact_unlock_settle_s": None,
             "squeeze_follows_tips": False,
@@ -541,6 +551,9 @@ class ControllerConfig:
             )
         if self.impact_unlock_settle_s is not None and not self.impact_unlock_settle_s >= 0.0:
             raise ValueError("impact_unlock_settle_s must be non-negative or None")
+        rate = self.release_unlock_min_rate_N_per_s
+        if rate is not None and not (rate >= 0.0 and math.isfinite(rate)):
+            raise ValueError("release_unlock_min_rate_N_per_s must be non-negative or None")
 
 
 @dataclass(slots=True)  # not frozen: a frozen __init__ costs microseconds the loop lacks
@@ -1067,11 +1080,12 @@ class HandoverController:
         rest, the grip reflex's (``STRUCK``) once it has moved from where the struck object
         settled (``ControllerConfig.impact_unlock_settle_s``). A pull goes beyond where the
         load rested; the end of a push, or the object settling after a bump, goes back to
-        it."""
+        it. The lift from the rest also needs the pull still rising
+        (``release_unlock_min_rate_N_per_s``)."""
         p, cfg = self._p, self.config
         by = p.release.locked_by
         if by in cfg.release_unlock_from_rest:
-            return self._pulled_from(p.rest_scaled_load[:3])
+            return self._pulled_from(p.rest_scaled_load[:3]) and self._pull_rising()
         if by == STRUCK and p.impact_base_N is not None:
             return self._pulled_from(p.impact_base_N)
         return False
@@ -1088,6 +1102,21 @@ class HandoverController:
         if not size >= cfg.min_pull_N or size == 0.0:  # "not >=": a NaN never lifts a lock
             return False
         return self._pull_dir is None or float(d @ self._pull_dir) >= self._min_pull_cos * size
+
+    def _pull_rising(self) -> bool:
+        """Whether the filtered load moves towards the model's pull direction at least at
+        ``release_unlock_min_rate_N_per_s`` (the Kalman state's rate, N/s; the load
+        features' ``dL``). True without a minimum; False while the filter does not run
+        (``arm()`` measuring the rest) or without a pull direction to compare with."""
+        p, cfg = self._p, self.config
+        if cfg.release_unlock_min_rate_N_per_s is None:
+            return True
+        if p.resting is not None or self._pull_dir is None:
+            return False
+        x = p.kalman.x  # positions, then their rates: the load's rate starts half-way
+        n = len(x) // 2
+        rate = float(x[n : n + 3] @ self._pull_dir)
+        return rate >= cfg.release_unlock_min_rate_N_per_s  # a NaN never lifts a lock
 
     def _grip_reference(
         self, kin: FingertipKinematics
