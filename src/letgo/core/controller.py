@@ -46,7 +46,13 @@ from letgo.core.events import (
     half_window_differences,
     steady_state_covariance,
 )
-from letgo.core.faults import Fault, FaultKind, FingerScreen, FrameValidator
+from letgo.core.faults import (
+    Fault,
+    FaultKind,
+    FingerScreen,
+    FrameValidator,
+    electrodes_at_rail,
+)
 from letgo.core.features import (
     FEATURE_SETS,
     LOAD_FEATURE_SETS,
@@ -1217,7 +1223,7 @@ class HandoverController:
         # The impact reflex's rate: p.last_t is still the previous frame's time here.
         if reflex:
             tips_N = cal.force_scale[:, None] * f_B  # per finger, newtons
-            railed = (frame.electrodes_counts == 0.0).sum(axis=1)  # electrodes at 0, per finger
+            railed = electrodes_at_rail(frame.electrodes_counts)
             if (
                 p.prev_tips_N is not None
                 and p.last_t is not None

@@ -31,6 +31,14 @@ _add = np.add.reduce
 """``x.sum(axis)`` without its Python wrapper (the per-frame checks)."""
 
 
+def electrodes_at_rail(electrodes_counts: NDArray[np.float64]) -> NDArray[np.int64]:
+    """``(3,)`` per finger, how many electrodes read 0 counts: the rail a hard press drives
+    them to (an *overload*, :attr:`FrameValidator.overloaded`). The one definition the
+    validator's overload check and the controller's grip reflex share (a finger whose count
+    changed between frames steps its force with the clipped channel, not with the object)."""
+    return (electrodes_counts == 0.0).sum(axis=1)
+
+
 class FaultKind(enum.Enum):
     NONFINITE = "non-finite value"
     SATURATED = "saturated channel"
@@ -284,7 +292,7 @@ class FrameValidator:
             and (el >= 0.0).all()  # the rail at 0, nothing below it
             and (el < ADC_MAX_COUNTS).all()
             and ((pdc > 0.0) & (pdc < ADC_MAX_COUNTS)).all()
-            and int((el == 0.0).sum(axis=1).max()) <= self.max_overload_electrodes
+            and int(electrodes_at_rail(el).max()) <= self.max_overload_electrodes
         ):
             self.overloaded, self._overload_since = False, None
             return self._classify_bad(frame)
