@@ -95,6 +95,7 @@ def test_defaults_are_the_documented_choices_and_paper_restores_the_paper() -> N
     )
     assert paper.covariance_pooling == 0.0
     assert cfg.arm_rest_s == 0.1 and paper.arm_rest_s is None
+    assert cfg.release_unlock_min_rate_N_per_s == 3.0
     with pytest.raises(ValueError, match="arm_rest_s"):
         ControllerConfig(arm_rest_s=0.0)
     assert ControllerConfig.paper(t_th_s=0.15).t_th_s == 0.15

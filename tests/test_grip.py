@@ -49,6 +49,8 @@ def test_the_simulated_grasp_squeezes_for_the_weight_unless_told() -> None:
     heavy, light = grasp_force_N(trial(0.5)), grasp_force_N(trial(0.05))
     assert heavy == pytest.approx(grip.squeeze_N(0.5 * STANDARD_GRAVITY_M_PER_S2))
     assert light == grip.min_squeeze_N < heavy
+    assert grip == FrictionGrip()  # the robot's grasp is the documented default: 3 N at least
+    assert (grip.margin, grip.min_squeeze_N, grip.friction_coefficient) == (1.5, 3.0, 0.5)
     assert grasp_force_N(trial(0.5, grasp_force=2.0)) == 2.0  # an explicit override
 
 

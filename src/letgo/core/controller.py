@@ -283,8 +283,11 @@ class ControllerConfig:
             direction at least this. A pull is still rising when it crosses the rest; an
             object that settles a little beyond its rest after a push has stopped. 3 N/s: on
             seed 125 a 0.41 kg cube settled 0.5 N beyond its rest after a front push and was
-            released; with the rate it is held, and exploration draws 122 and 123 lost no
-            pull (docs/design.md, "A pull that begins as a relax"). None: no rate needed.
+            released; with the rate it is held. Exploration draws 122 and 123 lost no pull at
+            the 2 N least squeeze, and one sequence of 560 pulls at 3 N (docs/design.md, "A
+            bump that shifts the object", its last paragraphs). A return that moves, as the
+            hand lifting an object back after a down pull, still lifts it (fresh seed 126).
+            None: no rate needed.
         ramp_event_window_s, ramp_event_N: beyond the paper, a slow load change is a
             load-force change too (:class:`letgo.core.events.LoadRampDetector`): the load in
             newtons whose half-window means over ``ramp_event_window_s`` lie more than
