@@ -740,7 +740,10 @@ class HandoverController:
                     f"{model.classes}"
                 )
         self._sequential = self.config.release_rule == "sequential" and self.model is not None
-        self._n_features = len(FEATURE_SETS[self.config.feature_set])
+        names = FEATURE_SETS[self.config.feature_set]
+        self._n_features = len(names)
+        # Where the load's rate (N/s) sits in the Kalman state, from the feature layout.
+        self._load_rate_at = names.index("dload_x") if "dload_x" in names else None
         self._pull_dir: NDArray[np.float64] | None = None
         self._min_pull_cos = -math.inf
         if self.config.release_max_angle_deg is not None:
@@ -1116,15 +1119,15 @@ class HandoverController:
         """Whether the filtered load moves towards the model's pull direction at least at
         ``release_unlock_min_rate_N_per_s`` (the Kalman state's rate, N/s; the load
         features' ``dL``). True without a minimum; False while the filter does not run
-        (``arm()`` measuring the rest) or without a pull direction to compare with."""
+        (``arm()`` measuring the rest), without a pull direction to compare with, or without
+        load features."""
         p, cfg = self._p, self.config
         if cfg.release_unlock_min_rate_N_per_s is None:
             return True
-        if p.resting is not None or self._pull_dir is None:
+        i = self._load_rate_at
+        if p.resting is not None or self._pull_dir is None or i is None:
             return False
-        x = p.kalman.x  # positions, then their rates: the load's rate starts half-way
-        n = len(x) // 2
-        rate = float(x[n : n + 3] @ self._pull_dir)
+        rate = float(p.kalman.x[i : i + 3] @ self._pull_dir)
         return rate >= cfg.release_unlock_min_rate_N_per_s  # a NaN never lifts a lock
 
     def _grip_reference(
